@@ -1,0 +1,22 @@
+/**
+ * Inbetween's curve core: every parametric curve of the lecture, pure TypeScript (no DOM, no three.js).
+ *
+ * Conventions: points/vectors are plain number arrays (2D or 3D; any dimension works); matrices are
+ * row-major number[][] as printed in the lecture, Q(t) = [t³ t² t 1] · M · G, t ∈ [0, 1] (clamped).
+ * Point-returning functions take an optional trailing `out`, write into it and return it (allocating
+ * only when it is omitted); out may alias an input. Bad input throws a RangeError naming the argument.
+ */
+export { EPSILON } from './epsilon';
+export type { DerivativeOrder, Matrix4, ReadonlyVec, SampleBuffer, Vec } from './types';
+export { HERMITE, BEZIER, CATMULL_ROM, B_SPLINE, basisWeights, basisWeightsDerivative } from './basis';
+export { lerp, cubicPoint, cubicDerivative, powerCoefficients, hermite, naturalCubic } from './cubic';
+export type { NaturalCubic } from './cubic';
+export { bernstein, deCasteljau, bezierPoint, splitBezier } from './bezier';
+export type { Spline } from './spline';
+export { hermiteSpline, bezierSpline, bSpline, catmullRom, naturalSpline } from './splines';
+export type { BSplineOptions, CatmullRomEnds, CatmullRomOptions, NaturalSpline } from './splines';
+export { continuity } from './continuity';
+export type { ContinuityReport } from './continuity';
+export { arcLength } from './arclength';
+export type { ArcLength } from './arclength';
+export { curvature, torsion } from './differential';
