@@ -10,7 +10,7 @@ export interface ContinuityReport {
   readonly c1: boolean;
   /** Positions, first and second derivatives meet. */
   readonly c2: boolean;
-  /** Positions meet and both (non-zero) tangents point the same way; lengths may differ. */
+  /** Positions meet and both (non-vanishing) tangents point the same way; lengths may differ. */
   readonly g1: boolean;
   readonly jumps: {
     /** |Q₋ − Q₊| at the joint. */
@@ -28,8 +28,9 @@ export interface ContinuityReport {
  * Continuity at joint j, where segment j − 1 (at t = 1) meets segment j (at t = 0); for a closed
  * spline joint 0 joins the last segment to the first. Open: 1 ≤ j ≤ segmentCount − 1; closed:
  * 0 ≤ j ≤ segmentCount − 1. A jump counts as zero when ≤ tolerance · max(1, |left|, |right|)
- * (relative, like the tests' toBeVec); the tangent angle must be ≤ tolerance radians for G¹.
- * A vanishing velocity has no direction, so g1 is false there even when c1 holds.
+ * (relative, like the tests' toBeVec). G¹ asks the tangents to point the same way, with the sideways
+ * component sin θ · min(|Q'₋|, |Q'₊|) a zero jump by that same test. A vanishing velocity
+ * (|Q'| ≤ tolerance · max(1, |Q|)) has no direction, so g1 is false there even when c1 holds.
  */
 export function continuity(spline: Spline, joint: number, tolerance: number = EPSILON): ContinuityReport {
   const n = spline.segmentCount;
@@ -68,6 +69,12 @@ export function continuity(spline: Spline, joint: number, tolerance: number = EP
     }
     tangentAngle = 2 * Math.atan2(Math.sqrt(diff), Math.sqrt(sum));
   }
-  const g1 = c0ok && tangentAngle !== null && tangentAngle <= tolerance;
+  // G¹: same direction (θ < 90°), and the sideways part sin θ · min(|Q'₋|, |Q'₊|) is a zero jump by the
+  // same relative test as c1 — so rounding noise in a short tangent does not break G¹.
+  const g1 =
+    c0ok &&
+    tangentAngle !== null &&
+    tangentAngle < Math.PI / 2 &&
+    Math.sin(tangentAngle) * Math.min(lv, rv) <= tolerance * scale(v0, v1);
   return { c0: c0ok, c1: c1ok, c2: c2ok, g1, jumps: { position, velocity, acceleration, tangentAngle } };
 }

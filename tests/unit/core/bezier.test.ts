@@ -1,0 +1,125 @@
+import { fc, test } from '@fast-check/vitest';
+import { CubicBezierCurve3, Vector3 } from 'three';
+import { describe, expect, it } from 'vitest';
+import { BEZIER, bernstein, bezierPoint, cubicPoint, deCasteljau, splitBezier } from '../../../src/core';
+import { points, randomPoints, unit } from './helpers';
+
+// Binomial coefficients from Pascal's triangle (independent of the library's multiplicative formula).
+function pascal(n: number): number[] {
+  let row = [1];
+  for (let k = 0; k < n; k++) row = [1, ...row.slice(1).map((x, i) => x + row[i]), 1];
+  return row;
+}
+
+// Bernstein-form evaluation written out in the test: Σ C(n, i) tⁱ (1 − t)ⁿ⁻ⁱ Pᵢ.
+function bernsteinForm(P: number[][], t: number): number[] {
+  const n = P.length - 1;
+  const C = pascal(n);
+  return P[0].map((_, j) => P.reduce((s, p, i) => s + C[i] * t ** i * (1 - t) ** (n - i) * p[j], 0));
+}
+
+describe('bernstein', () => {
+  it('has the closed forms of the cubic form slide', () => {
+    const t = 0.3;
+    expect([0, 1, 2, 3].map((i) => bernstein(3, i, t))).toBeVec([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3]);
+  });
+
+  test.prop([fc.integer({ min: 0, max: 20 }), unit])('sums to 1 over i = 0…n and is non-negative', (n, t) => {
+    let sum = 0;
+    for (let i = 0; i <= n; i++) {
+      const b = bernstein(n, i, t);
+      expect(b).toBeGreaterThanOrEqual(0);
+      sum += b;
+    }
+    expect(sum).toBeVec(1, 1e-12);
+  });
+
+  it('matches Pascal\'s triangle at degree 10 and is 0 outside 0…n', () => {
+    const C = pascal(10);
+    for (let i = 0; i <= 10; i++) expect(bernstein(10, i, 0.5)).toBeVec(C[i] / 1024);
+    expect(bernstein(3, -1, 0.5)).toBe(0);
+    expect(bernstein(3, 4, 0.5)).toBe(0);
+    expect(bernstein(0, 0, 0.7)).toBe(1);
+  });
+});
+
+describe('De Casteljau, Bernstein and matrix form agree', () => {
+  test.prop([points(3, 4), unit])('cubic: De Casteljau = Bernstein = [t³ t² t 1]·BEZIER·G to 1e-12', (P, t) => {
+    const reference = bernsteinForm(P, t);
+    expect(bezierPoint(P, t)).toBeVec(reference, 1e-12);
+    expect(deCasteljau(P, t)[3][0]).toBeVec(reference, 1e-12);
+    expect(cubicPoint(BEZIER, P, t)).toBeVec(reference, 1e-12);
+  });
+
+  test.prop([points(2, 11), unit])('degree 10: De Casteljau agrees with Bernstein', (P, t) => {
+    expect(bezierPoint(P, t)).toBeVec(bernsteinForm(P, t), 1e-12);
+  });
+
+  test.prop([fc.integer({ min: 1, max: 12 }).chain((n) => points(2, n)), unit])('any degree: interpolates the end points and equals Bernstein', (P, t) => {
+    expect(bezierPoint(P, 0)).toBeVec(P[0]);
+    expect(bezierPoint(P, 1)).toBeVec(P[P.length - 1]);
+    expect(bezierPoint(P, t)).toBeVec(bernsteinForm(P, t), 1e-12);
+  });
+
+  it('matches three.js CubicBezierCurve3', () => {
+    const P = randomPoints(7, 4, 3);
+    const curve = new CubicBezierCurve3(...(P.map((p) => new Vector3(...p)) as [Vector3, Vector3, Vector3, Vector3]));
+    for (let k = 0; k <= 20; k++) {
+      const v = curve.getPoint(k / 20);
+      expect(bezierPoint(P, k / 20)).toBeVec([v.x, v.y, v.z], 1e-12);
+    }
+  });
+});
+
+describe('deCasteljau levels', () => {
+  it('level 0 copies the points, level r has n + 1 − r points, each a lerp of the level above', () => {
+    const P = [[0, 0], [1, 2], [3, 2], [4, 0]];
+    const levels = deCasteljau(P, 0.25);
+    expect(levels.map((l) => l.length)).toEqual([4, 3, 2, 1]);
+    expect(levels[0]).toEqual(P);
+    expect(levels[0][0]).not.toBe(P[0]);
+    expect(levels[1].flat()).toBeVec([0.25, 0.5, 1.5, 2, 3.25, 1.5]);
+    expect(levels[2].flat()).toBeVec([0.5625, 0.875, 1.9375, 1.875]);
+    expect(levels[3][0]).toBeVec([0.90625, 1.125]);
+  });
+});
+
+describe('splitBezier', () => {
+  test.prop([points(3, 4), fc.double({ min: 0.05, max: 0.95, noNaN: true }), unit])('the halves reproduce the curve on [0, t] and [t, 1]', (P, t, s) => {
+    const [left, right] = splitBezier(P, t);
+    expect(left.length).toBe(4);
+    expect(right.length).toBe(4);
+    expect(bezierPoint(left, s)).toBeVec(bernsteinForm(P, s * t), 1e-11);
+    expect(bezierPoint(right, s)).toBeVec(bernsteinForm(P, t + s * (1 - t)), 1e-11);
+  });
+
+  test.prop([points(2, 7), unit])('works for any degree and shares the split point', (P, t) => {
+    const [left, right] = splitBezier(P, t);
+    expect(left[left.length - 1]).toBeVec(right[0]);
+    expect(left[0]).toBeVec(P[0]);
+    expect(right[right.length - 1]).toBeVec(P[6]);
+  });
+});
+
+describe('bezierPoint out and degenerate input', () => {
+  it('writes into out, which may alias a control point', () => {
+    const P = [[0, 0], [1, 2], [3, 2], [4, 0]];
+    expect(bezierPoint(P, 0.25, P[0])).toBe(P[0]);
+    expect(P[0]).toBeVec([0.90625, 1.125]);
+  });
+
+  it('coincident control points, one point, t outside [0, 1]', () => {
+    expect(bezierPoint([[1, 1], [1, 1], [1, 1], [1, 1]], 0.4)).toBeVec([1, 1]);
+    expect(bezierPoint([[2, 3]], 0.4)).toBeVec([2, 3]);
+    expect(bezierPoint([[0, 0], [0, 0], [4, 0], [4, 0]], 0.5)).toBeVec([2, 0]);
+    expect(bezierPoint([[0, 0], [1, 2], [3, 2], [4, 0]], -1)).toBeVec([0, 0]);
+    expect(bezierPoint([[0, 0], [1, 2], [3, 2], [4, 0]], 2)).toBeVec([4, 0]);
+  });
+
+  it('a degree-200 curve stays finite', () => {
+    const P = randomPoints(3, 201, 2);
+    const q = bezierPoint(P, 0.37);
+    expect(q.every(Number.isFinite)).toBe(true);
+    expect(bernstein(200, 100, 0.5)).toBeGreaterThan(0);
+  });
+});
