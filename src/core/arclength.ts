@@ -13,8 +13,8 @@ export interface ArcLength {
   /**
    * The u at which distanceAt(u) = distance (the inverse). Open splines clamp distance to
    * [0, length]; closed ones take [0, length] as is and wrap any other distance into [0, length),
-   * so uAt(speed · time) loops forever at constant speed. Where the curve stands still (zero speed
-   * over an interval), the first such u is returned.
+   * so uAt(speed · time) loops forever at constant speed. Where the curve stands still over an
+   * interval of u (zero speed), any u of it may come back: they all give the same point.
    */
   uAt(distance: number): number;
 }

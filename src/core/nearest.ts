@@ -2,6 +2,8 @@ import type { Spline } from './spline';
 import type { ReadonlyVec } from './types';
 
 const SCRATCH: number[] = [];
+const D1: number[] = [];
+const D2: number[] = [];
 
 function squaredDistanceAt(spline: Spline, u: number, p: ReadonlyVec): number {
   const q = spline.point(u, SCRATCH);
@@ -31,8 +33,10 @@ export function nearestParameter(spline: Spline, p: ReadonlyVec, samples = 64): 
       best = u;
     }
   }
-  let lo = Math.max(0, best - span / n);
-  let hi = Math.min(span, best + span / n);
+  const bracketLo = Math.max(0, best - span / n);
+  const bracketHi = Math.min(span, best + span / n);
+  let lo = bracketLo;
+  let hi = bracketHi;
   const g = (Math.sqrt(5) - 1) / 2;
   let a = hi - g * (hi - lo);
   let b = lo + g * (hi - lo);
@@ -53,7 +57,25 @@ export function nearestParameter(spline: Spline, p: ReadonlyVec, samples = 64): 
       fb = squaredDistanceAt(spline, b, p);
     }
   }
-  const mid = (lo + hi) / 2;
+  // Golden section on the squared distance only resolves u to ~√ε (the minimum is flat); two Newton
+  // steps on f(u) = (Q(u) − p)·Q'(u) = 0 finish it to machine precision.
+  let mid = (lo + hi) / 2;
+  for (let i = 0; i < 2; i++) {
+    const q = spline.point(mid, SCRATCH);
+    let f = 0;
+    let df = 0;
+    const d1 = spline.derivative(mid, 1, D1);
+    const d2 = spline.derivative(mid, 2, D2);
+    for (let j = 0; j < spline.dimension; j++) {
+      const e = q[j] - p[j];
+      f += e * d1[j];
+      df += d1[j] * d1[j] + e * d2[j];
+    }
+    if (!(df > 0)) break;
+    const next = mid - f / df;
+    if (next < bracketLo || next > bracketHi) break;
+    mid = next;
+  }
   // The ends are candidates too: the nearest point may be an endpoint of an open curve.
   const candidates = [mid, 0, span];
   let u = mid;

@@ -1,7 +1,6 @@
-import { test } from '@fast-check/vitest';
 import { describe, expect, it } from 'vitest';
 import { BEZIER, B_SPLINE, CATMULL_ROM, HERMITE, basisWeights, basisWeightsDerivative } from '../../../src/core';
-import { unit } from './helpers';
+import { prop, unit } from './helpers';
 
 // Matrices multiplied out by hand in the tests, independently of the library.
 function matmul(A: readonly (readonly number[])[], B: readonly (readonly number[])[]): number[][] {
@@ -58,37 +57,37 @@ describe('basis matrices reproduce the lecture', () => {
 });
 
 describe('basisWeights', () => {
-  test.prop([unit])('Hermite blending functions are the textbook H0…H3', (t) => {
+  prop([unit])('Hermite blending functions are the textbook H0…H3', (t) => {
     expect(basisWeights(HERMITE, t)).toBeVec([2 * t ** 3 - 3 * t ** 2 + 1, -2 * t ** 3 + 3 * t ** 2, t ** 3 - 2 * t ** 2 + t, t ** 3 - t ** 2]);
   });
 
-  test.prop([unit])('Bezier blending functions are the cubic Bernstein polynomials', (t) => {
+  prop([unit])('Bezier blending functions are the cubic Bernstein polynomials', (t) => {
     expect(basisWeights(BEZIER, t)).toBeVec([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t ** 2 * (1 - t), t ** 3]);
   });
 
-  test.prop([unit])('B-spline blending functions are the uniform cubic B-spline basis, non-negative', (t) => {
+  prop([unit])('B-spline blending functions are the uniform cubic B-spline basis, non-negative', (t) => {
     const w = basisWeights(B_SPLINE, t);
     expect(w).toBeVec([(1 - t) ** 3 / 6, (3 * t ** 3 - 6 * t ** 2 + 4) / 6, (-3 * t ** 3 + 3 * t ** 2 + 3 * t + 1) / 6, t ** 3 / 6]);
     // Non-negative up to rounding: the matrix form cancels near t = 1 (e.g. −3e-17 for (1 − t)³/6 ≈ 0).
     for (const x of w) expect(x).toBeGreaterThanOrEqual(-1e-15);
   });
 
-  test.prop([unit])('Bezier, B-spline and Catmull-Rom weights sum to 1 (partition of unity)', (t) => {
+  prop([unit])('Bezier, B-spline and Catmull-Rom weights sum to 1 (partition of unity)', (t) => {
     for (const M of [BEZIER, B_SPLINE, CATMULL_ROM]) expect(basisWeights(M, t).reduce((a, b) => a + b, 0)).toBeVec(1);
   });
 
-  test.prop([unit])('Hermite: the point weights sum to 1 (translation invariance)', (t) => {
+  prop([unit])('Hermite: the point weights sum to 1 (translation invariance)', (t) => {
     const w = basisWeights(HERMITE, t);
     expect(w[0] + w[1]).toBeVec(1);
   });
 
-  test.prop([unit])('derivatives match the differentiated closed forms of H0…H3', (t) => {
+  prop([unit])('derivatives match the differentiated closed forms of H0…H3', (t) => {
     expect(basisWeightsDerivative(HERMITE, t, 1)).toBeVec([6 * t * t - 6 * t, -6 * t * t + 6 * t, 3 * t * t - 4 * t + 1, 3 * t * t - 2 * t]);
     expect(basisWeightsDerivative(HERMITE, t, 2)).toBeVec([12 * t - 6, -12 * t + 6, 6 * t - 4, 6 * t - 2]);
     expect(basisWeightsDerivative(HERMITE, t, 3)).toBeVec([12, -12, 6, 6]);
   });
 
-  test.prop([unit])('derivative weights of any partition of unity sum to 0', (t) => {
+  prop([unit])('derivative weights of any partition of unity sum to 0', (t) => {
     for (const order of [1, 2, 3] as const) {
       expect(basisWeightsDerivative(B_SPLINE, t, order).reduce((a, b) => a + b, 0)).toBeVec(0);
     }

@@ -1,8 +1,8 @@
-import { fc, test } from '@fast-check/vitest';
+import fc from 'fast-check';
 import { CubicBezierCurve3, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { BEZIER, bernstein, bezierPoint, cubicPoint, deCasteljau, splitBezier } from '../../../src/core';
-import { points, randomPoints, unit } from './helpers';
+import { points, prop, randomPoints, unit } from './helpers';
 
 // Binomial coefficients from Pascal's triangle (independent of the library's multiplicative formula).
 function pascal(n: number): number[] {
@@ -24,7 +24,7 @@ describe('bernstein', () => {
     expect([0, 1, 2, 3].map((i) => bernstein(3, i, t))).toBeVec([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3]);
   });
 
-  test.prop([fc.integer({ min: 0, max: 20 }), unit])('sums to 1 over i = 0…n and is non-negative', (n, t) => {
+  prop([fc.integer({ min: 0, max: 20 }), unit])('sums to 1 over i = 0…n and is non-negative', (n, t) => {
     let sum = 0;
     for (let i = 0; i <= n; i++) {
       const b = bernstein(n, i, t);
@@ -44,18 +44,18 @@ describe('bernstein', () => {
 });
 
 describe('De Casteljau, Bernstein and matrix form agree', () => {
-  test.prop([points(3, 4), unit])('cubic: De Casteljau = Bernstein = [t³ t² t 1]·BEZIER·G to 1e-12', (P, t) => {
+  prop([points(3, 4), unit])('cubic: De Casteljau = Bernstein = [t³ t² t 1]·BEZIER·G to 1e-12', (P, t) => {
     const reference = bernsteinForm(P, t);
     expect(bezierPoint(P, t)).toBeVec(reference, 1e-12);
     expect(deCasteljau(P, t)[3][0]).toBeVec(reference, 1e-12);
     expect(cubicPoint(BEZIER, P, t)).toBeVec(reference, 1e-12);
   });
 
-  test.prop([points(2, 11), unit])('degree 10: De Casteljau agrees with Bernstein', (P, t) => {
+  prop([points(2, 11), unit])('degree 10: De Casteljau agrees with Bernstein', (P, t) => {
     expect(bezierPoint(P, t)).toBeVec(bernsteinForm(P, t), 1e-12);
   });
 
-  test.prop([fc.integer({ min: 1, max: 12 }).chain((n) => points(2, n)), unit])('any degree: interpolates the end points and equals Bernstein', (P, t) => {
+  prop([fc.integer({ min: 1, max: 12 }).chain((n) => points(2, n)), unit])('any degree: interpolates the end points and equals Bernstein', (P, t) => {
     expect(bezierPoint(P, 0)).toBeVec(P[0]);
     expect(bezierPoint(P, 1)).toBeVec(P[P.length - 1]);
     expect(bezierPoint(P, t)).toBeVec(bernsteinForm(P, t), 1e-12);
@@ -85,7 +85,7 @@ describe('deCasteljau levels', () => {
 });
 
 describe('splitBezier', () => {
-  test.prop([points(3, 4), fc.double({ min: 0.05, max: 0.95, noNaN: true }), unit])('the halves reproduce the curve on [0, t] and [t, 1]', (P, t, s) => {
+  prop([points(3, 4), fc.double({ min: 0.05, max: 0.95, noNaN: true }), unit])('the halves reproduce the curve on [0, t] and [t, 1]', (P, t, s) => {
     const [left, right] = splitBezier(P, t);
     expect(left.length).toBe(4);
     expect(right.length).toBe(4);
@@ -93,7 +93,7 @@ describe('splitBezier', () => {
     expect(bezierPoint(right, s)).toBeVec(bernsteinForm(P, t + s * (1 - t)), 1e-11);
   });
 
-  test.prop([points(2, 7), unit])('works for any degree and shares the split point', (P, t) => {
+  prop([points(2, 7), unit])('works for any degree and shares the split point', (P, t) => {
     const [left, right] = splitBezier(P, t);
     expect(left[left.length - 1]).toBeVec(right[0]);
     expect(left[0]).toBeVec(P[0]);

@@ -1,9 +1,9 @@
-import { fc, test } from '@fast-check/vitest';
+import fc from 'fast-check';
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { catmullRom, continuity } from '../../../src/core';
 import type { Spline } from '../../../src/core';
-import { add, minPairDistance, mix, norm, points, randomPoints, scale, sub, unit } from './helpers';
+import { add, minPairDistance, mix, norm, points, prop, randomPoints, scale, sub, unit } from './helpers';
 
 // Barry & Goldman's pyramid (SIGGRAPH 1988) written out independently: knots t₀ = 0,
 // tᵢ₊₁ = tᵢ + |Pᵢ₊₁ − Pᵢ|^alpha, evaluated at t = t₁ + s(t₂ − t₁).
@@ -38,13 +38,13 @@ function expectMatchesThree(ours: Spline, theirs: CatmullRomCurve3, samples = 97
 const spread = (min: number, max: number) => points(3, min, max).filter((P) => minPairDistance(P) > 0.5);
 
 describe('uniform Catmull-Rom (alpha 0, the lecture\'s matrix)', () => {
-  test.prop([spread(2, 8)])('passes through every point (open, reflect ends)', (P) => {
+  prop([spread(2, 8)])('passes through every point (open, reflect ends)', (P) => {
     const c = catmullRom(P);
     expect(c.segmentCount).toBe(P.length - 1);
     P.forEach((p, i) => expect(c.point(i)).toBeVec(p, 1e-12));
   });
 
-  test.prop([spread(3, 8)])('tangent at Pᵢ is (Pᵢ₊₁ − Pᵢ₋₁)/2, on both sides of the joint', (P) => {
+  prop([spread(3, 8)])('tangent at Pᵢ is (Pᵢ₊₁ − Pᵢ₋₁)/2, on both sides of the joint', (P) => {
     const c = catmullRom(P);
     for (let i = 1; i < P.length - 1; i++) {
       const expected = scale(sub(P[i + 1], P[i - 1]), 0.5);
@@ -55,7 +55,7 @@ describe('uniform Catmull-Rom (alpha 0, the lecture\'s matrix)', () => {
     expect(c.derivative(0, 1)).toBeVec(sub(P[1], P[0]), 1e-12);
   });
 
-  test.prop([spread(4, 8), unit])('segment i is the Hermite curve with tangents (Pᵢ₊₁ − Pᵢ₋₁)/2 and (Pᵢ₊₂ − Pᵢ)/2', (P, t) => {
+  prop([spread(4, 8), unit])('segment i is the Hermite curve with tangents (Pᵢ₊₁ − Pᵢ₋₁)/2 and (Pᵢ₊₂ − Pᵢ)/2', (P, t) => {
     const c = catmullRom(P, { ends: 'none' });
     expect(c.segmentCount).toBe(P.length - 3);
     const h = [2 * t ** 3 - 3 * t ** 2 + 1, -2 * t ** 3 + 3 * t ** 2, t ** 3 - 2 * t ** 2 + t, t ** 3 - t ** 2];
@@ -66,7 +66,7 @@ describe('uniform Catmull-Rom (alpha 0, the lecture\'s matrix)', () => {
     }
   });
 
-  test.prop([spread(3, 8)])('is C¹ at every joint (continuity reports c1 and g1)', (P) => {
+  prop([spread(3, 8)])('is C¹ at every joint (continuity reports c1 and g1)', (P) => {
     const c = catmullRom(P);
     for (let j = 1; j < c.segmentCount; j++) {
       const r = continuity(c, j);
@@ -93,19 +93,19 @@ describe('centripetal and chordal Catmull-Rom', () => {
       }
     });
 
-    test.prop([spread(4, 7), unit])(`${name} segments equal the Barry–Goldman pyramid`, (P, s) => {
+    prop([spread(4, 7), unit])(`${name} segments equal the Barry–Goldman pyramid`, (P, s) => {
       const c = catmullRom(P, { alpha, ends: 'none' });
       for (let i = 0; i < c.segmentCount; i++) {
         expect(c.point(i + s)).toBeVec(barryGoldman(P[i], P[i + 1], P[i + 2], P[i + 3], alpha, s), 1e-9);
       }
     });
 
-    test.prop([spread(2, 8)])(`${name} passes through every point`, (P) => {
+    prop([spread(2, 8)])(`${name} passes through every point`, (P) => {
       const c = catmullRom(P, { alpha });
       P.forEach((p, i) => expect(c.point(i)).toBeVec(p, 1e-12));
     });
 
-    test.prop([spread(3, 8)])(`${name} is G¹ in u and C¹ in its knot parameter`, (P) => {
+    prop([spread(3, 8)])(`${name} is G¹ in u and C¹ in its knot parameter`, (P) => {
       const c = catmullRom(P, { alpha });
       for (let j = 1; j < c.segmentCount; j++) {
         // G¹ needs a direction: a non-uniform tangent can vanish (collinear points going back).
@@ -183,7 +183,7 @@ describe('degenerate Catmull-Rom input is defined', () => {
     });
   }
 
-  test.prop([fc.constantFrom(0, 0.5, 1), points(2, 2, 6)])('never produces NaN, whatever the points', (alpha, P) => {
+  prop([fc.constantFrom(0, 0.5, 1), points(2, 2, 6)])('never produces NaN, whatever the points', (alpha, P) => {
     const c = catmullRom(P, { alpha });
     const out = new Float64Array(2 * 33);
     c.sampleInto(out, 33);

@@ -1,10 +1,10 @@
-import { fc, test } from '@fast-check/vitest';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { BEZIER, CATMULL_ROM, HERMITE, cubicDerivative, cubicPoint, hermite, lerp, naturalCubic, powerCoefficients } from '../../../src/core';
-import { coord, point, points, unit } from './helpers';
+import { coord, point, points, prop, unit } from './helpers';
 
 describe('lerp', () => {
-  test.prop([point(3), point(3), unit])('is (1 − t)p0 + t p1', (p0, p1, t) => {
+  prop([point(3), point(3), unit])('is (1 − t)p0 + t p1', (p0, p1, t) => {
     expect(lerp(p0, p1, t)).toBeVec(p0.map((x, j) => (1 - t) * x + t * p1[j]));
   });
 
@@ -47,12 +47,12 @@ describe('cubicPoint / cubicDerivative / powerCoefficients', () => {
     }
   });
 
-  test.prop([points(3, 4), unit])('cubicPoint(BEZIER) is the slide\'s cubic form (1−t)³P0 + 3t(1−t)²P1 + 3t²(1−t)P2 + t³P3', (G, t) => {
+  prop([points(3, 4), unit])('cubicPoint(BEZIER) is the slide\'s cubic form (1−t)³P0 + 3t(1−t)²P1 + 3t²(1−t)P2 + t³P3', (G, t) => {
     const w = [(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3];
     expect(cubicPoint(BEZIER, G, t)).toBeVec([0, 1, 2].map((j) => w.reduce((s, wk, k) => s + wk * G[k][j], 0)), 1e-12);
   });
 
-  test.prop([points(2, 4), unit])('powerCoefficients give the same curve as the matrix form', (G, t) => {
+  prop([points(2, 4), unit])('powerCoefficients give the same curve as the matrix form', (G, t) => {
     for (const M of [HERMITE, BEZIER, CATMULL_ROM]) {
       const [a, b, c, d] = powerCoefficients(M, G);
       expect(cubicPoint(M, G, t)).toBeVec(a.map((_, j) => a[j] * t ** 3 + b[j] * t ** 2 + c[j] * t + d[j]), 1e-12);
@@ -60,7 +60,7 @@ describe('cubicPoint / cubicDerivative / powerCoefficients', () => {
     }
   });
 
-  test.prop([points(2, 4), fc.double({ min: 0.01, max: 0.99, noNaN: true })])('the first derivative matches a central difference', (G, t) => {
+  prop([points(2, 4), fc.double({ min: 0.01, max: 0.99, noNaN: true })])('the first derivative matches a central difference', (G, t) => {
     const h = 1e-6;
     const plus = cubicPoint(BEZIER, G, t + h), minus = cubicPoint(BEZIER, G, t - h);
     expect(cubicDerivative(BEZIER, G, t, 1)).toBeVec(plus.map((x, j) => (x - minus[j]) / (2 * h)), 1e-6);
@@ -97,16 +97,16 @@ describe('cubicPoint / cubicDerivative / powerCoefficients', () => {
 });
 
 describe('hermite', () => {
-  test.prop([point(3), point(3), point(3), point(3), unit])('equals the explicit formula with H0…H3', (p0, p1, v0, v1, t) => {
+  prop([point(3), point(3), point(3), point(3), unit])('equals the explicit formula with H0…H3', (p0, p1, v0, v1, t) => {
     const h = [2 * t ** 3 - 3 * t ** 2 + 1, -2 * t ** 3 + 3 * t ** 2, t ** 3 - 2 * t ** 2 + t, t ** 3 - t ** 2];
     expect(hermite(p0, p1, v0, v1, t)).toBeVec(p0.map((_, j) => h[0] * p0[j] + h[1] * p1[j] + h[2] * v0[j] + h[3] * v1[j]), 1e-12);
   });
 
-  test.prop([point(2), point(2), point(2), point(2), unit])('equals the matrix form [t³ t² t 1] · HERMITE · G', (p0, p1, v0, v1, t) => {
+  prop([point(2), point(2), point(2), point(2), unit])('equals the matrix form [t³ t² t 1] · HERMITE · G', (p0, p1, v0, v1, t) => {
     expect(hermite(p0, p1, v0, v1, t)).toBeVec(cubicPoint(HERMITE, [p0, p1, v0, v1], t), 1e-12);
   });
 
-  test.prop([point(3), point(3), point(3), point(3)])('meets its four constraints', (p0, p1, v0, v1) => {
+  prop([point(3), point(3), point(3), point(3)])('meets its four constraints', (p0, p1, v0, v1) => {
     expect(hermite(p0, p1, v0, v1, 0)).toBeVec(p0);
     expect(hermite(p0, p1, v0, v1, 1)).toBeVec(p1);
     expect(cubicDerivative(HERMITE, [p0, p1, v0, v1], 0, 1)).toBeVec(v0, 1e-12);
@@ -136,12 +136,12 @@ describe('naturalCubic', () => {
       return order.map((k) => sorted[k]);
     });
 
-  test.prop([points(3, 4), distinctTs])('passes through the 4 points at t1…t4', (P, ts) => {
+  prop([points(3, 4), distinctTs])('passes through the 4 points at t1…t4', (P, ts) => {
     const curve = naturalCubic(P, ts);
     ts.forEach((t, k) => expect(curve.point(t)).toBeVec(P[k], 1e-8));
   });
 
-  test.prop([points(2, 4), distinctTs, fc.double({ min: 0, max: 1, noNaN: true })])('equals the Lagrange interpolation polynomial', (P, ts, s) => {
+  prop([points(2, 4), distinctTs, fc.double({ min: 0, max: 1, noNaN: true })])('equals the Lagrange interpolation polynomial', (P, ts, s) => {
     const curve = naturalCubic(P, ts);
     const lo = Math.min(...ts), hi = Math.max(...ts);
     const t = lo + s * (hi - lo);
@@ -166,7 +166,7 @@ describe('naturalCubic', () => {
     expect(() => naturalCubic([[0], [1], [2], [3]], [0, 1, 1, 2])).toThrow(/^ts/);
   });
 
-  test.prop([coord])('all points equal gives the constant curve', (x) => {
+  prop([coord])('all points equal gives the constant curve', (x) => {
     const c = naturalCubic([[x, 1], [x, 1], [x, 1], [x, 1]], [0, 1, 2, 3]);
     expect(c.point(1.5)).toBeVec([x, 1], 1e-12);
   });
