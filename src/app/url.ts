@@ -1,0 +1,35 @@
+/**
+ * The address bar as the app's state store: global parameters (embed, theme, test) and, per widget,
+ * its fields — unprefixed in embed mode, `<id>.<field>` on the lecture page.
+ */
+export function readParam(key: string): string | null {
+  return new URLSearchParams(window.location.search).get(key);
+}
+
+/** Replace the parameters of one widget (those starting with prefix) without adding history entries. */
+export function writeWidgetParams(prefix: string, pairs: ReadonlyArray<readonly [string, string]>): void {
+  const url = new URL(window.location.href);
+  const params = url.searchParams;
+  const keep = new Set(['embed', 'theme', 'test']);
+  for (const key of [...params.keys()]) {
+    if (prefix ? key.startsWith(prefix) : !keep.has(key)) params.delete(key);
+  }
+  for (const [k, v] of pairs) params.set(prefix + k, v);
+  const next = `${url.pathname}?${params.toString().replace(/%2C/g, ',')}${url.hash}`;
+  if (next !== `${window.location.pathname}${window.location.search}${window.location.hash}`) {
+    window.history.replaceState(window.history.state, '', next);
+  }
+}
+
+/** The standalone (iframe) link of a widget configuration, keeping the theme. */
+export function embedUrl(id: string, pairs: ReadonlyArray<readonly [string, string]>): string {
+  const url = new URL(window.location.href);
+  const theme = url.searchParams.get('theme');
+  const params = new URLSearchParams();
+  params.set('embed', id);
+  if (theme) params.set('theme', theme);
+  for (const [k, v] of pairs) params.set(k, v);
+  url.search = params.toString().replace(/%2C/g, ',');
+  url.hash = '';
+  return url.toString();
+}

@@ -1,0 +1,209 @@
+import type { Stage } from '../render/stage';
+import type { Theme } from '../render/theme';
+import type { WidgetEntry } from '../widgets/registry';
+import type { WidgetInstance, WidgetModule } from '../widgets/types';
+import type { ActionName } from '../ui/shortcuts';
+import { parseState, serializeState, type Schema } from './state-schema';
+import { embedUrl, readParam, writeWidgetParams } from './url';
+
+export interface HostOptions {
+  readonly stage: Stage;
+  readonly theme: Theme;
+  readonly embed: boolean;
+  readonly testMode: boolean;
+}
+
+/**
+ * The app side of one widget on the page: its frame (notice, body, link button), loading its module,
+ * reading its state from the URL, writing it back on change, and remounting (theme change).
+ */
+export class WidgetHost {
+  readonly frame: HTMLElement;
+  readonly body: HTMLElement;
+  private readonly notice: HTMLElement;
+  private readonly linkOut: HTMLInputElement;
+  private module: WidgetModule | null = null;
+  private instance: WidgetInstance<Schema> | null = null;
+  private writeTimer = 0;
+  private options: HostOptions;
+
+  constructor(
+    readonly entry: WidgetEntry,
+    parent: HTMLElement,
+    options: HostOptions,
+  ) {
+    this.options = options;
+    const frame = document.createElement('section');
+    frame.className = 'ib-widget';
+    frame.dataset.widget = entry.id;
+    frame.setAttribute('aria-label', entry.title);
+    this.notice = document.createElement('div');
+    this.notice.className = 'ib-notice';
+    this.notice.setAttribute('role', 'status');
+    this.notice.hidden = true;
+    this.body = document.createElement('div');
+    this.body.className = 'ib-widget-body';
+    const bar = document.createElement('div');
+    bar.className = 'ib-widget-bar';
+    const copy = document.createElement('button');
+    copy.type = 'button';
+    copy.className = 'ib-button ib-copy-link';
+    copy.textContent = options.embed ? 'Copy link' : 'Copy embed link';
+    copy.setAttribute('aria-label', `Copy a link to this ${entry.title} configuration`);
+    this.linkOut = document.createElement('input');
+    this.linkOut.className = 'ib-link-out';
+    this.linkOut.readOnly = true;
+    this.linkOut.hidden = true;
+    this.linkOut.setAttribute('aria-label', 'Link to this configuration');
+    copy.addEventListener('click', () => void this.copyLink());
+    bar.append(copy, this.linkOut);
+    frame.append(this.notice, this.body, bar);
+    parent.appendChild(frame);
+    this.frame = frame;
+  }
+
+  /** Parameter prefix: none in embed mode (one widget per page), `<id>.` on the lecture page. */
+  private get prefix(): string {
+    return this.options.embed ? '' : `${this.entry.id}.`;
+  }
+
+  get mounted(): boolean {
+    return this.instance !== null;
+  }
+
+  async load(): Promise<void> {
+    if (this.module) return;
+    try {
+      this.module = await this.entry.load();
+      const { state, problems } = parseState(this.module.schema, (k) => readParam(this.prefix + k));
+      this.mountWith(state);
+      this.showProblems(problems);
+    } catch (err) {
+      this.showFailure(err);
+    }
+  }
+
+  private mountWith(state: Record<string, unknown>): void {
+    const module = this.module;
+    if (!module) return;
+    try {
+      this.instance = module.mount(this.body, {
+        stage: this.options.stage,
+        theme: this.options.theme,
+        embed: this.options.embed,
+        testMode: this.options.testMode,
+        initial: state as never,
+        changed: () => this.scheduleWrite(),
+      }) as WidgetInstance<Schema>;
+    } catch (err) {
+      this.showFailure(err);
+    }
+  }
+
+  private showFailure(err: unknown): void {
+    const p = document.createElement('p');
+    p.className = 'ib-error';
+    p.setAttribute('role', 'alert');
+    p.textContent = `This widget could not start: ${err instanceof Error ? err.message : String(err)}`;
+    this.body.replaceChildren(p);
+    console.error(err);
+  }
+
+  showProblems(problems: readonly string[]): void {
+    if (problems.length === 0) {
+      this.notice.hidden = true;
+      return;
+    }
+    const title = document.createElement('strong');
+    title.textContent = 'Some link parameters were not understood: ';
+    const list = document.createElement('span');
+    list.textContent = problems.join(' ');
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.className = 'ib-notice-close';
+    close.textContent = '×';
+    close.setAttribute('aria-label', 'Dismiss this notice');
+    close.addEventListener('click', () => {
+      this.notice.hidden = true;
+    });
+    this.notice.replaceChildren(title, list, close);
+    this.notice.hidden = false;
+  }
+
+  private params(): Array<[string, string]> {
+    if (!this.instance || !this.module) return [];
+    return serializeState(this.module.schema, this.instance.getState() as never);
+  }
+
+  private scheduleWrite(): void {
+    // URL writes are throttled: replaceState on every pointermove is slow and some browsers rate-limit it.
+    if (this.writeTimer) return;
+    this.writeTimer = window.setTimeout(() => {
+      this.writeTimer = 0;
+      this.writeUrl();
+    }, 150);
+  }
+
+  /** Write the state to the address bar now. */
+  writeUrl(): void {
+    if (this.writeTimer) {
+      clearTimeout(this.writeTimer);
+      this.writeTimer = 0;
+    }
+    writeWidgetParams(this.prefix, this.params());
+  }
+
+  /** The link that reproduces this widget's current configuration on its own. */
+  link(): string {
+    return embedUrl(this.entry.id, this.params());
+  }
+
+  private async copyLink(): Promise<void> {
+    this.writeUrl();
+    const url = this.link();
+    this.linkOut.value = url;
+    this.linkOut.hidden = false;
+    this.linkOut.select();
+    try {
+      await navigator.clipboard.writeText(url);
+      this.linkOut.title = 'Copied to the clipboard';
+    } catch {
+      this.linkOut.title = 'Select and copy this link';
+    }
+  }
+
+  action(name: ActionName): boolean {
+    const fn = this.instance?.actions?.[name];
+    if (!fn) return false;
+    fn();
+    return true;
+  }
+
+  getState(): Record<string, unknown> | null {
+    return this.instance ? { ...this.instance.getState() } : null;
+  }
+
+  setState(patch: Record<string, unknown>): void {
+    this.instance?.setState(patch as never);
+  }
+
+  /** Dispose and mount again with the same state (e.g. after a theme change). */
+  remount(options: Partial<HostOptions> = {}): void {
+    const state = this.getState();
+    this.unmount();
+    this.options = { ...this.options, ...options };
+    if (state) this.mountWith(state);
+  }
+
+  unmount(): void {
+    this.instance?.dispose();
+    this.instance = null;
+  }
+
+  /** Mount again after unmount, from the URL state. */
+  mountFromUrl(): void {
+    if (!this.module || this.instance) return;
+    const { state } = parseState(this.module.schema, (k) => readParam(this.prefix + k));
+    this.mountWith(state);
+  }
+}

@@ -1,0 +1,49 @@
+import { Vector2, Vector3 } from 'three';
+import { renderTex } from '../ui/tex';
+import type { View } from './view';
+
+/**
+ * A text label in lecture notation (TeX, typeset by KaTeX) pinned to a world point of a view, offset by
+ * a few CSS px. It is a DOM element in the view's overlay, so it stays crisp at any zoom and DPR.
+ */
+export class Label {
+  readonly element: HTMLElement;
+  private readonly anchor = new Vector3();
+  private readonly screen = new Vector2();
+  private readonly offRender: () => void;
+  private shown = true;
+
+  constructor(
+    view: View,
+    tex: string,
+    options: { color?: string; offset?: readonly [number, number]; className?: string } = {},
+  ) {
+    this.element = document.createElement('span');
+    this.element.className = `ib-label ${options.className ?? ''}`.trim();
+    this.element.setAttribute('aria-hidden', 'true');
+    if (options.color) this.element.style.color = options.color;
+    renderTex(this.element, tex);
+    const [ox, oy] = options.offset ?? [10, -10];
+    view.overlay.appendChild(this.element);
+    this.offRender = view.onBeforeRender((v) => {
+      v.worldToLocal(this.screen, this.anchor);
+      const inside = this.screen.x >= 0 && this.screen.y >= 0 && this.screen.x <= v.size.x && this.screen.y <= v.size.y;
+      this.element.hidden = !this.shown || !inside;
+      this.element.style.transform = `translate(${(this.screen.x + ox).toFixed(1)}px, ${(this.screen.y + oy).toFixed(1)}px) translate(0, -50%)`;
+    });
+  }
+
+  setPosition(p: ArrayLike<number>): void {
+    this.anchor.set(p[0], p[1], p.length > 2 ? p[2] : 0);
+  }
+
+  set visible(v: boolean) {
+    this.shown = v;
+    this.element.hidden = !v;
+  }
+
+  dispose(): void {
+    this.offRender();
+    this.element.remove();
+  }
+}

@@ -1,0 +1,182 @@
+import {
+  BufferAttribute,
+  BufferGeometry,
+  CircleGeometry,
+  Color,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  RingGeometry,
+  Vector3,
+} from 'three';
+import { ThickLine } from './thick-line';
+import type { View } from './view';
+
+/** Which interaction state a handle disc shows. */
+export interface DiscState {
+  readonly hover: boolean;
+  readonly focus: boolean;
+  readonly active: boolean;
+}
+
+/**
+ * A filled disc of constant screen size (radius in CSS px) at a world point, with a halo ring for hover,
+ * focus and drag. Pure display: the interaction lives in the DOM proxy (src/ui/handle-proxy.ts).
+ */
+export class Disc {
+  readonly group = new Group();
+  private readonly fill: Mesh<CircleGeometry, MeshBasicMaterial>;
+  private readonly outline: Mesh<RingGeometry, MeshBasicMaterial>;
+  private readonly halo: Mesh<RingGeometry, MeshBasicMaterial>;
+  private readonly offRender: () => void;
+  private state: DiscState = { hover: false, focus: false, active: false };
+
+  constructor(
+    private readonly view: View,
+    color: string,
+    private radiusPx: number,
+    options: { hollow?: boolean; focusColor?: string } = {},
+  ) {
+    const hollow = options.hollow ?? false;
+    this.fill = new Mesh(
+      new CircleGeometry(1, 40),
+      new MeshBasicMaterial({ color: hollow ? '#ffffff' : color, depthTest: false, transparent: true }),
+    );
+    this.outline = new Mesh(
+      new RingGeometry(hollow ? 0.72 : 0.82, 1, 40),
+      new MeshBasicMaterial({ color: hollow ? color : '#ffffff', depthTest: false, transparent: true }),
+    );
+    this.halo = new Mesh(
+      new RingGeometry(1.25, 1.75, 48),
+      new MeshBasicMaterial({ color: options.focusColor ?? color, depthTest: false, transparent: true, opacity: 0.35 }),
+    );
+    this.fill.renderOrder = 20;
+    this.outline.renderOrder = 21;
+    this.halo.renderOrder = 19;
+    this.halo.visible = false;
+    this.group.add(this.halo, this.fill, this.outline);
+    this.group.renderOrder = 20;
+    this.offRender = view.onBeforeRender((v) => {
+      // Constant pixel size (and, in 3D, facing the camera).
+      const s = this.radiusPx * v.worldPerPixelAt(this.group.position);
+      this.group.scale.setScalar(s);
+      if (v.kind === '3d') this.group.quaternion.copy(v.camera.quaternion);
+    });
+    view.scene.add(this.group);
+  }
+
+  setPosition(p: ArrayLike<number>): void {
+    this.group.position.set(p[0], p[1], p.length > 2 ? p[2] : 0);
+  }
+
+  setRadius(px: number): void {
+    this.radiusPx = px;
+  }
+
+  setState(state: DiscState): void {
+    if (state.hover === this.state.hover && state.focus === this.state.focus && state.active === this.state.active) return;
+    this.state = state;
+    this.halo.visible = state.hover || state.focus || state.active;
+    this.halo.material.opacity = state.active ? 0.55 : state.focus ? 0.45 : 0.3;
+    this.view.invalidate();
+  }
+
+  set visible(v: boolean) {
+    this.group.visible = v;
+  }
+
+  dispose(): void {
+    this.offRender();
+    this.group.removeFromParent();
+    for (const m of [this.fill, this.outline, this.halo]) {
+      m.geometry.dispose();
+      m.material.dispose();
+    }
+  }
+}
+
+/**
+ * An arrow from a tail to a tip point in the plane of a 2D view: a thick shaft and a filled head whose
+ * size is in CSS px. Zero-length arrows are hidden (no direction to draw).
+ */
+export class Arrow {
+  private readonly shaft: ThickLine;
+  private readonly head: Mesh<BufferGeometry, MeshBasicMaterial>;
+  private readonly headPositions = new Float32Array(9);
+  private readonly tail = new Vector3();
+  private readonly tip = new Vector3();
+  private readonly offRender: () => void;
+  private shown = true;
+
+  constructor(
+    private readonly view: View,
+    color: string,
+    width: number,
+    private readonly headPx = 13,
+  ) {
+    this.shaft = new ThickLine(view, 2, { color, width, renderOrder: 5 });
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new BufferAttribute(this.headPositions, 3));
+    this.head = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(color), depthTest: false }));
+    this.head.renderOrder = 6;
+    this.head.frustumCulled = false;
+    view.scene.add(this.head);
+    this.offRender = view.onBeforeRender((v) => this.layoutHead(v));
+  }
+
+  set(tail: ArrayLike<number>, tip: ArrayLike<number>): void {
+    this.tail.set(tail[0], tail[1], tail.length > 2 ? tail[2] : 0);
+    this.tip.set(tip[0], tip[1], tip.length > 2 ? tip[2] : 0);
+    this.view.invalidate();
+  }
+
+  set visible(v: boolean) {
+    this.shown = v;
+  }
+
+  private layoutHead(v: View): void {
+    const dx = this.tip.x - this.tail.x;
+    const dy = this.tip.y - this.tail.y;
+    const len = Math.hypot(dx, dy);
+    const size = this.headPx * v.worldPerPixelAt(this.tip);
+    const visible = this.shown && len > 1e-9;
+    this.head.visible = visible;
+    this.shaft.visible = visible;
+    if (!visible) return;
+    // Head length is at most 60% of the arrow, so short vectors still read as arrows.
+    const h = Math.min(size, len * 0.6);
+    const ux = dx / len;
+    const uy = dy / len;
+    const bx = this.tip.x - ux * h;
+    const by = this.tip.y - uy * h;
+    const w = h * 0.45;
+    const p = this.headPositions;
+    p[0] = this.tip.x;
+    p[1] = this.tip.y;
+    p[2] = 0;
+    p[3] = bx - uy * w;
+    p[4] = by + ux * w;
+    p[5] = 0;
+    p[6] = bx + uy * w;
+    p[7] = by - ux * w;
+    p[8] = 0;
+    (this.head.geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
+    // The shaft stops inside the head so its square end does not poke out of the point.
+    SHAFT_END[0] = this.tip.x - ux * h * 0.8;
+    SHAFT_END[1] = this.tip.y - uy * h * 0.8;
+    SHAFT_TAIL[0] = this.tail.x;
+    SHAFT_TAIL[1] = this.tail.y;
+    this.shaft.setSegment(SHAFT_TAIL, SHAFT_END);
+  }
+
+  dispose(): void {
+    this.offRender();
+    this.shaft.dispose();
+    this.head.removeFromParent();
+    this.head.geometry.dispose();
+    this.head.material.dispose();
+  }
+}
+
+const SHAFT_END = [0, 0];
+const SHAFT_TAIL = [0, 0];

@@ -1,0 +1,161 @@
+import { WebGLRenderer, Color, Vector2 } from 'three';
+import type { View } from './view';
+
+/**
+ * The one WebGL2 context of a page. Every view of every widget is a rectangle of this single canvas
+ * (scissor + viewport), so twenty widgets on the lecture page cost one context, not twenty (browsers cap
+ * contexts at ~16 and drop the oldest).
+ *
+ * The canvas is fixed over the window with `pointer-events: none`; each view follows its DOM element's
+ * box, and DOM overlays (handle proxies, labels) sit above it. Rendering is on demand: `requestRender()`
+ * schedules one frame; a frame draws only the views whose element is on screen.
+ */
+export class Stage {
+  readonly canvas: HTMLCanvasElement | null;
+  readonly renderer: WebGLRenderer | null;
+  /** Why there is no renderer, in words for the user (null when WebGL2 works). */
+  readonly unavailableReason: string | null;
+  private readonly views = new Set<View>();
+  private frameRequested = false;
+  private contextLost = false;
+  private frameCount = 0;
+  private readonly listeners: Array<() => void> = [];
+
+  constructor(doc: Document = document) {
+    const canvas = doc.createElement('canvas');
+    canvas.className = 'ib-stage-canvas';
+    canvas.setAttribute('aria-hidden', 'true');
+    const gl = canvas.getContext('webgl2', { antialias: true, alpha: true, premultipliedAlpha: true });
+    if (!gl) {
+      this.canvas = null;
+      this.renderer = null;
+      this.unavailableReason =
+        'This view needs WebGL2, which this browser or device does not provide (or has switched off). ' +
+        'The controls and formulas still work; try a current Chrome, Firefox, Edge or Safari with hardware acceleration on.';
+      return;
+    }
+    this.canvas = canvas;
+    this.unavailableReason = null;
+    this.renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
+    this.renderer.autoClear = false;
+    doc.body.appendChild(canvas);
+
+    const win = doc.defaultView ?? window;
+    const onChange = () => this.requestRender();
+    this.on(win, 'resize', onChange);
+    this.on(win, 'scroll', onChange, { passive: true, capture: true });
+    this.on(canvas, 'webglcontextlost', (e: Event) => {
+      // preventDefault tells the browser we will handle restoration; three re-initialises its state.
+      e.preventDefault();
+      this.contextLost = true;
+    });
+    this.on(canvas, 'webglcontextrestored', () => {
+      this.contextLost = false;
+      this.requestRender();
+    });
+    this.watchPixelRatio(win);
+  }
+
+  private on(target: EventTarget, type: string, fn: (e: Event) => void, opts?: AddEventListenerOptions): void {
+    target.addEventListener(type, fn, opts);
+    this.listeners.push(() => target.removeEventListener(type, fn, opts));
+  }
+
+  /** Re-render when the window moves to a screen with another device pixel ratio (or the user zooms). */
+  private watchPixelRatio(win: Window): void {
+    let mql: MediaQueryList | null = null;
+    const listen = () => {
+      mql?.removeEventListener('change', listen);
+      mql = win.matchMedia(`(resolution: ${win.devicePixelRatio}dppx)`);
+      mql.addEventListener('change', listen);
+      this.requestRender();
+    };
+    listen();
+    this.listeners.push(() => mql?.removeEventListener('change', listen));
+  }
+
+  get available(): boolean {
+    return this.renderer !== null;
+  }
+
+  get isContextLost(): boolean {
+    return this.contextLost;
+  }
+
+  /** Number of frames drawn so far (tests use it to check on-demand rendering). */
+  get frames(): number {
+    return this.frameCount;
+  }
+
+  addView(view: View): () => void {
+    this.views.add(view);
+    this.requestRender();
+    return () => {
+      this.views.delete(view);
+      this.requestRender();
+    };
+  }
+
+  requestRender(): void {
+    if (this.frameRequested || !this.renderer) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => {
+      this.frameRequested = false;
+      this.renderNow();
+    });
+  }
+
+  /** Draw every on-screen view now (synchronously). */
+  renderNow(): void {
+    const renderer = this.renderer;
+    const canvas = this.canvas;
+    if (!renderer || !canvas || this.contextLost) return;
+    const win = canvas.ownerDocument.defaultView ?? window;
+    // The layout viewport without scrollbars: the box the fixed canvas covers and rects are measured in.
+    const width = canvas.ownerDocument.documentElement.clientWidth;
+    const height = canvas.ownerDocument.documentElement.clientHeight;
+    const dpr = win.devicePixelRatio || 1;
+    if (renderer.getPixelRatio() !== dpr) renderer.setPixelRatio(dpr);
+    const size = renderer.getSize(SIZE);
+    if (size.x !== width || size.y !== height) renderer.setSize(width, height, false);
+
+    renderer.setScissorTest(false);
+    renderer.setClearColor(TRANSPARENT, 0); // outside the views the page shows through
+    renderer.clear(true, true, true);
+    renderer.setScissorTest(true);
+    for (const view of this.views) {
+      const rect = view.element.getBoundingClientRect();
+      if (rect.width < 1 || rect.height < 1) continue;
+      if (rect.bottom < 0 || rect.top > height || rect.right < 0 || rect.left > width) continue;
+      view.layout(rect);
+      view.beforeRender();
+      // three's viewport/scissor take CSS px with a bottom-left origin and apply the pixel ratio themselves.
+      const x = rect.left;
+      const y = height - rect.bottom;
+      renderer.setViewport(x, y, rect.width, rect.height);
+      renderer.setScissor(x, y, rect.width, rect.height);
+      renderer.setClearColor(view.background, view.backgroundAlpha);
+      renderer.clear(true, true, false);
+      renderer.render(view.scene, view.camera);
+    }
+    renderer.setScissorTest(false);
+    this.frameCount++;
+  }
+
+  dispose(): void {
+    for (const off of this.listeners.splice(0)) off();
+    this.renderer?.dispose();
+    this.canvas?.remove();
+  }
+}
+
+const SIZE = new Vector2();
+const TRANSPARENT = new Color(0x000000);
+
+let shared: Stage | null = null;
+
+/** The page's stage, created on first use. */
+export function sharedStage(): Stage {
+  shared ??= new Stage();
+  return shared;
+}

@@ -1,0 +1,113 @@
+import { Color, InstancedInterleavedBuffer, InterleavedBufferAttribute } from 'three';
+import { Line2 } from 'three/examples/jsm/lines/Line2.js';
+import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
+import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+import type { View } from './view';
+
+export interface ThickLineOptions {
+  readonly color: string;
+  /** Width in CSS px, the same at any device pixel ratio. */
+  readonly width: number;
+  readonly opacity?: number;
+  /** Draw order among transparent/overlapping objects (higher is on top). */
+  readonly renderOrder?: number;
+}
+
+/**
+ * A polyline of fixed capacity drawn with three's Line2 (screen-space thick lines). `setPoints` writes into
+ * the existing instance buffer — LineGeometry.setPositions would allocate new buffers on every drag.
+ */
+export class ThickLine {
+  readonly object: Line2;
+  private readonly geometry: LineGeometry;
+  private readonly material: LineMaterial;
+  private readonly segments: Float32Array;
+  private readonly buffer: InstancedInterleavedBuffer;
+  private readonly offLayout: () => void;
+
+  constructor(
+    private readonly view: View,
+    readonly capacity: number,
+    options: ThickLineOptions,
+  ) {
+    if (capacity < 2) throw new RangeError(`ThickLine capacity must be at least 2, got ${capacity}`);
+    this.geometry = new LineGeometry();
+    this.segments = new Float32Array((capacity - 1) * 6);
+    this.buffer = new InstancedInterleavedBuffer(this.segments, 6, 1);
+    this.geometry.setAttribute('instanceStart', new InterleavedBufferAttribute(this.buffer, 3, 0));
+    this.geometry.setAttribute('instanceEnd', new InterleavedBufferAttribute(this.buffer, 3, 3));
+    this.geometry.instanceCount = 0;
+    this.material = new LineMaterial({
+      color: new Color(options.color).getHex(),
+      linewidth: options.width,
+      transparent: (options.opacity ?? 1) < 1,
+      opacity: options.opacity ?? 1,
+    });
+    this.object = new Line2(this.geometry, this.material);
+    // The bounding sphere would need recomputing per drag; these lines are always near the view anyway.
+    this.object.frustumCulled = false;
+    this.object.renderOrder = options.renderOrder ?? 0;
+    this.syncResolution();
+    this.offLayout = view.onLayout(() => this.syncResolution());
+    view.scene.add(this.object);
+  }
+
+  private syncResolution(): void {
+    // CSS-px resolution with a CSS-px width keeps the width constant across device pixel ratios.
+    this.material.resolution.set(Math.max(this.view.size.x, 1), Math.max(this.view.size.y, 1));
+  }
+
+  setColor(color: string): void {
+    this.material.color.set(color);
+  }
+
+  setWidth(width: number): void {
+    this.material.linewidth = width;
+  }
+
+  set visible(v: boolean) {
+    this.object.visible = v;
+  }
+
+  /**
+   * Set the polyline from interleaved coordinates (`dim` 2 or 3 per point, z = 0 for 2D); `count` points
+   * are used (≤ capacity). No allocation.
+   */
+  setPoints(src: ArrayLike<number>, count: number, dim: 2 | 3 = 2): void {
+    const n = Math.min(count, this.capacity);
+    const seg = this.segments;
+    for (let i = 0; i + 1 < n; i++) {
+      const a = i * dim;
+      const b = a + dim;
+      const o = i * 6;
+      seg[o] = src[a];
+      seg[o + 1] = src[a + 1];
+      seg[o + 2] = dim === 3 ? src[a + 2] : 0;
+      seg[o + 3] = src[b];
+      seg[o + 4] = src[b + 1];
+      seg[o + 5] = dim === 3 ? src[b + 2] : 0;
+    }
+    this.geometry.instanceCount = Math.max(n - 1, 0);
+    this.buffer.needsUpdate = true;
+  }
+
+  /** A single segment from a to b (2D or 3D points). */
+  setSegment(a: ArrayLike<number>, b: ArrayLike<number>): void {
+    const seg = this.segments;
+    seg[0] = a[0];
+    seg[1] = a[1];
+    seg[2] = a.length > 2 ? a[2] : 0;
+    seg[3] = b[0];
+    seg[4] = b[1];
+    seg[5] = b.length > 2 ? b[2] : 0;
+    this.geometry.instanceCount = 1;
+    this.buffer.needsUpdate = true;
+  }
+
+  dispose(): void {
+    this.offLayout();
+    this.object.removeFromParent();
+    this.geometry.dispose();
+    this.material.dispose();
+  }
+}

@@ -1,0 +1,315 @@
+import {
+  Color,
+  OrthographicCamera,
+  PerspectiveCamera,
+  Plane,
+  Raycaster,
+  Scene,
+  Vector2,
+  Vector3,
+  type Camera,
+} from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import type { Stage } from './stage';
+
+/** An axis-aligned rectangle of the world plane z = 0 (2D views). */
+export interface Bounds2 {
+  readonly xmin: number;
+  readonly xmax: number;
+  readonly ymin: number;
+  readonly ymax: number;
+}
+
+export interface View2DOptions {
+  readonly kind: '2d';
+  /** The region that must stay visible; the view widens one axis to keep unit aspect ratio. */
+  readonly bounds: Bounds2;
+  /** Drag on empty space pans, wheel (Ctrl/⌘ + wheel on the lecture page) zooms, double-click resets. */
+  readonly panZoom?: boolean;
+}
+
+export interface View3DOptions {
+  readonly kind: '3d';
+  readonly target?: readonly [number, number, number];
+  readonly position?: readonly [number, number, number];
+  readonly fov?: number;
+}
+
+export type ViewOptions = (View2DOptions | View3DOptions) & {
+  readonly label: string;
+  readonly background?: string;
+  /** Wheel zooms without Ctrl/⌘ (embed mode, where the page does not scroll). */
+  readonly wheelZoom?: boolean;
+};
+
+/**
+ * One region of the shared canvas, following a DOM element. Owns a scene and a camera; 2D views use an
+ * orthographic camera looking down −z at the plane z = 0 with unit aspect ratio, 3D views a perspective
+ * camera with orbit controls. Coordinates called "local" are CSS px from the element's top-left corner,
+ * y down; "world" coordinates are the scene's, y up.
+ */
+export class View {
+  readonly element: HTMLElement;
+  /** DOM layer above the canvas for handle proxies and labels (positioned in local px). */
+  readonly overlay: HTMLElement;
+  readonly scene = new Scene();
+  readonly camera: OrthographicCamera | PerspectiveCamera;
+  readonly kind: '2d' | '3d';
+  background = new Color('#ffffff');
+  backgroundAlpha = 1;
+  /** Size in CSS px at the last layout. */
+  readonly size = new Vector2(0, 0);
+  private readonly homeBounds: Bounds2 | null;
+  private center = new Vector2();
+  /** World units per CSS px (2D); the zoom state. */
+  private unitsPerPixel = 0;
+  private readonly layoutListeners = new Set<(view: View) => void>();
+  private readonly renderListeners = new Set<(view: View) => void>();
+  private readonly cleanups: Array<() => void> = [];
+  private readonly controls: OrbitControls | null = null;
+  private readonly detach: () => void;
+
+  constructor(
+    readonly stage: Stage,
+    element: HTMLElement,
+    options: ViewOptions,
+  ) {
+    this.element = element;
+    this.kind = options.kind;
+    element.classList.add('ib-view');
+    element.setAttribute('role', 'group');
+    element.setAttribute('aria-label', options.label);
+    if (options.background) this.background.set(options.background);
+    this.overlay = document.createElement('div');
+    this.overlay.className = 'ib-view-overlay';
+    element.appendChild(this.overlay);
+
+    if (options.kind === '2d') {
+      this.homeBounds = options.bounds;
+      this.camera = new OrthographicCamera(-1, 1, 1, -1, -100, 100);
+      this.camera.position.set(0, 0, 10);
+      this.resetView();
+      if (options.panZoom) this.enablePanZoom(options.wheelZoom ?? false);
+    } else {
+      this.homeBounds = null;
+      const cam = new PerspectiveCamera(options.fov ?? 40, 1, 0.05, 500);
+      const pos = options.position ?? [6, 5, 8];
+      cam.position.set(pos[0], pos[1], pos[2]);
+      this.camera = cam;
+      if (stage.canvas) {
+        const controls = new OrbitControls(cam, element);
+        const target = options.target ?? [0, 0, 0];
+        controls.target.set(target[0], target[1], target[2]);
+        controls.enableZoom = options.wheelZoom ?? false;
+        controls.update();
+        controls.addEventListener('change', () => this.invalidate());
+        this.controls = controls;
+      }
+    }
+
+    if (!stage.available) {
+      const msg = document.createElement('p');
+      msg.className = 'ib-no-webgl';
+      msg.setAttribute('role', 'alert');
+      msg.textContent = stage.unavailableReason ?? 'This view cannot be drawn.';
+      element.appendChild(msg);
+      element.classList.add('ib-view-unavailable');
+    }
+    // A resize of the element (not only of the window) needs a redraw at the new size.
+    const ro = new ResizeObserver(() => this.invalidate());
+    ro.observe(element);
+    this.cleanups.push(() => ro.disconnect());
+    this.detach = stage.addView(this);
+  }
+
+  get camera3D(): Camera {
+    return this.camera;
+  }
+
+  /** Ask the stage for a frame. */
+  invalidate(): void {
+    this.stage.requestRender();
+  }
+
+  onLayout(fn: (view: View) => void): () => void {
+    this.layoutListeners.add(fn);
+    return () => this.layoutListeners.delete(fn);
+  }
+
+  onBeforeRender(fn: (view: View) => void): () => void {
+    this.renderListeners.add(fn);
+    return () => this.renderListeners.delete(fn);
+  }
+
+  /** Called by the stage with the element's client rect before drawing. */
+  layout(rect: { width: number; height: number }): void {
+    const w = Math.round(rect.width);
+    const h = Math.round(rect.height);
+    if (w === this.size.x && h === this.size.y) return;
+    const first = this.size.x === 0;
+    this.size.set(w, h);
+    if (this.kind === '2d' && first) this.resetView();
+    this.updateCamera();
+    for (const fn of this.layoutListeners) fn(this);
+  }
+
+  beforeRender(): void {
+    for (const fn of this.renderListeners) fn(this);
+  }
+
+  /** Fit the home bounds into the view (2D), keeping unit aspect ratio. */
+  resetView(): void {
+    const b = this.homeBounds;
+    if (!b) return;
+    this.center.set((b.xmin + b.xmax) / 2, (b.ymin + b.ymax) / 2);
+    const w = Math.max(this.size.x, 1);
+    const h = Math.max(this.size.y, 1);
+    this.unitsPerPixel = Math.max((b.xmax - b.xmin) / w, (b.ymax - b.ymin) / h);
+    this.updateCamera();
+    for (const fn of this.layoutListeners) fn(this);
+    this.invalidate();
+  }
+
+  private updateCamera(): void {
+    const w = Math.max(this.size.x, 1);
+    const h = Math.max(this.size.y, 1);
+    const cam = this.camera;
+    if (cam instanceof OrthographicCamera) {
+      const hw = (w * this.unitsPerPixel) / 2;
+      const hh = (h * this.unitsPerPixel) / 2;
+      cam.left = this.center.x - hw;
+      cam.right = this.center.x + hw;
+      cam.top = this.center.y + hh;
+      cam.bottom = this.center.y - hh;
+      cam.updateProjectionMatrix();
+    } else {
+      cam.aspect = w / h;
+      cam.updateProjectionMatrix();
+    }
+    cam.updateMatrixWorld();
+  }
+
+  /** The world rectangle visible in a 2D view. */
+  visibleBounds(): Bounds2 {
+    const cam = this.camera as OrthographicCamera;
+    return { xmin: cam.left, xmax: cam.right, ymin: cam.bottom, ymax: cam.top };
+  }
+
+  /** World units covered by one CSS px at a world point (constant in 2D, depth-dependent in 3D). */
+  worldPerPixelAt(p: Readonly<Vector3>): number {
+    const cam = this.camera;
+    if (cam instanceof OrthographicCamera) return this.unitsPerPixel;
+    const d = TMP_A.copy(p).sub(cam.position).length();
+    return (2 * d * Math.tan((cam.fov * Math.PI) / 360)) / Math.max(this.size.y, 1);
+  }
+
+  /** World → local px. Writes into out and returns it. */
+  worldToLocal(out: Vector2, p: Readonly<Vector3>): Vector2 {
+    TMP_A.copy(p).project(this.camera);
+    out.set(((TMP_A.x + 1) / 2) * this.size.x, ((1 - TMP_A.y) / 2) * this.size.y);
+    return out;
+  }
+
+  /**
+   * Local px → the world point under it on a plane: z = 0 in 2D; in 3D the plane through `through`
+   * facing the camera (so a dragged point moves parallel to the screen). Returns null if the ray misses.
+   */
+  localToWorld(out: Vector3, x: number, y: number, through?: Readonly<Vector3>): Vector3 | null {
+    NDC.set((x / Math.max(this.size.x, 1)) * 2 - 1, 1 - (y / Math.max(this.size.y, 1)) * 2);
+    if (this.camera instanceof OrthographicCamera) {
+      out.set(NDC.x, NDC.y, 0).unproject(this.camera);
+      out.z = 0;
+      return out;
+    }
+    RAY.setFromCamera(NDC, this.camera);
+    const normal = this.camera.getWorldDirection(TMP_B).negate();
+    PLANE.setFromNormalAndCoplanarPoint(normal, through ?? ORIGIN);
+    return RAY.ray.intersectPlane(PLANE, out);
+  }
+
+  /** Pan by a local-px delta and zoom about a local point (2D). */
+  private panBy(dx: number, dy: number): void {
+    this.center.x -= dx * this.unitsPerPixel;
+    this.center.y += dy * this.unitsPerPixel;
+    this.updateCamera();
+    for (const fn of this.layoutListeners) fn(this);
+    this.invalidate();
+  }
+
+  private zoomAt(factor: number, x: number, y: number): void {
+    const before = this.localToWorld(TMP_A, x, y)!.clone();
+    this.unitsPerPixel = Math.min(Math.max(this.unitsPerPixel * factor, 1e-4), 1e3);
+    this.updateCamera();
+    const after = this.localToWorld(TMP_B, x, y)!;
+    this.center.x += before.x - after.x;
+    this.center.y += before.y - after.y;
+    this.updateCamera();
+    for (const fn of this.layoutListeners) fn(this);
+    this.invalidate();
+  }
+
+  private enablePanZoom(wheelAlways: boolean): void {
+    const el = this.element;
+    let last: { id: number; x: number; y: number } | null = null;
+    const down = (e: PointerEvent) => {
+      if (e.target !== el && e.target !== this.overlay) return; // handles and controls keep their events
+      if (e.button !== 0) return;
+      el.setPointerCapture(e.pointerId);
+      last = { id: e.pointerId, x: e.clientX, y: e.clientY };
+      el.classList.add('ib-panning');
+    };
+    const move = (e: PointerEvent) => {
+      if (!last || e.pointerId !== last.id) return;
+      this.panBy(e.clientX - last.x, e.clientY - last.y);
+      last.x = e.clientX;
+      last.y = e.clientY;
+    };
+    const up = (e: PointerEvent) => {
+      if (!last || e.pointerId !== last.id) return;
+      last = null;
+      el.classList.remove('ib-panning');
+    };
+    const wheel = (e: WheelEvent) => {
+      if (!wheelAlways && !e.ctrlKey && !e.metaKey) return; // let the lecture page scroll
+      e.preventDefault();
+      const r = el.getBoundingClientRect();
+      this.zoomAt(Math.exp(e.deltaY * 0.0015), e.clientX - r.left, e.clientY - r.top);
+    };
+    const dbl = (e: MouseEvent) => {
+      if (e.target === el || e.target === this.overlay) this.resetView();
+    };
+    el.addEventListener('pointerdown', down);
+    el.addEventListener('pointermove', move);
+    el.addEventListener('pointerup', up);
+    el.addEventListener('pointercancel', up);
+    el.addEventListener('wheel', wheel, { passive: false });
+    el.addEventListener('dblclick', dbl);
+    this.cleanups.push(() => {
+      el.removeEventListener('pointerdown', down);
+      el.removeEventListener('pointermove', move);
+      el.removeEventListener('pointerup', up);
+      el.removeEventListener('pointercancel', up);
+      el.removeEventListener('wheel', wheel);
+      el.removeEventListener('dblclick', dbl);
+    });
+  }
+
+  /** Remove the view from the stage and free what it owns (scene contents are disposed by their owners). */
+  dispose(): void {
+    this.detach();
+    this.controls?.dispose();
+    for (const off of this.cleanups.splice(0)) off();
+    this.layoutListeners.clear();
+    this.renderListeners.clear();
+    this.overlay.remove();
+    this.element.querySelector('.ib-no-webgl')?.remove();
+    this.scene.clear();
+  }
+}
+
+const TMP_A = new Vector3();
+const TMP_B = new Vector3();
+const NDC = new Vector2();
+const RAY = new Raycaster();
+const PLANE = new Plane();
+const ORIGIN = new Vector3();

@@ -1,0 +1,138 @@
+import { renderTex } from './tex';
+
+export interface SliderOptions {
+  /** TeX of the parameter name, e.g. "t" or "\\alpha". */
+  readonly tex: string;
+  /** Accessible name, e.g. "t, curve parameter". */
+  readonly label: string;
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+  readonly value: number;
+  readonly digits?: number;
+  readonly onInput: (value: number) => void;
+}
+
+/** A labelled range input with its value shown beside it; keyboard accessible (it is a native range). */
+export class Slider {
+  readonly element: HTMLElement;
+  readonly input: HTMLInputElement;
+  private readonly output: HTMLOutputElement;
+  private readonly digits: number;
+
+  constructor(host: HTMLElement, options: SliderOptions) {
+    this.digits = options.digits ?? 2;
+    this.element = document.createElement('label');
+    this.element.className = 'ib-slider';
+    const name = document.createElement('span');
+    name.className = 'ib-slider-name';
+    renderTex(name, options.tex);
+    this.input = document.createElement('input');
+    this.input.type = 'range';
+    this.input.min = String(options.min);
+    this.input.max = String(options.max);
+    this.input.step = String(options.step);
+    this.input.value = String(options.value);
+    this.input.setAttribute('aria-label', options.label);
+    this.output = document.createElement('output');
+    this.output.className = 'ib-slider-value';
+    this.output.textContent = options.value.toFixed(this.digits);
+    this.input.addEventListener('input', () => {
+      const v = Number(this.input.value);
+      this.output.textContent = v.toFixed(this.digits);
+      options.onInput(v);
+    });
+    this.element.append(name, this.input, this.output);
+    host.appendChild(this.element);
+  }
+
+  set(value: number): void {
+    const text = value.toFixed(this.digits);
+    if (this.output.textContent === text) return;
+    this.input.value = String(value);
+    this.output.textContent = text;
+  }
+
+  dispose(): void {
+    this.element.remove();
+  }
+}
+
+/**
+ * Runs a callback every animation frame while playing, with the elapsed seconds. In test mode time is
+ * fixed: every frame advances exactly 1/60 s, so runs are repeatable.
+ */
+export class Animator {
+  private handle = 0;
+  private last = 0;
+  private running = false;
+  private readonly listeners = new Set<(playing: boolean) => void>();
+
+  constructor(
+    private readonly onFrame: (dt: number) => void,
+    private readonly fixedStep: boolean,
+  ) {}
+
+  get playing(): boolean {
+    return this.running;
+  }
+
+  onChange(fn: (playing: boolean) => void): () => void {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  }
+
+  play(): void {
+    if (this.running) return;
+    this.running = true;
+    this.last = performance.now();
+    const tick = (now: number) => {
+      if (!this.running) return;
+      const dt = this.fixedStep ? 1 / 60 : Math.min((now - this.last) / 1000, 0.1);
+      this.last = now;
+      this.onFrame(dt);
+      this.handle = requestAnimationFrame(tick);
+    };
+    this.handle = requestAnimationFrame(tick);
+    for (const fn of this.listeners) fn(true);
+  }
+
+  pause(): void {
+    if (!this.running) return;
+    this.running = false;
+    cancelAnimationFrame(this.handle);
+    for (const fn of this.listeners) fn(false);
+  }
+
+  toggle(): void {
+    if (this.running) this.pause();
+    else this.play();
+  }
+
+  dispose(): void {
+    this.pause();
+    this.listeners.clear();
+  }
+}
+
+/** A play/pause button bound to an Animator. */
+export function playButton(host: HTMLElement, animator: Animator, what: string): { dispose(): void } {
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.className = 'ib-button ib-play';
+  const sync = (playing: boolean) => {
+    button.textContent = playing ? '❚❚ Pause' : '▶ Play';
+    button.setAttribute('aria-label', `${playing ? 'Pause' : 'Play'} ${what}`);
+    button.setAttribute('aria-pressed', String(playing));
+  };
+  sync(animator.playing);
+  const off = animator.onChange(sync);
+  button.addEventListener('click', () => animator.toggle());
+  host.appendChild(button);
+  return {
+    dispose() {
+      off();
+      button.remove();
+    },
+  };
+}

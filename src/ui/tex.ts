@@ -1,0 +1,54 @@
+import katex from 'katex';
+import 'katex/dist/katex.min.css';
+
+/**
+ * Typeset TeX into an element with KaTeX. Only `\htmlData` is trusted (it marks live number cells);
+ * everything else is plain KaTeX, and errors render in red instead of throwing.
+ */
+export function renderTex(element: HTMLElement, tex: string, displayMode = false): void {
+  katex.render(tex, element, {
+    displayMode,
+    throwOnError: false,
+    strict: 'ignore',
+    trust: (ctx) => ctx.command === '\\htmlData',
+  });
+}
+
+/** A number for a formula cell: fixed decimals, a true minus sign and a figure space for "+", so columns keep their width. */
+export function formatNumber(x: number, digits = 2): string {
+  const v = Math.abs(x) < 0.5 * 10 ** -digits ? 0 : x;
+  const s = Math.abs(v).toFixed(digits);
+  return (v < 0 ? '\u2212' : '\u2007') + s;
+}
+
+/** TeX for a live number cell named `name`, initially showing `x`. */
+export function texCell(name: string, x = 0, digits = 2): string {
+  const shown = formatNumber(x, digits).replace('\u2212', '-').replace('\u2007', '\\phantom{-}');
+  return `\\htmlData{cell=${name}}{${shown}}`;
+}
+
+/** TeX for a numeric matrix (row-major, as printed in the lecture); fractions shown as \tfrac when exact halves/sixths. */
+export function texMatrix(M: readonly (readonly number[])[]): string {
+  const entry = (x: number) => {
+    for (const d of [1, 2, 3, 6]) {
+      const n = Math.round(x * d);
+      if (Math.abs(n / d - x) < 1e-12) {
+        if (d === 1) return String(n);
+        return `${n < 0 ? '-' : ''}\\tfrac{${Math.abs(n)}}{${d}}`;
+      }
+    }
+    return x.toFixed(3);
+  };
+  return `\\begin{bmatrix} ${M.map((row) => row.map(entry).join(' & ')).join(' \\\\ ')} \\end{bmatrix}`;
+}
+
+/** TeX for a matrix of live cells named `${prefix}${row}${col}`. */
+export function texCellMatrix(prefix: string, rows: number, cols: number, values?: (r: number, c: number) => number, digits = 2): string {
+  const lines: string[] = [];
+  for (let r = 0; r < rows; r++) {
+    const cells: string[] = [];
+    for (let c = 0; c < cols; c++) cells.push(texCell(`${prefix}${r}${c}`, values ? values(r, c) : 0, digits));
+    lines.push(cells.join(' & '));
+  }
+  return `\\begin{bmatrix} ${lines.join(' \\\\ ')} \\end{bmatrix}`;
+}

@@ -1,0 +1,235 @@
+import { HERMITE, basisWeights, hermiteSpline } from '../../core';
+import type { Spline } from '../../core';
+import { nearestParameter } from '../../core/nearest';
+import { bool, num, vec2, type StateOf } from '../../app/state-schema';
+import { Grid2D } from '../../render/grid';
+import { Label } from '../../render/labels';
+import { Arrow, Disc } from '../../render/marks';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { checkbox, button, appendRichText } from '../../ui/controls';
+import { Formula } from '../../ui/formula';
+import { HandleLayer } from '../../ui/handles';
+import { viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { Plot } from '../../ui/plot';
+import { Animator, Slider, playButton } from '../../ui/slider';
+import { Store } from '../../ui/store';
+import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
+import { defineWidget } from '../types';
+
+/** Hermite curve state: endpoints p0, p1, velocities v0, v1 (world units), the scrubbed t. */
+const schema = {
+  p0: vec2(-4, -1.5, { min: -50, max: 50 }),
+  p1: vec2(3, 1, { min: -50, max: 50 }),
+  v0: vec2(4.5, 10.5, { min: -300, max: 300 }),
+  v1: vec2(7.5, -6, { min: -300, max: 300 }),
+  t: num(0.35, { min: 0, max: 1 }),
+  bezier: bool(true),
+};
+
+type HermiteState = StateOf<typeof schema>;
+
+const SAMPLES = 257;
+/** Tangent arrows are drawn at a third of v: then v0's tip is exactly the Bezier point P1 = p0 + v0/3. */
+const ARROW_SCALE = 1 / 3;
+
+export default defineWidget({
+  id: 'hermite',
+  schema,
+  mount(host, ctx) {
+    const { theme } = ctx;
+    const store = new Store<HermiteState>(ctx.initial);
+    const areas = widgetLayout(host, 'hermite', ['main', 'side', 'formula', 'controls', 'caption']);
+
+    // ---- 1. Curve view -------------------------------------------------------------------------
+    const view = new View(ctx.stage, viewHost(areas.main, 'Curve $\\mathbf{Q}(t)$ — drag the points; drag empty space to pan'), {
+      kind: '2d',
+      label: 'Hermite curve view: drag p0, p1 and the tips of v0 and v1',
+      bounds: { xmin: -6.5, xmax: 6.5, ymin: -4, ymax: 4 },
+      panZoom: true,
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    const grid = new Grid2D(view, theme);
+    const curve = new ThickLine(view, SAMPLES, { color: theme.curve, width: theme.curveWidth, renderOrder: 2 });
+    const samples = new Float32Array(SAMPLES * 2);
+    const arrowV0 = new Arrow(view, theme.symbol.v0, theme.auxWidth);
+    const arrowV1 = new Arrow(view, theme.symbol.v1, theme.auxWidth);
+    const arrowQ = new Arrow(view, theme.symbol.q, theme.auxWidth);
+    const bezierLeg = new ThickLine(view, 2, { color: theme.symbol.ghost, width: 1.5, opacity: 0.8 });
+    const bezierP2 = new Disc(view, theme.symbol.ghost, theme.handleRadius * 0.6, { hollow: true });
+    const labels = [
+      new Label(view, '\\mathbf{p}_0', { color: theme.symbol.p0, offset: [-14, 18], className: 'ib-label-end' }),
+      new Label(view, '\\mathbf{p}_1', { color: theme.symbol.p1, offset: [12, 18] }),
+      new Label(view, '\\tfrac{1}{3}\\mathbf{v}_0', { color: theme.symbol.v0, offset: [12, -14] }),
+      new Label(view, '\\tfrac{1}{3}\\mathbf{v}_1', { color: theme.symbol.v1, offset: [12, -14] }),
+      new Label(view, '\\mathbf{Q}(t)', { color: theme.symbol.q, offset: [12, 16] }),
+      new Label(view, 'P_2', { color: theme.symbol.ghost, offset: [10, -12] }),
+    ];
+
+    let spline: Spline = hermiteSpline([store.state.p0, store.state.p1], [store.state.v0, store.state.v1]);
+    const q = [0, 0];
+    const dq = [0, 0];
+    const tip0 = [0, 0];
+    const tip1 = [0, 0];
+    const qTip = [0, 0];
+    const p2 = [0, 0];
+
+    const handles = new HandleLayer(view, theme);
+    handles.add({
+      name: 'q',
+      label: 'Q(t), point on the curve: drag along the curve to change t',
+      color: theme.symbol.q,
+      get: () => q,
+      set: (p) => store.set({ t: nearestParameter(spline, p) }),
+    });
+    handles.add({ name: 'p0', label: 'p0', color: theme.symbol.p0, get: () => store.state.p0, set: (p) => store.set({ p0: p }) });
+    handles.add({ name: 'p1', label: 'p1', color: theme.symbol.p1, get: () => store.state.p1, set: (p) => store.set({ p1: p }) });
+    const tipSetter = (key: 'v0' | 'v1', base: 'p0' | 'p1') => (p: number[]) => {
+      const o = store.state[base];
+      store.set({ [key]: [(p[0] - o[0]) / ARROW_SCALE, (p[1] - o[1]) / ARROW_SCALE] });
+    };
+    handles.add({ name: 'v0', label: 'v0 tip', color: theme.symbol.v0, hollow: true, get: () => tip0, set: tipSetter('v0', 'p0') });
+    handles.add({ name: 'v1', label: 'v1 tip', color: theme.symbol.v1, hollow: true, get: () => tip1, set: tipSetter('v1', 'p1') });
+
+    // ---- 2. Basis view -------------------------------------------------------------------------
+    const basisNames = ['p_0', 'p_1', 'v_0', 'v_1'] as const;
+    const basisColors = [theme.symbol.p0, theme.symbol.p1, theme.symbol.v0, theme.symbol.v1];
+    viewTitle(areas.side, 'Blending functions: the columns of $[t^3\\ t^2\\ t\\ 1] \\cdot M_H$');
+    const plot = new Plot(areas.side, {
+      label: 'Hermite blending functions of t, with the cursor at the current t',
+      xTex: 't',
+      xDomain: [0, 1],
+      yDomain: [-0.25, 1.05],
+      series: basisNames.map((n, i) => ({ tex: `H_{${n}}(t)`, label: `H ${n.replace('_', '')}`, color: basisColors[i] })),
+      onScrub: (t) => store.set({ t }),
+    });
+    const w = [0, 0, 0, 0];
+    for (let i = 0; i < 4; i++) plot.setSeriesFunction(i, (t) => basisWeights(HERMITE, t, w)[i]);
+
+    // ---- 3. Formula view -----------------------------------------------------------------------
+    const G = '\\begin{bmatrix} \\mathbf{p}_0 \\\\ \\mathbf{p}_1 \\\\ \\mathbf{v}_0 \\\\ \\mathbf{v}_1 \\end{bmatrix}';
+    const formula = new Formula(
+      areas.formula,
+      [
+        '\\begin{aligned}',
+        `\\mathbf{Q}(t) &= \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot ${texMatrix(HERMITE)} \\cdot ${G} \\\\[4pt]`,
+        `&= \\begin{bmatrix} ${texCell('t3')} & ${texCell('t2')} & ${texCell('t1')} & 1 \\end{bmatrix} \\cdot M_H \\cdot ${texCellMatrix('g', 4, 2)} = \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix} \\\\[4pt]`,
+        `\\mathbf{Q}'(t) &= \\begin{bmatrix} ${texCell('d3')} & ${texCell('d2')} & ${texCell('d1')} & 0 \\end{bmatrix} \\cdot M_H \\cdot G = \\begin{bmatrix} ${texCell('dqx')} & ${texCell('dqy')} \\end{bmatrix}`,
+        '\\end{aligned}',
+      ].join(' '),
+      { label: 'Q of t equals the row t cubed, t squared, t, 1, times the Hermite matrix M H, times the geometry matrix p0, p1, v0, v1' },
+    );
+
+    // ---- Controls ------------------------------------------------------------------------------
+    const animator = new Animator((dt) => {
+      const t = store.state.t + dt / 3; // one pass over [0, 1] takes 3 s
+      store.set({ t: t > 1 ? 0 : t });
+    }, ctx.testMode);
+    const play = playButton(areas.controls, animator, 't along the curve');
+    const slider = new Slider(areas.controls, {
+      tex: 't',
+      label: 't, the curve parameter from 0 to 1',
+      min: 0,
+      max: 1,
+      step: 0.001,
+      value: store.state.t,
+      digits: 3,
+      onInput: (t) => store.set({ t }),
+    });
+    const bezierToggle = checkbox(areas.controls, 'Bezier points $P_1, P_2$', store.state.bezier, (v) => store.set({ bezier: v }));
+    const initial = ctx.initial;
+    button(areas.controls, 'Reset', () => store.set(initial), 'Reset the curve to its starting configuration');
+    const caption = document.createElement('p');
+    appendRichText(
+      caption,
+      'Arrows are drawn at a third of the velocity: the tip of $\\tfrac13\\mathbf{v}_0$ is the Bezier point $P_1 = \\mathbf{p}_0 + \\tfrac13\\mathbf{v}_0$, and the hollow point is $P_2 = \\mathbf{p}_1 - \\tfrac13\\mathbf{v}_1$. ',
+    );
+    const warning = document.createElement('span');
+    warning.className = 'ib-warning';
+    warning.setAttribute('role', 'status');
+    caption.appendChild(warning);
+    areas.caption.appendChild(caption);
+
+    // ---- Linking: one update from the store to every view --------------------------------------
+    const row = [0, 0, 0, 0];
+    function update(s: HermiteState, prev?: HermiteState): void {
+      const geometryChanged = !prev || prev.p0 !== s.p0 || prev.p1 !== s.p1 || prev.v0 !== s.v0 || prev.v1 !== s.v1;
+      if (geometryChanged) {
+        spline = hermiteSpline([s.p0, s.p1], [s.v0, s.v1]);
+        spline.sampleInto(samples, SAMPLES);
+        curve.setPoints(samples, SAMPLES, 2);
+        tip0[0] = s.p0[0] + s.v0[0] * ARROW_SCALE;
+        tip0[1] = s.p0[1] + s.v0[1] * ARROW_SCALE;
+        tip1[0] = s.p1[0] + s.v1[0] * ARROW_SCALE;
+        tip1[1] = s.p1[1] + s.v1[1] * ARROW_SCALE;
+        p2[0] = s.p1[0] - s.v1[0] * ARROW_SCALE;
+        p2[1] = s.p1[1] - s.v1[1] * ARROW_SCALE;
+        arrowV0.set(s.p0, tip0);
+        arrowV1.set(s.p1, tip1);
+        bezierLeg.setSegment(s.p1, p2);
+        bezierP2.setPosition(p2);
+        labels[0].setPosition(s.p0);
+        labels[1].setPosition(s.p1);
+        labels[2].setPosition(tip0);
+        labels[3].setPosition(tip1);
+        labels[5].setPosition(p2);
+        const rows = [s.p0, s.p1, s.v0, s.v1];
+        for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) formula.set(`g${r}${c}`, rows[r][c]);
+        const still = [Math.hypot(s.v0[0], s.v0[1]) < 1e-9 ? '$\\mathbf{v}_0 = 0$: the curve leaves $\\mathbf{p}_0$ at rest. ' : '', Math.hypot(s.v1[0], s.v1[1]) < 1e-9 ? '$\\mathbf{v}_1 = 0$: the curve arrives at $\\mathbf{p}_1$ at rest.' : ''].join('');
+        warning.replaceChildren();
+        appendRichText(warning, still);
+      }
+      spline.point(s.t, q);
+      spline.derivative(s.t, 1, dq);
+      qTip[0] = q[0] + dq[0] * ARROW_SCALE;
+      qTip[1] = q[1] + dq[1] * ARROW_SCALE;
+      arrowQ.set(q, qTip);
+      labels[4].setPosition(q);
+      bezierLeg.visible = s.bezier;
+      bezierP2.visible = s.bezier;
+      labels[5].visible = s.bezier;
+      bezierToggle.set(s.bezier);
+      slider.set(s.t);
+      plot.setCursor(s.t, basisWeights(HERMITE, s.t, row));
+      formula.set('t3', s.t ** 3, 3);
+      formula.set('t2', s.t ** 2, 3);
+      formula.set('t1', s.t, 3);
+      formula.set('d3', 3 * s.t ** 2, 3);
+      formula.set('d2', 2 * s.t, 3);
+      formula.set('d1', 1, 3);
+      formula.set('qx', q[0]);
+      formula.set('qy', q[1]);
+      formula.set('dqx', dq[0]);
+      formula.set('dqy', dq[1]);
+      view.invalidate();
+    }
+    update(store.state);
+    store.subscribe((s, prev) => {
+      update(s, prev);
+      ctx.changed();
+    });
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        play: () => animator.toggle(),
+        tBack: () => store.set({ t: Math.max(0, store.state.t - 0.05) }),
+        tForward: () => store.set({ t: Math.min(1, store.state.t + 0.05) }),
+        resetView: () => view.resetView(),
+        resetState: () => store.set(initial),
+      },
+      dispose() {
+        animator.dispose();
+        play.dispose();
+        store.clear();
+        handles.dispose();
+        for (const l of labels) l.dispose();
+        for (const o of [grid, curve, arrowV0, arrowV1, arrowQ, bezierLeg, bezierP2, plot, formula, slider, bezierToggle]) o.dispose();
+        view.dispose();
+        areas.root.remove();
+      },
+    };
+  },
+});

@@ -1,0 +1,105 @@
+import { expect, type Locator, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+
+/** The test-mode hook the app installs on window (src/app/main.ts). */
+interface InbetweenHook {
+  state(id: string): Record<string, unknown> | null;
+  host(id: string): { unmount(): void; mountFromUrl(): void; setState(p: Record<string, unknown>): void } | null;
+  memory(): { geometries: number; textures: number };
+  frames(): number;
+  renderNow(): void;
+}
+declare global {
+  interface Window {
+    __inbetween: InbetweenHook;
+  }
+}
+
+/** Collects console errors and warnings and page errors from the moment it is attached. */
+export function watchConsole(page: Page): string[] {
+  const problems: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  return problems;
+}
+
+/** Wait until the stage has drawn the latest changes (two animation frames, then a synchronous draw). */
+export async function settle(page: Page): Promise<void> {
+  await page.evaluate(
+    () =>
+      new Promise<void>((resolve) => {
+        requestAnimationFrame(() => requestAnimationFrame(() => resolve()));
+      }),
+  );
+}
+
+/** URL of a widget alone (embed mode) in test mode, with extra parameters. */
+export function embedUrl(id: string, params: Record<string, string> = {}): string {
+  const q = new URLSearchParams({ embed: id, test: '1', ...params });
+  return `./?${q.toString()}`;
+}
+
+/** Open a widget in embed mode and wait until it is mounted, typeset and drawn. */
+export async function openWidget(page: Page, id: string, params: Record<string, string> = {}): Promise<Locator> {
+  await page.goto(embedUrl(id, params));
+  return waitForWidget(page, id);
+}
+
+export async function waitForWidget(page: Page, id: string): Promise<Locator> {
+  const frame = page.locator(`[data-widget="${id}"]`);
+  await expect(frame.locator('.ib-view-host').first()).toBeVisible();
+  await page.waitForFunction((wid) => window.__inbetween?.state(wid) != null, id);
+  await page.evaluate(() => document.fonts.ready.then(() => undefined));
+  await page.waitForFunction(() => window.__inbetween.frames() > 0);
+  await settle(page);
+  return frame;
+}
+
+/** The widget's state as the app sees it. */
+export function widgetState<T = Record<string, unknown>>(page: Page, id: string): Promise<T> {
+  return page.evaluate((wid) => window.__inbetween.state(wid), id) as Promise<T>;
+}
+
+/** Drag a handle by its DOM proxy with the mouse, by (dx, dy) CSS px, in several moves. */
+export async function dragHandle(page: Page, name: string, dx: number, dy: number, steps = 8): Promise<void> {
+  const proxy = page.locator(`[data-handle="${name}"]`).first();
+  const box = await proxy.boundingBox();
+  if (!box) throw new Error(`handle ${name} is not on screen`);
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx, y + dy, { steps });
+  await page.mouse.up();
+  await settle(page);
+}
+
+/** Number of pixels that differ (any channel by more than `tolerance`) between two PNG screenshots. */
+export function differingPixels(a: Buffer, b: Buffer, tolerance = 24): number {
+  const pa = PNG.sync.read(a);
+  const pb = PNG.sync.read(b);
+  if (pa.width !== pb.width || pa.height !== pb.height) return Math.max(pa.width * pa.height, pb.width * pb.height);
+  let n = 0;
+  for (let i = 0; i < pa.data.length; i += 4) {
+    if (
+      Math.abs(pa.data[i] - pb.data[i]) > tolerance ||
+      Math.abs(pa.data[i + 1] - pb.data[i + 1]) > tolerance ||
+      Math.abs(pa.data[i + 2] - pb.data[i + 2]) > tolerance
+    ) {
+      n++;
+    }
+  }
+  return n;
+}
+
+/** Number of "ink" pixels (dark, like the curve) in a PNG screenshot. */
+export function darkPixels(png: Buffer, threshold = 90): number {
+  const p = PNG.sync.read(png);
+  let n = 0;
+  for (let i = 0; i < p.data.length; i += 4) {
+    if (p.data[i] < threshold && p.data[i + 1] < threshold && p.data[i + 2] < threshold) n++;
+  }
+  return n;
+}

@@ -1,0 +1,58 @@
+import { describe, expect, it } from 'vitest';
+import { fc, test } from '@fast-check/vitest';
+import { bool, choice, defaults, num, parseState, serializeState, vec2 } from '../../src/app/state-schema';
+
+const schema = {
+  p0: vec2(-4, -1.5, { min: -50, max: 50 }),
+  t: num(0.35, { min: 0, max: 1 }),
+  bezier: bool(true),
+  ends: choice(['duplicate', 'reflect', 'none'], 'reflect'),
+};
+
+const from = (params: Record<string, string>) => (k: string) => (k in params ? params[k] : null);
+
+describe('URL state codec', () => {
+  it('uses the defaults when no parameter is given', () => {
+    const { state, problems } = parseState(schema, from({}));
+    expect(state).toEqual({ p0: [-4, -1.5], t: 0.35, bezier: true, ends: 'reflect' });
+    expect(problems).toEqual([]);
+  });
+
+  it('reads well-formed values', () => {
+    const { state, problems } = parseState(schema, from({ p0: '1.5,-2', t: '0.8', bezier: '0', ends: 'none' }));
+    expect(state).toEqual({ p0: [1.5, -2], t: 0.8, bezier: false, ends: 'none' });
+    expect(problems).toEqual([]);
+  });
+
+  it('replaces each malformed value by its default and says so, keeping the good ones', () => {
+    const { state, problems } = parseState(schema, from({ p0: 'abc', t: '7', bezier: 'yes', ends: 'x', extra: '1' }));
+    expect(state).toEqual(defaults(schema));
+    expect(problems).toHaveLength(4);
+    expect(problems[0]).toContain('p0=abc');
+    expect(problems[1]).toContain('between 0 and 1');
+    const partial = parseState(schema, from({ p0: '1,2,3', t: '0.5' }));
+    expect(partial.state.t).toBe(0.5);
+    expect(partial.state.p0).toEqual([-4, -1.5]);
+    expect(partial.problems).toHaveLength(1);
+  });
+
+  it('rejects non-finite and half-numeric input', () => {
+    for (const bad of ['NaN,1', 'Infinity,0', '1e999,0', '1,', ',1', '0x10,1', '1 2', '1,2abc']) {
+      expect(parseState(schema, from({ p0: bad })).problems).toHaveLength(1);
+    }
+  });
+
+  test.prop([fc.tuple(fc.double({ min: -50, max: 50, noNaN: true }), fc.double({ min: -50, max: 50, noNaN: true })), fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean()])(
+    'serialize then parse round-trips to 3 decimals',
+    ([x, y], t, b) => {
+      const state = { p0: [x, y], t, bezier: b, ends: 'none' };
+      const pairs = Object.fromEntries(serializeState(schema, state));
+      const back = parseState(schema, from(pairs));
+      expect(back.problems).toEqual([]);
+      expect(Math.abs(back.state.p0[0] - x)).toBeLessThanOrEqual(5e-4 + 1e-12);
+      expect(Math.abs(back.state.p0[1] - y)).toBeLessThanOrEqual(5e-4 + 1e-12);
+      expect(Math.abs(back.state.t - t)).toBeLessThanOrEqual(5e-4);
+      expect(back.state.bezier).toBe(b);
+    },
+  );
+});
