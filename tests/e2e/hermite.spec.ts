@@ -227,3 +227,49 @@ test.describe('hermite widget on the lecture page', () => {
     expect(problems).toEqual([]);
   });
 });
+
+test.describe('stage behaviour', () => {
+  test('renders on demand: no frames while nothing changes', async ({ page }) => {
+    await openWidget(page, 'hermite');
+    const f0 = await page.evaluate(() => window.__inbetween.frames());
+    await page.waitForTimeout(400);
+    expect(await page.evaluate(() => window.__inbetween.frames())).toBe(f0);
+    await page.locator('[data-handle="p0"]').focus();
+    await page.keyboard.press('ArrowUp');
+    await settle(page);
+    expect(await page.evaluate(() => window.__inbetween.frames())).toBeGreaterThan(f0);
+  });
+
+  test('a touch drag moves a handle (Pointer Events from a touchscreen)', async ({ page }) => {
+    await openWidget(page, 'hermite');
+    const s0 = await widgetState<{ p1: number[] }>(page, 'hermite');
+    const box = (await page.locator('[data-handle="p1"]').boundingBox())!;
+    const x = box.x + box.width / 2;
+    const y = box.y + box.height / 2;
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+    for (let i = 1; i <= 6; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x + i * 10, y: y - i * 8 }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await settle(page);
+    const s1 = await widgetState<{ p1: number[] }>(page, 'hermite');
+    expect(s1.p1[0]).toBeGreaterThan(s0.p1[0] + 0.5);
+    expect(s1.p1[1]).toBeGreaterThan(s0.p1[1] + 0.4);
+  });
+});
+
+test.describe('high-DPI and resizing', () => {
+  test.use({ deviceScaleFactor: 2, viewport: { width: 900, height: 640 } });
+  test('the canvas has devicePixelRatio × CSS pixels and follows a resize', async ({ page }) => {
+    const frame = await openWidget(page, 'hermite');
+    const size = () => page.evaluate(() => { const c = document.querySelector('canvas')!; return [c.width, c.height, document.documentElement.clientWidth, document.documentElement.clientHeight]; });
+    let [w, h, cw, ch] = await size();
+    expect(w).toBe(cw * 2);
+    expect(h).toBe(ch * 2);
+    await page.setViewportSize({ width: 1100, height: 700 });
+    await settle(page);
+    await settle(page);
+    [w, h, cw, ch] = await size();
+    expect([w, h]).toEqual([cw * 2, ch * 2]);
+    expect(darkPixels(await frame.locator('.ib-view-host').first().screenshot())).toBeGreaterThan(800);
+  });
+});
