@@ -106,17 +106,52 @@ export class PiecewiseCubic implements Spline {
     const segs = this.segmentCount;
     const c = this.coefficients;
     const last = n - 1;
-    // Plain counting loop, locals only: no closures, no arrays, nothing allocated per sample.
-    for (let k = 0; k < n; k++) {
-      const u = (k * segs) / last; // exact 0 and segmentCount at the ends
-      let seg = Math.floor(u);
-      if (seg >= segs) seg = segs - 1;
-      const t = u - seg;
-      const base = 4 * seg * dim;
-      const o = k * dim;
-      for (let j = 0; j < dim; j++) {
-        const i = base + j;
-        out[o + j] = ((c[i] * t + c[i + dim]) * t + c[i + 2 * dim]) * t + c[i + 3 * dim];
+    const step = segs / last;
+    // Walk the segments in order; sample k has u = k·segmentCount/(n − 1) and goes to the segment
+    // containing u (the right-hand one at a joint, the last one at the very end). Coefficients are
+    // read into locals once per segment; the inner loop is Horner's rule on locals only — no closures,
+    // no arrays, nothing allocated.
+    let k = 0;
+    for (let s = 0; s < segs; s++) {
+      const end = s + 1;
+      const open = s < segs - 1; // the last segment also takes u = segmentCount
+      const base = 4 * s * dim;
+      if (dim === 3) {
+        const ax = c[base], ay = c[base + 1], az = c[base + 2];
+        const bx = c[base + 3], by = c[base + 4], bz = c[base + 5];
+        const cx = c[base + 6], cy = c[base + 7], cz = c[base + 8];
+        const dx = c[base + 9], dy = c[base + 10], dz = c[base + 11];
+        for (; k < n; k++) {
+          const u = k === last ? segs : k * step;
+          if (open && u >= end) break;
+          const t = u - s;
+          const o = 3 * k;
+          out[o] = ((ax * t + bx) * t + cx) * t + dx;
+          out[o + 1] = ((ay * t + by) * t + cy) * t + dy;
+          out[o + 2] = ((az * t + bz) * t + cz) * t + dz;
+        }
+      } else if (dim === 2) {
+        const ax = c[base], ay = c[base + 1], bx = c[base + 2], by = c[base + 3];
+        const cx = c[base + 4], cy = c[base + 5], dx = c[base + 6], dy = c[base + 7];
+        for (; k < n; k++) {
+          const u = k === last ? segs : k * step;
+          if (open && u >= end) break;
+          const t = u - s;
+          const o = 2 * k;
+          out[o] = ((ax * t + bx) * t + cx) * t + dx;
+          out[o + 1] = ((ay * t + by) * t + cy) * t + dy;
+        }
+      } else {
+        for (; k < n; k++) {
+          const u = k === last ? segs : k * step;
+          if (open && u >= end) break;
+          const t = u - s;
+          const o = dim * k;
+          for (let j = 0; j < dim; j++) {
+            const i = base + j;
+            out[o + j] = ((c[i] * t + c[i + dim]) * t + c[i + 2 * dim]) * t + c[i + 3 * dim];
+          }
+        }
       }
     }
     return out;

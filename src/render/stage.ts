@@ -78,10 +78,6 @@ export class Stage {
     return this.renderer !== null;
   }
 
-  get isContextLost(): boolean {
-    return this.contextLost;
-  }
-
   /** Number of frames drawn so far (tests use it to check on-demand rendering). */
   get frames(): number {
     return this.frameCount;

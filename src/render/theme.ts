@@ -5,7 +5,6 @@
 export interface Theme {
   readonly name: 'default' | 'projector';
   readonly background: string;
-  readonly grid: string;
   readonly gridMajor: string;
   readonly axis: string;
   readonly text: string;
@@ -20,13 +19,11 @@ export interface Theme {
   readonly gridWidth: number;
   /** Drawn radius of a handle disc, CSS px (the DOM hit target is larger, see HIT_RADIUS_PX). */
   readonly handleRadius: number;
-  readonly fontSize: number;
 }
 
 export const DEFAULT_THEME: Theme = {
   name: 'default',
   background: '#ffffff',
-  grid: '#eef0f4',
   gridMajor: '#d9dde5',
   axis: '#9aa3b2',
   text: '#1d2430',
@@ -47,13 +44,11 @@ export const DEFAULT_THEME: Theme = {
   auxWidth: 2,
   gridWidth: 1,
   handleRadius: 8,
-  fontSize: 15,
 };
 
 export const PROJECTOR_THEME: Theme = {
   ...DEFAULT_THEME,
   name: 'projector',
-  grid: '#e3e6ec',
   gridMajor: '#b8bfcc',
   axis: '#4b5563',
   text: '#000000',
@@ -72,7 +67,6 @@ export const PROJECTOR_THEME: Theme = {
   auxWidth: 3.5,
   gridWidth: 1.5,
   handleRadius: 11,
-  fontSize: 20,
 };
 
 /** Minimum radius of a handle's pointer target, CSS px (touch guidelines ask for ≥ 24 px). */

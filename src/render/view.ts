@@ -7,7 +7,6 @@ import {
   Scene,
   Vector2,
   Vector3,
-  type Camera,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Stage } from './stage';
@@ -120,10 +119,6 @@ export class View {
     ro.observe(element);
     this.cleanups.push(() => ro.disconnect());
     this.detach = stage.addView(this);
-  }
-
-  get camera3D(): Camera {
-    return this.camera;
   }
 
   /** Ask the stage for a frame. */

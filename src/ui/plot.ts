@@ -20,6 +20,8 @@ export interface PlotOptions {
   /** Dragging (or clicking) in the plot moves the cursor: the linked parameter. */
   readonly onScrub?: (x: number) => void;
   readonly samples?: number;
+  /** Stroke width of the series, CSS px (the theme's auxiliary line width). */
+  readonly lineWidth?: number;
 }
 
 const MARGIN = { left: 38, right: 12, top: 10, bottom: 26 };
@@ -64,7 +66,7 @@ export class Plot {
     this.axes = el('g', { class: 'ib-plot-axes' });
     this.svg.appendChild(this.axes);
     for (const s of options.series) {
-      const line = el('polyline', { fill: 'none', stroke: s.color, 'stroke-width': 2.5, 'stroke-linejoin': 'round' });
+      const line = el('polyline', { fill: 'none', stroke: s.color, 'stroke-width': options.lineWidth ?? 2.5, 'stroke-linejoin': 'round' });
       this.lines.push(line);
       this.svg.appendChild(line);
     }

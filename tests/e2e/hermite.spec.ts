@@ -273,3 +273,21 @@ test.describe('high-DPI and resizing', () => {
     expect(darkPixels(await frame.locator('.ib-view-host').first().screenshot())).toBeGreaterThan(800);
   });
 });
+
+test.describe('projector theme', () => {
+  test('draws thicker, darker lines and survives a switch with its state', async ({ page }) => {
+    const frame = await openWidget(page, 'hermite');
+    const normal = darkPixels(await frame.locator('.ib-view-host').first().screenshot());
+    await page.locator('[data-handle="p0"]').focus();
+    await page.keyboard.press('Shift+ArrowUp');
+    const state = await widgetState<{ p0: number[] }>(page, 'hermite');
+    await page.keyboard.press('h'); // the projector shortcut: remounts with the same state
+    await expect(page.locator('html')).toHaveAttribute('data-theme', 'projector');
+    await waitForWidget(page, 'hermite');
+    expect(await widgetState<{ p0: number[] }>(page, 'hermite')).toEqual(state);
+    const projector = darkPixels(await frame.locator('.ib-view-host').first().screenshot());
+    expect(projector).toBeGreaterThan(normal * 1.3);
+    expect(new URL(page.url()).searchParams.get('theme')).toBe('projector');
+    await expect(page).toHaveScreenshot('hermite-projector.png');
+  });
+});

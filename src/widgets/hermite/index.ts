@@ -58,14 +58,14 @@ export default defineWidget({
     const arrowQ = new Arrow(view, theme.symbol.q, theme.auxWidth);
     const bezierLeg = new ThickLine(view, 2, { color: theme.symbol.ghost, width: 1.5, opacity: 0.8 });
     const bezierP2 = new Disc(view, theme.symbol.ghost, theme.handleRadius * 0.6, { hollow: true });
-    const labels = [
-      new Label(view, '\\mathbf{p}_0', { color: theme.symbol.p0, offset: [-14, 18], className: 'ib-label-end' }),
-      new Label(view, '\\mathbf{p}_1', { color: theme.symbol.p1, offset: [12, 18] }),
-      new Label(view, '\\tfrac{1}{3}\\mathbf{v}_0', { color: theme.symbol.v0, offset: [12, -14] }),
-      new Label(view, '\\tfrac{1}{3}\\mathbf{v}_1', { color: theme.symbol.v1, offset: [12, -14] }),
-      new Label(view, '\\mathbf{Q}(t)', { color: theme.symbol.q, offset: [12, 16] }),
-      new Label(view, 'P_2', { color: theme.symbol.ghost, offset: [10, -12] }),
-    ];
+    const labels = {
+      p0: new Label(view, '\\mathbf{p}_0', { color: theme.symbol.p0, offset: [-14, 18], className: 'ib-label-end' }),
+      p1: new Label(view, '\\mathbf{p}_1', { color: theme.symbol.p1, offset: [12, 18] }),
+      v0: new Label(view, '\\tfrac{1}{3}\\mathbf{v}_0', { color: theme.symbol.v0, offset: [12, -14] }),
+      v1: new Label(view, '\\tfrac{1}{3}\\mathbf{v}_1', { color: theme.symbol.v1, offset: [12, -14] }),
+      q: new Label(view, '\\mathbf{Q}(t)', { color: theme.symbol.q, offset: [12, 16] }),
+      p2: new Label(view, 'P_2', { color: theme.symbol.ghost, offset: [10, -12] }),
+    };
 
     let spline: Spline = hermiteSpline([store.state.p0, store.state.p1], [store.state.v0, store.state.v1]);
     const q = [0, 0];
@@ -103,18 +103,18 @@ export default defineWidget({
       yDomain: [-0.25, 1.05],
       series: basisNames.map((n, i) => ({ tex: `H_{${n}}(t)`, label: `H ${n.replace('_', '')}`, color: basisColors[i] })),
       onScrub: (t) => store.set({ t }),
+      lineWidth: theme.auxWidth + 0.5,
     });
     const w = [0, 0, 0, 0];
     for (let i = 0; i < 4; i++) plot.setSeriesFunction(i, (t) => basisWeights(HERMITE, t, w)[i]);
 
     // ---- 3. Formula view -----------------------------------------------------------------------
-    const G = '\\begin{bmatrix} \\mathbf{p}_0 \\\\ \\mathbf{p}_1 \\\\ \\mathbf{v}_0 \\\\ \\mathbf{v}_1 \\end{bmatrix}';
     const formula = new Formula(
       areas.formula,
       [
         '\\begin{aligned}',
-        `\\mathbf{Q}(t) &= \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot ${texMatrix(HERMITE)} \\cdot ${G} \\\\[4pt]`,
-        `&= \\begin{bmatrix} ${texCell('t3')} & ${texCell('t2')} & ${texCell('t1')} & 1 \\end{bmatrix} \\cdot M_H \\cdot ${texCellMatrix('g', 4, 2)} = \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix} \\\\[4pt]`,
+        `\\mathbf{Q}(t) &= \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot M_H \\cdot \\begin{bmatrix} \\mathbf{p}_0 & \\mathbf{p}_1 & \\mathbf{v}_0 & \\mathbf{v}_1 \\end{bmatrix}^T \\\\[2pt]`,
+        `&= \\begin{bmatrix} ${texCell('t3')} & ${texCell('t2')} & ${texCell('t1')} & 1 \\end{bmatrix} \\cdot ${texMatrix(HERMITE)} \\cdot ${texCellMatrix('g', 4, 2)} = \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix} \\\\[2pt]`,
         `\\mathbf{Q}'(t) &= \\begin{bmatrix} ${texCell('d3')} & ${texCell('d2')} & ${texCell('d1')} & 0 \\end{bmatrix} \\cdot M_H \\cdot G = \\begin{bmatrix} ${texCell('dqx')} & ${texCell('dqy')} \\end{bmatrix}`,
         '\\end{aligned}',
       ].join(' '),
@@ -169,11 +169,11 @@ export default defineWidget({
         arrowV1.set(s.p1, tip1);
         bezierLeg.setSegment(s.p1, p2);
         bezierP2.setPosition(p2);
-        labels[0].setPosition(s.p0);
-        labels[1].setPosition(s.p1);
-        labels[2].setPosition(tip0);
-        labels[3].setPosition(tip1);
-        labels[5].setPosition(p2);
+        labels.p0.setPosition(s.p0);
+        labels.p1.setPosition(s.p1);
+        labels.v0.setPosition(tip0);
+        labels.v1.setPosition(tip1);
+        labels.p2.setPosition(p2);
         const rows = [s.p0, s.p1, s.v0, s.v1];
         for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) formula.set(`g${r}${c}`, rows[r][c]);
         const still = [Math.hypot(s.v0[0], s.v0[1]) < 1e-9 ? '$\\mathbf{v}_0 = 0$: the curve leaves $\\mathbf{p}_0$ at rest. ' : '', Math.hypot(s.v1[0], s.v1[1]) < 1e-9 ? '$\\mathbf{v}_1 = 0$: the curve arrives at $\\mathbf{p}_1$ at rest.' : ''].join('');
@@ -185,10 +185,10 @@ export default defineWidget({
       qTip[0] = q[0] + dq[0] * ARROW_SCALE;
       qTip[1] = q[1] + dq[1] * ARROW_SCALE;
       arrowQ.set(q, qTip);
-      labels[4].setPosition(q);
+      labels.q.setPosition(q);
       bezierLeg.visible = s.bezier;
       bezierP2.visible = s.bezier;
-      labels[5].visible = s.bezier;
+      labels.p2.visible = s.bezier;
       bezierToggle.set(s.bezier);
       slider.set(s.t);
       plot.setCursor(s.t, basisWeights(HERMITE, s.t, row));
@@ -225,7 +225,7 @@ export default defineWidget({
         play.dispose();
         store.clear();
         handles.dispose();
-        for (const l of labels) l.dispose();
+        for (const l of Object.values(labels)) l.dispose();
         for (const o of [grid, curve, arrowV0, arrowV1, arrowQ, bezierLeg, bezierP2, plot, formula, slider, bezierToggle]) o.dispose();
         view.dispose();
         areas.root.remove();
