@@ -3,6 +3,7 @@ import type { Theme } from '../render/theme';
 import type { WidgetEntry } from '../widgets/registry';
 import type { WidgetInstance, WidgetModule } from '../widgets/types';
 import type { ActionName } from '../ui/shortcuts';
+import { seededRandom } from '../core/random';
 import { parseState, serializeState, type Schema } from './state-schema';
 import { embedUrl, readParam, writeWidgetParams } from './url';
 
@@ -92,6 +93,7 @@ export class WidgetHost {
         theme: this.options.theme,
         embed: this.options.embed,
         testMode: this.options.testMode,
+        random: this.options.testMode ? seededRandom(1) : Math.random,
         initial: state as never,
         changed: () => this.scheduleWrite(),
       }) as WidgetInstance<Schema>;

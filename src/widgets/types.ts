@@ -11,6 +11,8 @@ export interface WidgetContext<S extends Schema> {
   readonly embed: boolean;
   /** Test mode: no autoplay, fixed time step, seeded randomness. */
   readonly testMode: boolean;
+  /** Uniform random numbers in [0, 1): seeded (repeatable) in test mode, Math.random otherwise. */
+  readonly random: () => number;
   /** The starting state, already read from the URL (bad values replaced by defaults). */
   readonly initial: StateOf<S>;
   /** Tell the app the state changed (it writes the URL). */

@@ -228,6 +228,21 @@ test.describe('hermite widget on the lecture page', () => {
   });
 });
 
+test.describe('animation', () => {
+  test('play advances t frame by frame (fixed step in test mode) and pause stops it', async ({ page }) => {
+    const frame = await openWidget(page, 'hermite', { t: '0' });
+    const play = frame.getByRole('button', { name: /play t/i });
+    await play.click();
+    await expect.poll(async () => (await widgetState<HermiteState>(page, 'hermite')).t).toBeGreaterThan(0.05);
+    await frame.getByRole('button', { name: /pause t/i }).click();
+    const t1 = (await widgetState<HermiteState>(page, 'hermite')).t;
+    await page.waitForTimeout(300);
+    expect((await widgetState<HermiteState>(page, 'hermite')).t).toBe(t1);
+    // 1/60 s per frame over a 3 s pass: t is a whole number of steps of 1/180.
+    expect(Math.abs(t1 * 180 - Math.round(t1 * 180))).toBeLessThan(1e-6);
+  });
+});
+
 test.describe('stage behaviour', () => {
   test('renders on demand: no frames while nothing changes', async ({ page }) => {
     await openWidget(page, 'hermite');
