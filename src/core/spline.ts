@@ -29,9 +29,6 @@ export interface Spline {
   segmentCoefficients(segment: number, out?: number[][]): number[][];
 }
 
-// Where locate() leaves the local parameter; module-level so the hot path allocates nothing.
-let locatedT = 0;
-
 /**
  * The one Spline implementation: every curve kind is converted once, at construction, to power
  * coefficients per segment, stored flat — segment s, coefficient k (0 = a … 3 = d), component j at
@@ -50,28 +47,21 @@ export class PiecewiseCubic implements Spline {
     this.coefficients = coefficients;
   }
 
-  /** Segment index of u (clamped or wrapped); the local t goes to `locatedT`. */
-  private locate(u: number): number {
+  /** u clamped to [0, segmentCount] (open) or wrapped into [0, segmentCount) (closed). */
+  private wrap(u: number): number {
     const n = this.segmentCount;
-    let w: number;
-    if (this.closed) {
-      w = u % n;
-      if (w < 0) w += n;
-      if (w >= n) w = 0; // −tiny % n + n can round up to n
-    } else {
-      w = u < 0 ? 0 : u > n ? n : u;
-    }
-    let seg = Math.floor(w);
-    if (seg >= n) seg = n - 1;
-    locatedT = w - seg;
-    return seg;
+    if (!this.closed) return u < 0 ? 0 : u > n ? n : u;
+    let w = u % n;
+    if (w < 0) w += n;
+    return w >= n ? 0 : w; // −tiny % n + n can round up to n
   }
 
   point(u: number, out?: number[]): number[] {
     assertFinite('u', u);
     const dim = this.dimension;
-    const seg = this.locate(u);
-    const t = locatedT;
+    const w = this.wrap(u);
+    const seg = w >= this.segmentCount ? this.segmentCount - 1 : Math.floor(w);
+    const t = w - seg;
     const c = this.coefficients;
     const o = out ?? new Array<number>(dim).fill(0);
     const base = 4 * seg * dim;
@@ -86,8 +76,9 @@ export class PiecewiseCubic implements Spline {
     assertFinite('u', u);
     assertOrder('order', order);
     const dim = this.dimension;
-    const seg = this.locate(u);
-    const t = locatedT;
+    const w = this.wrap(u);
+    const seg = w >= this.segmentCount ? this.segmentCount - 1 : Math.floor(w);
+    const t = w - seg;
     const c = this.coefficients;
     const o = out ?? new Array<number>(dim).fill(0);
     const base = 4 * seg * dim;
@@ -106,25 +97,23 @@ export class PiecewiseCubic implements Spline {
     const segs = this.segmentCount;
     const c = this.coefficients;
     const last = n - 1;
-    const step = segs / last;
-    // Walk the segments in order; sample k has u = k·segmentCount/(n − 1) and goes to the segment
-    // containing u (the right-hand one at a joint, the last one at the very end). Coefficients are
-    // read into locals once per segment; the inner loop is Horner's rule on locals only — no closures,
-    // no arrays, nothing allocated.
+    // Sample k sits at u = k·segs/last, in segment s = ⌊k·segs/last⌋ (the last segment also takes
+    // u = segs). Everything is decided in exact integer arithmetic: segment s takes k up to
+    // ⌈(s + 1)·last/segs⌉ − 1 and t = (k·segs − s·last)/last, so the end samples are exact.
+    // Coefficients go into locals once per segment and the inner loop is Horner's rule on locals:
+    // no closures, no arrays, no number boxing (the bench measures the heap) — nothing allocated.
     let k = 0;
     for (let s = 0; s < segs; s++) {
-      const end = s + 1;
-      const open = s < segs - 1; // the last segment also takes u = segmentCount
+      const kEnd = s === segs - 1 ? n : Math.floor(((s + 1) * last + segs - 1) / segs);
+      const offset = s * last;
       const base = 4 * s * dim;
       if (dim === 3) {
         const ax = c[base], ay = c[base + 1], az = c[base + 2];
         const bx = c[base + 3], by = c[base + 4], bz = c[base + 5];
         const cx = c[base + 6], cy = c[base + 7], cz = c[base + 8];
         const dx = c[base + 9], dy = c[base + 10], dz = c[base + 11];
-        for (; k < n; k++) {
-          const u = k === last ? segs : k * step;
-          if (open && u >= end) break;
-          const t = u - s;
+        for (; k < kEnd; k++) {
+          const t = (k * segs - offset) / last;
           const o = 3 * k;
           out[o] = ((ax * t + bx) * t + cx) * t + dx;
           out[o + 1] = ((ay * t + by) * t + cy) * t + dy;
@@ -133,19 +122,15 @@ export class PiecewiseCubic implements Spline {
       } else if (dim === 2) {
         const ax = c[base], ay = c[base + 1], bx = c[base + 2], by = c[base + 3];
         const cx = c[base + 4], cy = c[base + 5], dx = c[base + 6], dy = c[base + 7];
-        for (; k < n; k++) {
-          const u = k === last ? segs : k * step;
-          if (open && u >= end) break;
-          const t = u - s;
+        for (; k < kEnd; k++) {
+          const t = (k * segs - offset) / last;
           const o = 2 * k;
           out[o] = ((ax * t + bx) * t + cx) * t + dx;
           out[o + 1] = ((ay * t + by) * t + cy) * t + dy;
         }
       } else {
-        for (; k < n; k++) {
-          const u = k === last ? segs : k * step;
-          if (open && u >= end) break;
-          const t = u - s;
+        for (; k < kEnd; k++) {
+          const t = (k * segs - offset) / last;
           const o = dim * k;
           for (let j = 0; j < dim; j++) {
             const i = base + j;

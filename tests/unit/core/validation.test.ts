@@ -59,6 +59,7 @@ const cases: [string, () => unknown, string][] = [
   ['catmullRom with alpha NaN', () => catmullRom(G, { alpha: NaN }), 'options.alpha'],
   ['catmullRom with unknown ends', () => catmullRom(G, { ends: 'mirror' as 'none' }), 'options.ends'],
   ['catmullRom with mixed dimensions', () => catmullRom([[0, 0], [1, 1, 1]]), 'points[1]'],
+  ['catmullRom with options = null', () => catmullRom(G, null as unknown as object), 'options'],
   ['bSpline with 3 points (open)', () => bSpline(G.slice(0, 3)), 'points'],
   ['bSpline with closed = "yes"', () => bSpline(G, { closed: 'yes' as unknown as boolean }), 'options.closed'],
   ['bezierSpline with 5 points', () => bezierSpline([...G, [4, 4]]), 'points'],

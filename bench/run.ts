@@ -1,0 +1,241 @@
+/**
+ * `npm run bench`: the curve core side by side with three.js in one run.
+ *   1. Sampling 4096 points of a 16-point Catmull-Rom: our sampleInto vs three's getPoint with a reused
+ *      target vector (both writing the same Float32Array), plus the heap growth per sampleInto call.
+ *   2. Arc length of that curve: our arcLength vs three's getLength() with arcLengthDivisions = 10000,
+ *      both errors against an independent Romberg reference.
+ * Times are medians over several timed batches after a warm-up. Ends with one JSON line (name → number).
+ */
+import { performance } from 'node:perf_hooks';
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
+import { CatmullRomCurve3, Vector3 } from 'three';
+import { arcLength, catmullRom, hermiteSpline } from '../src/core';
+import type { Spline } from '../src/core';
+import { referenceCatmullRomLength } from './reference';
+
+setFlagsFromString('--expose-gc');
+const gc = runInNewContext('gc') as () => void;
+
+const results: Record<string, number> = {};
+let sink = 0; // consumed results, so no benchmarked work can be optimised away
+
+/** Median time per call in µs: warm up, size a batch to ~25 ms, then time `runs` batches. */
+function timeUs(fn: () => void, runs = 9): number {
+  const warmEnd = performance.now() + 150;
+  let calls = 0;
+  while (performance.now() < warmEnd) {
+    fn();
+    calls++;
+  }
+  const batch = Math.max(1, Math.round((calls / 150) * 25));
+  const samples: number[] = [];
+  for (let r = 0; r < runs; r++) {
+    const t0 = performance.now();
+    for (let i = 0; i < batch; i++) fn();
+    samples.push(((performance.now() - t0) * 1000) / batch);
+  }
+  samples.sort((a, b) => a - b);
+  return samples[runs >> 1];
+}
+
+/**
+ * Heap growth in bytes per call over `calls` calls, after a full GC, minus the growth of the same
+ * measurement with 0 calls (the bookkeeping of gc/memoryUsage itself). fn must be warm. The least of
+ * 3 tries, since a background allocation (e.g. a timer) can land in one of them.
+ */
+function heapBytesPerCall(fn: () => void, calls: number): number {
+  const grow = (count: number) => {
+    gc();
+    const before = process.memoryUsage().heapUsed;
+    for (let i = 0; i < count; i++) fn();
+    return process.memoryUsage().heapUsed - before;
+  };
+  const tries = [0, 1, 2].map(() => (grow(calls) - grow(0)) / calls);
+  return Math.max(0, Math.min(...tries));
+}
+
+// 16 points on a wobbly 3D path, deterministic (mulberry32).
+function makePoints(seed: number, n: number): number[][] {
+  let a = seed >>> 0;
+  const rand = () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = Math.imul(a ^ (a >>> 15), a | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+  return Array.from({ length: n }, (_, i) => [i - n / 2 + rand(), 6 * Math.sin(i * 0.9) + rand(), 4 * Math.cos(i * 0.7) + rand()]);
+}
+
+const POINTS = makePoints(2024, 16);
+const N = 4096;
+const rows: string[][] = [];
+const fmt = (x: number, digits = 3) => (Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-2 && x !== 0) ? x.toExponential(digits - 1) : x.toPrecision(digits));
+
+for (const [label, alpha, type] of [['uniform', 0, 'catmullrom'], ['centripetal', 0.5, 'centripetal']] as const) {
+  const ours: Spline = catmullRom(POINTS, { alpha, ends: 'reflect' });
+  const theirs = new CatmullRomCurve3(POINTS.map((p) => new Vector3(...p)), false, type, 0.5);
+
+  // --- 1. sampling 4096 points ---
+  const bufOurs = new Float32Array(3 * N), bufThree = new Float32Array(3 * N);
+  const target = new Vector3();
+  const sampleOurs = () => {
+    ours.sampleInto(bufOurs, N);
+    sink += bufOurs[7];
+  };
+  const sampleThree = () => {
+    for (let k = 0; k < N; k++) {
+      theirs.getPoint(k / (N - 1), target);
+      bufThree[3 * k] = target.x;
+      bufThree[3 * k + 1] = target.y;
+      bufThree[3 * k + 2] = target.z;
+    }
+    sink += bufThree[7];
+  };
+  const tOurs = timeUs(sampleOurs), tThree = timeUs(sampleThree);
+  let maxDiff = 0;
+  for (let i = 0; i < bufOurs.length; i++) maxDiff = Math.max(maxDiff, Math.abs(bufOurs[i] - bufThree[i]));
+  // Heap growth of sampleInto alone (no bench bookkeeping in the loop).
+  const sampleOnly = () => ours.sampleInto(bufOurs, N);
+  sampleOnly();
+  const heap = heapBytesPerCall(sampleOnly, 2000);
+  rows.push([`sample ${N} pts (${label})`, fmt(tOurs), fmt(tThree), fmt(tThree / tOurs) + '×', `max |Δ| vs three ${fmt(maxDiff)}; heap +${fmt(heap)} B/call`]);
+  results[`sample_${label}_ours_us`] = tOurs;
+  results[`sample_${label}_three_us`] = tThree;
+  results[`sample_${label}_speedup`] = tThree / tOurs;
+  results[`sample_${label}_max_diff_vs_three`] = maxDiff;
+  results[`sample_${label}_heap_bytes_per_call`] = heap;
+
+  // --- 2. arc length ---
+  const reference = referenceCatmullRomLength(POINTS, alpha);
+  let lengthOurs = 0, lengthThree = 0;
+  const lenOurs = () => {
+    lengthOurs = arcLength(ours).length;
+    sink += lengthOurs;
+  };
+  theirs.arcLengthDivisions = 10000;
+  const lenThree = () => {
+    theirs.updateArcLengths(); // recomputes the 10000-chord table (getLength alone would hit the cache)
+    lengthThree = theirs.getLength();
+    sink += lengthThree;
+  };
+  const aOurs = timeUs(lenOurs), aThree = timeUs(lenThree, 7);
+  const errOurs = Math.abs(lengthOurs - reference), errThree = Math.abs(lengthThree - reference);
+  rows.push([
+    `arc length (${label})`,
+    fmt(aOurs),
+    fmt(aThree),
+    fmt(aThree / aOurs) + '×',
+    `ref ${reference.toPrecision(15)}; err ours ${fmt(errOurs)} (rel ${fmt(errOurs / reference)}), three ${fmt(errThree)} (rel ${fmt(errThree / reference)})`,
+  ]);
+  results[`arclength_${label}_ours_us`] = aOurs;
+  results[`arclength_${label}_three_us`] = aThree;
+  results[`arclength_${label}_speedup`] = aThree / aOurs;
+  results[`arclength_${label}_reference`] = reference;
+  results[`arclength_${label}_ours_abs_error`] = errOurs;
+  results[`arclength_${label}_ours_rel_error`] = errOurs / reference;
+  results[`arclength_${label}_three_abs_error`] = errThree;
+  results[`arclength_${label}_three_rel_error`] = errThree / reference;
+
+  // --- single evaluations (context for the widgets) ---
+  const out = [0, 0, 0];
+  let u = 0;
+  const pointOurs = () => {
+    u = u >= 14.9 ? 0 : u + 0.0137;
+    ours.point(u, out);
+    sink += out[0];
+  };
+  let t = 0;
+  const pointThree = () => {
+    t = t >= 0.99 ? 0 : t + 0.0137 / 15;
+    theirs.getPoint(t, target);
+    sink += target.x;
+  };
+  const pOurs = timeUs(pointOurs), pThree = timeUs(pointThree);
+  const pointOnly = () => ours.point(7.3, out);
+  pointOnly();
+  const pointHeap = heapBytesPerCall(pointOnly, 100000);
+  rows.push([`one point (${label})`, fmt(pOurs), fmt(pThree), fmt(pThree / pOurs) + '×', `point(u, out) vs getPoint(t, target); heap +${fmt(pointHeap)} B/call`]);
+  results[`point_${label}_ours_us`] = pOurs;
+  results[`point_${label}_three_us`] = pThree;
+  results[`point_${label}_heap_bytes_per_call`] = pointHeap;
+
+  // --- constant-speed queries (what an animation calls per frame) ---
+  const table = arcLength(ours);
+  let s = 0;
+  const uAtOnce = () => {
+    s = s >= table.length ? 0 : s + 0.377;
+    sink += table.uAt(s);
+  };
+  const tUAt = timeUs(uAtOnce);
+  const uAtOnly = () => table.uAt(31.4);
+  const distOnly = () => table.distanceAt(7.3);
+  uAtOnly();
+  distOnly();
+  const uAtHeap = heapBytesPerCall(uAtOnly, 20000);
+  const distHeap = heapBytesPerCall(distOnly, 20000);
+  rows.push([`uAt(distance) (${label})`, fmt(tUAt), '—', '—', `heap +${fmt(uAtHeap)} B/call; distanceAt heap +${fmt(distHeap)} B/call`]);
+  results[`uat_${label}_ours_us`] = tUAt;
+  results[`uat_${label}_heap_bytes_per_call`] = uAtHeap;
+  results[`distanceat_${label}_heap_bytes_per_call`] = distHeap;
+}
+
+// The Hermite widget's drag loop: build one segment, sample 256 points.
+const drag = new Float32Array(3 * 256);
+let wiggle = 0;
+const dragOnce = () => {
+  wiggle = (wiggle + 0.01) % 1;
+  hermiteSpline([[0, 0, 0], [4, 1, wiggle]], [[3, 3, 0], [2, -4, 1]]).sampleInto(drag, 256);
+  sink += drag[5];
+};
+const tDrag = timeUs(dragOnce);
+rows.push(['hermiteSpline + sampleInto 256', fmt(tDrag), '—', '—', 'per drag event in the Hermite widget']);
+results.hermite_drag_us = tDrag;
+
+// A control for the heap measurement: one array per point must show up (~tens of bytes per point).
+const spline = catmullRom(POINTS);
+const allocating = () => {
+  for (let k = 0; k < N; k++) sink += spline.point((k * 15) / (N - 1))[0];
+};
+allocating();
+const controlHeap = heapBytesPerCall(allocating, 20);
+results.control_allocating_heap_bytes_per_call = controlHeap;
+// A second control: any non-inlined call returning a fractional number boxes it (a 16-byte HeapNumber);
+// uAt and distanceAt return numbers, so this is their floor.
+let x = 0.5;
+const returnsDouble = (y: number) => y * 1.0000001;
+const boxing = () => {
+  x = returnsDouble(x) - x + 0.5;
+};
+for (let i = 0; i < 1e5; i++) boxing();
+const boxingHeap = heapBytesPerCall(boxing, 20000);
+results.control_double_return_heap_bytes_per_call = boxingHeap;
+
+const met =
+  results.sample_uniform_speedup >= 10 &&
+  results.sample_centripetal_speedup >= 10 &&
+  results.arclength_uniform_speedup > 1 &&
+  results.arclength_centripetal_speedup > 1 &&
+  results.arclength_uniform_ours_abs_error < results.arclength_uniform_three_abs_error &&
+  results.arclength_centripetal_ours_abs_error < results.arclength_centripetal_three_abs_error &&
+  results.arclength_uniform_ours_rel_error <= 1e-9 &&
+  results.arclength_centripetal_ours_rel_error <= 1e-9 &&
+  Math.abs(results.sample_uniform_heap_bytes_per_call) < 1 &&
+  Math.abs(results.sample_centripetal_heap_bytes_per_call) < 1;
+results.targets_met = met ? 1 : 0;
+
+// --- report ---
+const header = ['benchmark', 'ours µs', 'three µs', 'three/ours', 'notes'];
+const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
+const line = (cells: string[]) => cells.map((c, i) => (i === 0 || i === 4 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join('  ');
+console.log(`Inbetween curve core vs three.js ${'(node ' + process.version + ')'}`);
+console.log(line(header));
+console.log(widths.map((w) => '─'.repeat(w)).join('  '));
+for (const r of rows) console.log(line(r));
+console.log(`heap control (allocating point(u) × ${N}): +${fmt(controlHeap)} B/call, so the sampleInto figure can see allocation`);
+console.log(`heap control (a call returning a double, boxed by V8): +${fmt(boxingHeap)} B/call — the floor for uAt/distanceAt`);
+console.log(
+  `targets (sampling ≥ 10×, zero heap growth; arc length faster, more accurate, ≤ 1e-9 relative): ${met ? 'met' : 'NOT MET'}` +
+    ` (checksum ${Number.isFinite(sink) ? 'ok' : 'bad'})`,
+);
+console.log(JSON.stringify(results));
