@@ -149,6 +149,8 @@ export class View {
   }
 
   beforeRender(): void {
+    // Orbit controls move the camera without updating its matrices; overlays project with them.
+    this.camera.updateMatrixWorld();
     for (const fn of this.renderListeners) fn(this);
   }
 
