@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bSpline, bezierPoint, bezierSpline, continuity, hermite, hermiteSpline, naturalSpline } from '../../../src/core';
+import { bSpline, bezierPoint, bezierSpline, catmullRom, continuity, hermite, hermiteSpline, naturalSpline } from '../../../src/core';
 import { point, points, prop, randomPoints, sub, unit } from './helpers';
 
 describe('naturalSpline', () => {
@@ -180,6 +180,19 @@ describe('Spline parameter handling and sampling', () => {
     expect(f64.subarray(0, 3)).toBeVec(s.point(0));
     expect(f64.subarray(3 * n - 3)).toBeVec(s.point(s.segmentCount));
   });
+
+  prop([fc.integer({ min: 1, max: 4 }), fc.integer({ min: 4, max: 12 }), fc.integer({ min: 2, max: 70 }), fc.boolean()])(
+    'sampleInto equals point(k·segmentCount/(n − 1)) for any dimension, segment count and n, open or closed',
+    (dim, count, n, closed) => {
+      const s = catmullRom(randomPoints(count * dim + n, count, dim), { closed });
+      const out = new Float64Array(n * dim);
+      s.sampleInto(out, n);
+      for (let k = 0; k < n; k++) {
+        expect(out.subarray(k * dim, (k + 1) * dim)).toBeVec(s.point((k * s.segmentCount) / (n - 1)), 1e-12);
+      }
+      if (closed) expect(out.subarray((n - 1) * dim)).toBeVec(out.subarray(0, dim), 1e-12);
+    },
+  );
 
   it('sampleInto rejects a too-short buffer or n < 2', () => {
     const s = naturalSpline(P);
