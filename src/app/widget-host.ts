@@ -3,7 +3,7 @@ import type { Theme } from '../render/theme';
 import type { WidgetEntry } from '../widgets/registry';
 import type { WidgetInstance, WidgetModule } from '../widgets/types';
 import type { ActionName } from '../ui/shortcuts';
-import { seededRandom } from '../core/random';
+import { seededRandom } from '../core';
 import { parseState, serializeState, type Schema } from './state-schema';
 import { embedUrl, readParam, writeWidgetParams } from './url';
 

@@ -20,3 +20,5 @@ export type { ContinuityReport } from './continuity';
 export { arcLength } from './arclength';
 export type { ArcLength } from './arclength';
 export { curvature, torsion } from './differential';
+export { nearestParameter } from './nearest';
+export { seededRandom } from './random';

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { fc, test } from '@fast-check/vitest';
+import fc from 'fast-check';
+import { prop } from './property';
 import { bool, choice, defaults, num, parseState, serializeState, vec2 } from '../../src/app/state-schema';
 
 const schema = {
@@ -42,7 +43,7 @@ describe('URL state codec', () => {
     }
   });
 
-  test.prop([fc.tuple(fc.double({ min: -50, max: 50, noNaN: true }), fc.double({ min: -50, max: 50, noNaN: true })), fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean()])(
+  prop([fc.tuple(fc.double({ min: -50, max: 50, noNaN: true }), fc.double({ min: -50, max: 50, noNaN: true })), fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean()])(
     'serialize then parse round-trips to 3 decimals',
     ([x, y], t, b) => {
       const state = { p0: [x, y], t, bezier: b, ends: 'none' };

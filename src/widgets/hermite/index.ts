@@ -1,6 +1,4 @@
-import { HERMITE, basisWeights, hermiteSpline } from '../../core';
-import type { Spline } from '../../core';
-import { nearestParameter } from '../../core/nearest';
+import { HERMITE, basisWeights, hermiteSpline, nearestParameter, type Spline } from '../../core';
 import { bool, num, vec2, type StateOf } from '../../app/state-schema';
 import { Grid2D } from '../../render/grid';
 import { Label } from '../../render/labels';

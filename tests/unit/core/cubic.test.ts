@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { BEZIER, CATMULL_ROM, HERMITE, cubicDerivative, cubicPoint, hermite, lerp, naturalCubic, powerCoefficients } from '../../../src/core';
+import { BEZIER, CATMULL_ROM, HERMITE, cubicDerivative, cubicPoint, hermite, hermiteSpline, lerp, naturalCubic, powerCoefficients } from '../../../src/core';
 import { coord, point, points, prop, unit } from './helpers';
 
 describe('lerp', () => {
@@ -112,6 +112,16 @@ describe('hermite', () => {
     expect(cubicDerivative(HERMITE, [p0, p1, v0, v1], 0, 1)).toBeVec(v0, 1e-12);
     expect(cubicDerivative(HERMITE, [p0, p1, v0, v1], 1, 1)).toBeVec(v1, 1e-12);
   });
+
+  prop([point(2), point(2), point(2), point(2), fc.double({ min: 0.01, max: 0.99, noNaN: true })])(
+    "the Hermite spline's Q'(t) (what the widget draws) matches a central difference of hermite()",
+    (p0, p1, v0, v1, t) => {
+      const h = 1e-6;
+      const plus = hermite(p0, p1, v0, v1, t + h), minus = hermite(p0, p1, v0, v1, t - h);
+      const fd = plus.map((x, j) => (x - minus[j]) / (2 * h));
+      expect(hermiteSpline([p0, p1], [v0, v1]).derivative(t, 1)).toBeVec(fd, 1e-6);
+    },
+  );
 
   it('zero tangents give the smoothstep ease between the points; out may alias every input', () => {
     const t = 0.3, s = 3 * t * t - 2 * t ** 3;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { seededRandom } from '../../src/core/random';
+import { seededRandom } from '../../../src/core';
 
 describe('seededRandom', () => {
   it('repeats for the same seed and differs between seeds', () => {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { fc, test } from '@fast-check/vitest';
-import { hermiteSpline } from '../../src/core';
-import { nearestParameter } from '../../src/core/nearest';
+import fc from 'fast-check';
+import { prop } from '../property';
+import { hermiteSpline, nearestParameter } from '../../../src/core';
 
 describe('nearestParameter', () => {
   it('finds the parameter of a point on a straight segment (closed form: projection)', () => {
@@ -12,7 +12,7 @@ describe('nearestParameter', () => {
     expect(nearestParameter(line, [9, -1])).toBe(1);
   });
 
-  test.prop([fc.double({ min: 0, max: 1, noNaN: true })])('recovers t from Q(t) on a curved Hermite segment', (t) => {
+  prop([fc.double({ min: 0, max: 1, noNaN: true })])('recovers t from Q(t) on a curved Hermite segment', (t) => {
     const s = hermiteSpline([[-4, -1.5], [3, 1]], [[4.5, 10.5], [7.5, -6]]);
     const q = s.point(t);
     const u = nearestParameter(s, q);
