@@ -10,7 +10,7 @@ import { performance } from 'node:perf_hooks';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
 import { CatmullRomCurve3, Vector3 } from 'three';
-import { arcLength, catmullRom, hermiteSpline } from '../src/core';
+import { arcLength, catmullRom, hermiteSpline, seededRandom } from '../src/core';
 import type { Spline } from '../src/core';
 import { referenceCatmullRomLength } from './reference';
 
@@ -55,15 +55,9 @@ function heapBytesPerCall(fn: () => void, calls: number): number {
   return Math.max(0, Math.min(...tries));
 }
 
-// 16 points on a wobbly 3D path, deterministic (mulberry32).
+// 16 points on a wobbly 3D path, deterministic (the core's seeded mulberry32).
 function makePoints(seed: number, n: number): number[][] {
-  let a = seed >>> 0;
-  const rand = () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = Math.imul(a ^ (a >>> 15), a | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+  const rand = seededRandom(seed);
   return Array.from({ length: n }, (_, i) => [i - n / 2 + rand(), 6 * Math.sin(i * 0.9) + rand(), 4 * Math.cos(i * 0.7) + rand()]);
 }
 

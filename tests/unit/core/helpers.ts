@@ -1,5 +1,7 @@
 import fc from 'fast-check';
 
+import { seededRandom } from '../../../src/core';
+
 export { prop } from '../property';
 
 /** Shared test helpers (not a test file). Independent reference formulas live in the tests themselves. */
@@ -53,20 +55,8 @@ export function norm(v: readonly number[]): number {
   return Math.hypot(...v);
 }
 
-/** A deterministic pseudo-random generator (mulberry32) for fixed example sets. */
-export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 /** n random points in [−10, 10]^dim from a seed. */
 export function randomPoints(seed: number, n: number, dim: number): number[][] {
-  const r = rng(seed);
+  const r = seededRandom(seed);
   return Array.from({ length: n }, () => Array.from({ length: dim }, () => 20 * r() - 10));
 }
