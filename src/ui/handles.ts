@@ -19,6 +19,11 @@ export interface HandleSpec {
   readonly constrain?: Constraint;
   /** Drawn as a ring instead of a filled disc (secondary points such as tangent tips). */
   readonly hollow?: boolean;
+  /**
+   * Stacking among overlapping handles (higher is grabbed first; default 1). Tab order is creation
+   * order, so widgets create handles in reading order and use this for who wins when they overlap.
+   */
+  readonly layer?: number;
 }
 
 /** Arrow-key steps in world units: plain, with Shift (coarse) and with Alt (fine). */
@@ -74,6 +79,7 @@ export class Handle {
     proxy.setAttribute('aria-roledescription', 'draggable point');
     proxy.setAttribute('aria-label', spec.label);
     proxy.style.setProperty('--ib-hit', `${HIT_RADIUS_PX}px`);
+    proxy.style.zIndex = String(spec.layer ?? 1);
     this.description = document.createElement('span');
     this.description.className = 'ib-visually-hidden';
     this.description.id = `ib-h-${HANDLE_IDS++}`;
@@ -162,25 +168,16 @@ export class Handle {
     this.refreshDisc();
   };
 
-  private readonly onEnter = () => {
-    this.hover = true;
-    this.refreshDisc();
-  };
+  private readonly onEnter = () => this.setFlags(true, this.focus);
+  private readonly onLeave = () => this.setFlags(false, this.focus);
+  private readonly onFocus = () => this.setFlags(this.hover, true);
+  private readonly onBlur = () => this.setFlags(this.hover, false);
 
-  private readonly onLeave = () => {
-    this.hover = false;
+  private setFlags(hover: boolean, focus: boolean): void {
+    this.hover = hover;
+    this.focus = focus;
     this.refreshDisc();
-  };
-
-  private readonly onFocus = () => {
-    this.focus = true;
-    this.refreshDisc();
-  };
-
-  private readonly onBlur = () => {
-    this.focus = false;
-    this.refreshDisc();
-  };
+  }
 
   private readonly onKey = (e: KeyboardEvent) => {
     const dir = ARROWS[e.key];

@@ -127,6 +127,25 @@ test.describe('hermite widget (embed mode)', () => {
     expect((await widgetState<HermiteState>(page, 'hermite')).t).toBeLessThan(s.t - 0.1);
   });
 
+  test('a zero tangent is explained and can be pulled out again; Tab walks p0, v0 tip, p1, v1 tip, Q(t)', async ({ page }) => {
+    const frame = await openWidget(page, 'hermite', { v0: '0,0' });
+    await expect(frame.locator('.ib-warning')).toContainText('leaves');
+    // The v0 tip sits on p0; dragging there pulls the tangent out and leaves p0 in place.
+    await dragHandle(page, 'p0', 60, -60);
+    const s = await widgetState<HermiteState>(page, 'hermite');
+    expect(s.p0).toEqual([-4, -1.5]);
+    expect(s.v0[0]).toBeGreaterThan(1);
+    expect(s.v0[1]).toBeGreaterThan(1);
+    await expect(frame.locator('.ib-warning')).toHaveText('');
+    await page.locator('[data-handle="p0"]').focus();
+    const order: (string | null)[] = [];
+    for (let i = 0; i < 4; i++) {
+      await page.keyboard.press('Tab');
+      order.push(await page.evaluate(() => document.activeElement?.getAttribute('data-handle') ?? null));
+    }
+    expect(order).toEqual(['v0', 'p1', 'v1', 'q']);
+  });
+
   test('handles cannot be dragged out of the view', async ({ page }) => {
     const frame = await openWidget(page, 'hermite');
     await dragHandle(page, 'p0', -2000, 2000, 4);

@@ -73,22 +73,25 @@ export default defineWidget({
     const qTip = [0, 0];
     const p2 = [0, 0];
 
+    // Tab order p0, v0 tip, p1, v1 tip, Q(t). Where they overlap, a tangent tip wins over its point (so a
+    // zero tangent can be pulled out again) and both win over Q(t) (which sits on p0 at t = 0).
     const handles = new HandleLayer(view, theme);
-    handles.add({
-      name: 'q',
-      label: 'Q(t), point on the curve: drag along the curve to change t',
-      color: theme.symbol.q,
-      get: () => q,
-      set: (p) => store.set({ t: nearestParameter(spline, p) }),
-    });
-    handles.add({ name: 'p0', label: 'p0', color: theme.symbol.p0, get: () => store.state.p0, set: (p) => store.set({ p0: p }) });
-    handles.add({ name: 'p1', label: 'p1', color: theme.symbol.p1, get: () => store.state.p1, set: (p) => store.set({ p1: p }) });
     const tipSetter = (key: 'v0' | 'v1', base: 'p0' | 'p1') => (p: number[]) => {
       const o = store.state[base];
       store.set({ [key]: [(p[0] - o[0]) / ARROW_SCALE, (p[1] - o[1]) / ARROW_SCALE] });
     };
-    handles.add({ name: 'v0', label: 'v0 tip', color: theme.symbol.v0, hollow: true, get: () => tip0, set: tipSetter('v0', 'p0') });
-    handles.add({ name: 'v1', label: 'v1 tip', color: theme.symbol.v1, hollow: true, get: () => tip1, set: tipSetter('v1', 'p1') });
+    handles.add({ name: 'p0', label: 'p0', color: theme.symbol.p0, layer: 2, get: () => store.state.p0, set: (p) => store.set({ p0: p }) });
+    handles.add({ name: 'v0', label: 'v0 tip', color: theme.symbol.v0, hollow: true, layer: 3, get: () => tip0, set: tipSetter('v0', 'p0') });
+    handles.add({ name: 'p1', label: 'p1', color: theme.symbol.p1, layer: 2, get: () => store.state.p1, set: (p) => store.set({ p1: p }) });
+    handles.add({ name: 'v1', label: 'v1 tip', color: theme.symbol.v1, hollow: true, layer: 3, get: () => tip1, set: tipSetter('v1', 'p1') });
+    handles.add({
+      name: 'q',
+      label: 'Q(t), point on the curve: drag along the curve to change t',
+      color: theme.symbol.q,
+      layer: 1,
+      get: () => q,
+      set: (p) => store.set({ t: nearestParameter(spline, p) }),
+    });
 
     // ---- 2. Basis view -------------------------------------------------------------------------
     const basisNames = ['p_0', 'p_1', 'v_0', 'v_1'] as const;
