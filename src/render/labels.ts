@@ -12,6 +12,8 @@ export class Label {
   private readonly screen = new Vector2();
   private readonly offRender: () => void;
   private shown = true;
+  /** Rendered width in CSS px, measured once on first show (the text never changes). */
+  private width = 0;
 
   constructor(
     view: View,
@@ -24,12 +26,20 @@ export class Label {
     if (options.color) this.element.style.color = options.color;
     renderTex(this.element, tex);
     const [ox, oy] = options.offset ?? [10, -10];
+    const endAnchored = this.element.classList.contains('ib-label-end');
     view.overlay.appendChild(this.element);
     this.offRender = view.onBeforeRender((v) => {
       v.worldToLocal(this.screen, this.anchor);
       const inside = this.screen.x >= 0 && this.screen.y >= 0 && this.screen.x <= v.size.x && this.screen.y <= v.size.y;
       this.element.hidden = !this.shown || !inside;
-      this.element.style.transform = `translate(${(this.screen.x + ox).toFixed(1)}px, ${(this.screen.y + oy).toFixed(1)}px) translate(0, -50%)`;
+      if (this.element.hidden) return;
+      // Near the right (or, for end-anchored labels, the left) edge the label flips to the other side
+      // of its point instead of being cut off.
+      this.width ||= this.element.offsetWidth;
+      let x = this.screen.x + ox;
+      if (!endAnchored && x + this.width > v.size.x - 2) x = this.screen.x - Math.abs(ox) - this.width;
+      if (endAnchored && x - this.width < 2) x = this.screen.x + Math.abs(ox) + this.width;
+      this.element.style.transform = `translate(${x.toFixed(1)}px, ${(this.screen.y + oy).toFixed(1)}px) translate(0, -50%)`;
     });
   }
 
