@@ -24,6 +24,11 @@ export interface HandleSpec {
    * order, so widgets create handles in reading order and use this for who wins when they overlap.
    */
   readonly layer?: number;
+  /**
+   * Arrow keys, when moving in x/y is not what the point means (a point that slides along a curve steps
+   * its parameter instead). dx, dy ∈ {−1, 0, 1}; `step` is the key step for the modifier held.
+   */
+  readonly nudge?: (dx: number, dy: number, step: 'normal' | 'coarse' | 'fine') => void;
 }
 
 /** Arrow-key steps in world units: plain, with Shift (coarse) and with Alt (fine). */
@@ -184,7 +189,13 @@ export class Handle {
     if (!dir) return;
     e.preventDefault(); // the arrows belong to the handle while it has focus, not to the slide deck
     e.stopPropagation();
-    const step = e.shiftKey ? this.steps.coarse : e.altKey ? this.steps.fine : this.steps.normal;
+    const size = e.shiftKey ? 'coarse' : e.altKey ? 'fine' : 'normal';
+    if (this.spec.nudge) {
+      this.spec.nudge(dir[0], dir[1], size);
+      this.view.invalidate();
+      return;
+    }
+    const step = this.steps[size];
     const p = [...this.spec.get()];
     p[0] += dir[0] * step;
     p[1] += dir[1] * step;

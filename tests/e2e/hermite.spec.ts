@@ -144,6 +144,12 @@ test.describe('hermite widget (embed mode)', () => {
       order.push(await page.evaluate(() => document.activeElement?.getAttribute('data-handle') ?? null));
     }
     expect(order).toEqual(['v0', 'p1', 'v1', 'q']);
+    // Arrow keys on Q(t) step t along the curve instead of moving in x/y.
+    const t0 = (await widgetState<HermiteState>(page, 'hermite')).t;
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowUp');
+    await page.keyboard.press('Alt+ArrowLeft');
+    expect((await widgetState<HermiteState>(page, 'hermite')).t).toBeCloseTo(t0 + 0.01 + 0.1 - 0.001, 9);
   });
 
   test('handles cannot be dragged out of the view', async ({ page }) => {

@@ -91,6 +91,11 @@ export default defineWidget({
       layer: 1,
       get: () => q,
       set: (p) => store.set({ t: nearestParameter(spline, p) }),
+      // → and ↑ advance t by 0.01 (Shift 0.1, Alt 0.001), ← and ↓ go back.
+      nudge: (dx, dy, step) => {
+        const dt = (dx + dy) * { normal: 0.01, coarse: 0.1, fine: 0.001 }[step];
+        store.set({ t: Math.min(1, Math.max(0, Math.round((store.state.t + dt) * 1000) / 1000)) });
+      },
     });
 
     // ---- 2. Basis view -------------------------------------------------------------------------
