@@ -76,7 +76,7 @@ export class WidgetHost {
     if (this.module) return;
     try {
       this.module = await this.entry.load();
-      const { state, problems } = parseState(this.module.schema, (k) => readParam(this.prefix + k));
+      const { state, problems } = this.stateFromUrl(this.module);
       this.mountWith(state);
       this.showProblems(problems);
     } catch (err) {
@@ -205,7 +205,10 @@ export class WidgetHost {
   /** Mount again after unmount, from the URL state. */
   mountFromUrl(): void {
     if (!this.module || this.instance) return;
-    const { state } = parseState(this.module.schema, (k) => readParam(this.prefix + k));
-    this.mountWith(state);
+    this.mountWith(this.stateFromUrl(this.module).state);
+  }
+
+  private stateFromUrl(module: WidgetModule) {
+    return parseState(module.schema, (k) => readParam(this.prefix + k));
   }
 }

@@ -1,4 +1,5 @@
 import { BufferAttribute, BufferGeometry, LineBasicMaterial, LineSegments } from 'three';
+import { formatTick } from '../ui/tex';
 import type { Theme } from './theme';
 import type { View } from './view';
 
@@ -119,10 +120,4 @@ export class Grid2D {
     }
     this.labelLayer.remove();
   }
-}
-
-/** A tick value with a true minus sign and no "-0". */
-export function formatTick(x: number, digits: number): string {
-  const s = (Math.abs(x) < 1e-12 ? 0 : x).toFixed(digits);
-  return s.startsWith('-') ? `\u2212${s.slice(1)}` : s;
 }

@@ -107,6 +107,8 @@ export class Arrow {
   private readonly tip = new Vector3();
   private readonly offRender: () => void;
   private shown = true;
+  /** Head size (world units) the buffers were last written for; NaN forces a rewrite. */
+  private laidOutSize = NaN;
 
   constructor(
     private readonly view: View,
@@ -127,11 +129,13 @@ export class Arrow {
   set(tail: ArrayLike<number>, tip: ArrayLike<number>): void {
     this.tail.set(tail[0], tail[1], tail.length > 2 ? tail[2] : 0);
     this.tip.set(tip[0], tip[1], tip.length > 2 ? tip[2] : 0);
+    this.laidOutSize = NaN;
     this.view.invalidate();
   }
 
   set visible(v: boolean) {
     this.shown = v;
+    this.laidOutSize = NaN;
   }
 
   private layoutHead(v: View): void {
@@ -139,6 +143,9 @@ export class Arrow {
     const dy = this.tip.y - this.tail.y;
     const len = Math.hypot(dx, dy);
     const size = this.headPx * v.worldPerPixelAt(this.tip);
+    // Rewrite the buffers only when the arrow moved or the zoom changed, not on every frame.
+    if (size === this.laidOutSize) return;
+    this.laidOutSize = size;
     const visible = this.shown && len > 1e-9;
     this.head.visible = visible;
     this.shaft.visible = visible;

@@ -62,6 +62,8 @@ export class View {
   private center = new Vector2();
   /** World units per CSS px (2D); the zoom state. */
   private unitsPerPixel = 0;
+  /** Whether the user has panned or zoomed since the last reset (then resizes keep their view). */
+  private userMoved = false;
   private readonly layoutListeners = new Set<(view: View) => void>();
   private readonly renderListeners = new Set<(view: View) => void>();
   private readonly cleanups: Array<() => void> = [];
@@ -87,7 +89,8 @@ export class View {
       this.homeBounds = options.bounds;
       this.camera = new OrthographicCamera(-1, 1, 1, -1, -100, 100);
       this.camera.position.set(0, 0, 10);
-      this.resetView();
+      this.fitHome();
+      this.updateCamera();
       if (options.panZoom) this.enablePanZoom(options.wheelZoom ?? false);
     } else {
       this.homeBounds = null;
@@ -141,11 +144,10 @@ export class View {
     const w = Math.round(rect.width);
     const h = Math.round(rect.height);
     if (w === this.size.x && h === this.size.y) return;
-    const first = this.size.x === 0;
     this.size.set(w, h);
-    if (this.kind === '2d' && first) this.resetView();
-    this.updateCamera();
-    for (const fn of this.layoutListeners) fn(this);
+    // Until the user pans or zooms, the home bounds stay fitted to whatever size the view gets.
+    if (!this.userMoved) this.fitHome();
+    this.cameraChanged(false);
   }
 
   beforeRender(): void {
@@ -154,17 +156,28 @@ export class View {
     for (const fn of this.renderListeners) fn(this);
   }
 
-  /** Fit the home bounds into the view (2D), keeping unit aspect ratio. */
+  /** Fit the home bounds into the view (2D), keeping unit aspect ratio, and redraw. */
   resetView(): void {
+    if (!this.homeBounds) return;
+    this.userMoved = false;
+    this.fitHome();
+    this.cameraChanged(true);
+  }
+
+  private fitHome(): void {
     const b = this.homeBounds;
     if (!b) return;
     this.center.set((b.xmin + b.xmax) / 2, (b.ymin + b.ymax) / 2);
     const w = Math.max(this.size.x, 1);
     const h = Math.max(this.size.y, 1);
     this.unitsPerPixel = Math.max((b.xmax - b.xmin) / w, (b.ymax - b.ymin) / h);
+  }
+
+  /** After a size, pan or zoom change: new projection, tell the layout listeners, maybe ask for a frame. */
+  private cameraChanged(redraw: boolean): void {
     this.updateCamera();
     for (const fn of this.layoutListeners) fn(this);
-    this.invalidate();
+    if (redraw) this.invalidate();
   }
 
   private updateCamera(): void {
@@ -228,9 +241,8 @@ export class View {
   private panBy(dx: number, dy: number): void {
     this.center.x -= dx * this.unitsPerPixel;
     this.center.y += dy * this.unitsPerPixel;
-    this.updateCamera();
-    for (const fn of this.layoutListeners) fn(this);
-    this.invalidate();
+    this.userMoved = true;
+    this.cameraChanged(true);
   }
 
   private zoomAt(factor: number, x: number, y: number): void {
@@ -240,9 +252,8 @@ export class View {
     const after = this.localToWorld(TMP_B, x, y)!;
     this.center.x += before.x - after.x;
     this.center.y += before.y - after.y;
-    this.updateCamera();
-    for (const fn of this.layoutListeners) fn(this);
-    this.invalidate();
+    this.userMoved = true;
+    this.cameraChanged(true);
   }
 
   private enablePanZoom(wheelAlways: boolean): void {

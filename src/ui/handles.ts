@@ -64,7 +64,7 @@ export class Handle {
   private focus = false;
   private dragId: number | null = null;
   private readonly offRender: () => void;
-  private lastText = '';
+  private readonly described = new Vector3(NaN, NaN, NaN);
 
   constructor(
     private readonly view: View,
@@ -114,10 +114,10 @@ export class Handle {
     this.disc.setPosition(p);
     this.view.worldToLocal(this.screen, this.world);
     this.proxy.style.transform = `translate(${this.screen.x.toFixed(1)}px, ${this.screen.y.toFixed(1)}px)`;
-    const text = `${this.spec.label} at (${p.map((x) => formatNumber(x).trim()).join(', ')}). Arrow keys move it; Shift moves further, Alt finer.`;
-    if (text !== this.lastText) {
-      this.description.textContent = text;
-      this.lastText = text;
+    // The description is for assistive technology; rebuild its text only when the point moved.
+    if (p[0] !== this.described.x || p[1] !== this.described.y || (p.length > 2 ? p[2] : 0) !== this.described.z) {
+      this.described.copy(this.world);
+      this.description.textContent = `${this.spec.label} at (${p.map((x) => formatNumber(x, 2, '')).join(', ')}). Arrow keys move it; Shift moves further, Alt finer.`;
     }
   }
 

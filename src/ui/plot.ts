@@ -1,5 +1,5 @@
-import { formatTick, niceStep } from '../render/grid';
-import { formatNumber, renderTex } from './tex';
+import { niceStep } from '../render/grid';
+import { formatNumber, formatTick, renderTex } from './tex';
 
 const SVG = 'http://www.w3.org/2000/svg';
 

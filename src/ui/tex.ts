@@ -14,11 +14,19 @@ export function renderTex(element: HTMLElement, tex: string, displayMode = false
   });
 }
 
-/** A number for a formula cell: fixed decimals, a true minus sign and a figure space for "+", so columns keep their width. */
-export function formatNumber(x: number, digits = 2): string {
+/**
+ * A number with fixed decimals, a true minus sign and no "−0". `plus` stands before non-negative values:
+ * a figure space by default, so formula columns keep their width while the sign flips.
+ */
+export function formatNumber(x: number, digits = 2, plus = '\u2007'): string {
   const v = Math.abs(x) < 0.5 * 10 ** -digits ? 0 : x;
   const s = Math.abs(v).toFixed(digits);
-  return (v < 0 ? '\u2212' : '\u2007') + s;
+  return (v < 0 ? '\u2212' : plus) + s;
+}
+
+/** An axis tick label: formatNumber without the leading figure space. */
+export function formatTick(x: number, digits: number): string {
+  return formatNumber(x, digits, '');
 }
 
 /** TeX for a live number cell named `name`, initially showing `x`. */
