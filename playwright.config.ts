@@ -7,7 +7,8 @@ import { existsSync } from 'node:fs';
  * `npx playwright install chromium`). SwiftShader gives WebGL2 without a GPU, deterministically.
  */
 const systemChromium = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
-const PORT = 4173;
+// PW_PORT lets several checkouts (git worktrees) run their e2e tests side by side.
+const PORT = Number(process.env.PW_PORT ?? 4173);
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -38,8 +39,8 @@ export default defineConfig({
     },
   },
   webServer: {
-    // The tests run against the production build; build first if there is none.
-    command: `[ -f dist/index.html ] || npx vite build; exec npx vite preview --host 127.0.0.1 --port ${PORT} --strictPort`,
+    // The tests run against the production build; (re)build first when it is missing or stale.
+    command: `node scripts/ensure-build.mjs && exec npx vite preview --host 127.0.0.1 --port ${PORT} --strictPort`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 120_000,

@@ -15,5 +15,7 @@ export default defineConfig({
     include: ['tests/unit/**/*.test.ts'],
     setupFiles: ['tests/unit/setup.ts'],
     environment: 'node',
+    // A focused test must never hide the others, locally or in CI.
+    allowOnly: false,
   },
 });

@@ -4,7 +4,7 @@ import { themeByName, type Theme } from '../render/theme';
 import { appendRichText } from '../ui/controls';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
 import { WIDGETS, widgetById } from '../widgets/registry';
-import { CHAPTERS } from './chapters';
+import { CHAPTERS } from '../widgets/chapters';
 import { readParam } from './url';
 import { WidgetHost } from './widget-host';
 

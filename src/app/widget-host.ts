@@ -4,7 +4,7 @@ import type { WidgetEntry } from '../widgets/registry';
 import type { WidgetInstance, WidgetModule } from '../widgets/types';
 import type { ActionName } from '../ui/shortcuts';
 import { seededRandom } from '../core';
-import { parseState, serializeState, type Schema } from './state-schema';
+import { parseState, serializeState, type Schema } from '../widgets/schema';
 import { embedUrl, readParam, writeWidgetParams } from './url';
 
 export interface HostOptions {

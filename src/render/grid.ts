@@ -1,15 +1,7 @@
 import { BufferAttribute, BufferGeometry, LineBasicMaterial, LineSegments } from 'three';
-import { formatTick } from '../ui/tex';
+import { formatTick, niceStep } from '../core/format';
 import type { Theme } from './theme';
 import type { View } from './view';
-
-/** The "nice" step (1, 2 or 5 × 10^k) nearest above `raw`. */
-export function niceStep(raw: number): number {
-  const k = Math.floor(Math.log10(raw));
-  const base = 10 ** k;
-  const f = raw / base;
-  return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * base;
-}
 
 const MAX_LINES = 400;
 

@@ -21,7 +21,7 @@ export interface DiscState {
 
 /**
  * A filled disc of constant screen size (radius in CSS px) at a world point, with a halo ring for hover,
- * focus and drag. Pure display: the interaction lives in the DOM proxy (src/ui/handle-proxy.ts).
+ * focus and drag. Pure display: the interaction lives in the DOM proxy (src/ui/handles.ts).
  */
 export class Disc {
   readonly group = new Group();

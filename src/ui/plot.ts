@@ -1,5 +1,5 @@
-import { niceStep } from '../render/grid';
-import { formatNumber, formatTick, renderTex } from './tex';
+import { formatNumber, formatTick, niceStep } from '../core/format';
+import { renderTex } from './tex';
 
 const SVG = 'http://www.w3.org/2000/svg';
 

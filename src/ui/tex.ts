@@ -1,5 +1,8 @@
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
+import { formatNumber } from '../core/format';
+
+export { formatNumber, formatTick } from '../core/format';
 
 /**
  * Typeset TeX into an element with KaTeX. Only `\htmlData` is trusted (it marks live number cells);
@@ -12,21 +15,6 @@ export function renderTex(element: HTMLElement, tex: string, displayMode = false
     strict: 'ignore',
     trust: (ctx) => ctx.command === '\\htmlData',
   });
-}
-
-/**
- * A number with fixed decimals, a true minus sign and no "−0". `plus` stands before non-negative values:
- * a figure space by default, so formula columns keep their width while the sign flips.
- */
-export function formatNumber(x: number, digits = 2, plus = '\u2007'): string {
-  const v = Math.abs(x) < 0.5 * 10 ** -digits ? 0 : x;
-  const s = Math.abs(v).toFixed(digits);
-  return (v < 0 ? '\u2212' : plus) + s;
-}
-
-/** An axis tick label: formatNumber without the leading figure space. */
-export function formatTick(x: number, digits: number): string {
-  return formatNumber(x, digits, '');
 }
 
 /** TeX for a live number cell named `name`, initially showing `x`. */

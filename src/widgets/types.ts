@@ -1,4 +1,4 @@
-import type { Schema, StateOf } from '../app/state-schema';
+import type { Schema, StateOf } from './schema';
 import type { Stage } from '../render/stage';
 import type { Theme } from '../render/theme';
 import type { ActionName } from '../ui/shortcuts';

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { prop } from './property';
-import { bool, choice, defaults, num, parseState, serializeState, vec2 } from '../../src/app/state-schema';
+import { bool, choice, defaults, num, parseState, serializeState, vec2 } from '../../src/widgets/schema';
 
 const schema = {
   p0: vec2(-4, -1.5, { min: -50, max: 50 }),

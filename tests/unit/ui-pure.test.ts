@@ -1,8 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { clampToRect, compose, snapToGrid } from '../../src/ui/constraints';
 import { RESERVED_KEYS, SHORTCUTS, actionForKey } from '../../src/ui/shortcuts';
-import { formatNumber, formatTick } from '../../src/ui/tex';
-import { niceStep } from '../../src/render/grid';
+import { formatNumber, formatTick, niceStep } from '../../src/core/format';
 
 describe('constraints', () => {
   it('clampToRect keeps points inside the rectangle minus the margin', () => {

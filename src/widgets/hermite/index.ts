@@ -1,13 +1,13 @@
 import { HERMITE, basisWeights, hermiteSpline, nearestParameter, type Spline } from '../../core';
-import { bool, num, vec2, type StateOf } from '../../app/state-schema';
+import { bool, num, vec2, type StateOf } from '../schema';
 import { Grid2D } from '../../render/grid';
-import { Label } from '../../render/labels';
 import { Arrow, Disc } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
 import { checkbox, button, appendRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
 import { HandleLayer } from '../../ui/handles';
+import { Label } from '../../ui/labels';
 import { viewHost, viewTitle, widgetLayout } from '../../ui/layout';
 import { Plot } from '../../ui/plot';
 import { Animator, Slider, playButton } from '../../ui/slider';

@@ -1,6 +1,6 @@
 import { Vector2, Vector3 } from 'three';
-import { renderTex } from '../ui/tex';
-import type { View } from './view';
+import type { View } from '../render/view';
+import { renderTex } from './tex';
 
 /**
  * A text label in lecture notation (TeX, typeset by KaTeX) pinned to a world point of a view, offset by
