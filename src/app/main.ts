@@ -2,33 +2,51 @@ import './style.css';
 import { sharedStage, type Stage } from '../render/stage';
 import { themeByName, type Theme } from '../render/theme';
 import { appendRichText } from '../ui/controls';
+import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
-import { WIDGETS, widgetById } from '../widgets/registry';
+import { widgetById, widgets } from '../widgets/registry';
 import { CHAPTERS } from '../widgets/chapters';
+import { APP_STRINGS } from './strings';
 import { readParam } from './url';
-import { WidgetHost } from './widget-host';
+import { WidgetHost, type HostOptions } from './widget-host';
 
 const embedId = readParam('embed');
 const testMode = readParam('test') === '1';
+const lang = chooseLang();
+const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+
+/** `?lang=pl` (remembered for later visits), else the remembered choice, else English. */
+function chooseLang(): Lang {
+  const asked = readParam('lang');
+  let stored: string | null = null;
+  try {
+    if (isLang(asked)) localStorage.setItem('inbetween.lang', asked);
+    stored = localStorage.getItem('inbetween.lang');
+  } catch {
+    // Storage can be blocked (file://, privacy settings): the parameter alone still works.
+  }
+  return isLang(asked) ? asked : isLang(stored) ? stored : 'en';
+}
 let theme: Theme = themeByName(readParam('theme'));
 const hosts: WidgetHost[] = [];
 let activeHost: WidgetHost | null = null;
 
 function applyThemeClass(): void {
   document.documentElement.dataset.theme = theme.name;
+  document.documentElement.lang = lang;
 }
 
 function startEmbed(stage: Stage, id: string): void {
   document.body.classList.add('ib-embed');
   const root = document.getElementById('app')!;
   root.replaceChildren();
-  const entry = widgetById(id);
+  const entry = widgetById(id, testMode);
   if (!entry) {
     const p = document.createElement('div');
     p.className = 'ib-notice';
     p.setAttribute('role', 'status');
-    p.append(`There is no widget called “${id.slice(0, 40)}”. Available: `);
-    WIDGETS.forEach((w, i) => {
+    p.append(fill(pick(lang, APP_STRINGS).noSuchWidget, { id: id.slice(0, 40) }));
+    widgets(testMode).forEach((w, i) => {
       const a = document.createElement('a');
       a.href = `?embed=${w.id}`;
       a.textContent = w.id;
@@ -38,7 +56,7 @@ function startEmbed(stage: Stage, id: string): void {
     return;
   }
   document.title = `${entry.title} — Inbetween`;
-  const host = new WidgetHost(entry, root, { stage, theme, embed: true, testMode });
+  const host = new WidgetHost(entry, root, hostOptions(stage, true));
   hosts.push(host);
   activeHost = host;
   void host.load();
@@ -63,8 +81,8 @@ function startLecture(stage: Stage): void {
         )
       : null;
   for (const chapter of CHAPTERS) {
-    const widgets = WIDGETS.filter((w) => w.chapter === chapter.id);
-    if (widgets.length === 0) continue;
+    const inChapter = widgets(false).filter((w) => w.chapter === chapter.id);
+    if (inChapter.length === 0) continue;
     const section = document.createElement('section');
     section.className = 'ib-chapter';
     section.id = chapter.id;
@@ -76,8 +94,8 @@ function startLecture(stage: Stage): void {
       appendRichText(p, para);
       section.appendChild(p);
     }
-    for (const w of widgets) {
-      const host = new WidgetHost(w, section, { stage, theme, embed: false, testMode });
+    for (const w of inChapter) {
+      const host = new WidgetHost(w, section, hostOptions(stage, false));
       hosts.push(host);
       if (observer) observer.observe(host.frame);
       else void host.load();
@@ -93,6 +111,10 @@ function startLecture(stage: Stage): void {
     }
   }
   activeHost = hosts[0] ?? null;
+}
+
+function hostOptions(stage: Stage, embed: boolean): HostOptions {
+  return { stage, theme, embed, testMode, lang, reducedMotion };
 }
 
 function setTheme(name: 'default' | 'projector'): void {
@@ -151,6 +173,9 @@ function start(): void {
       hosts,
       host: (id: string) => hosts.find((h) => h.entry.id === id) ?? null,
       state: (id: string) => hosts.find((h) => h.entry.id === id)?.getState() ?? null,
+      probe: (id: string) => hosts.find((h) => h.entry.id === id)?.probe() ?? null,
+      action: (id: string, name: ActionName) => hosts.find((h) => h.entry.id === id)?.action(name) ?? false,
+      goto: (id: string, target: number) => hosts.find((h) => h.entry.id === id)?.goto(target) ?? false,
       memory: () => ({ ...(stage.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
       frames: () => stage.frames,
       renderNow: () => stage.renderNow(),

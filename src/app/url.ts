@@ -15,7 +15,7 @@ export function writeWidgetParams(prefix: string, pairs: ReadonlyArray<readonly 
     if (prefix ? key.startsWith(prefix) : !keep.has(key)) params.delete(key);
   }
   for (const [k, v] of pairs) params.set(prefix + k, v);
-  const next = `${url.pathname}?${params.toString().replace(/%2C/g, ',')}${url.hash}`;
+  const next = `${url.pathname}?${params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';')}${url.hash}`;
   if (next !== `${window.location.pathname}${window.location.search}${window.location.hash}`) {
     window.history.replaceState(window.history.state, '', next);
   }
@@ -29,7 +29,7 @@ export function embedUrl(id: string, pairs: ReadonlyArray<readonly [string, stri
   params.set('embed', id);
   if (theme) params.set('theme', theme);
   for (const [k, v] of pairs) params.set(k, v);
-  url.search = params.toString().replace(/%2C/g, ',');
+  url.search = params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
   url.hash = '';
   return url.toString();
 }

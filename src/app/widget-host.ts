@@ -1,17 +1,23 @@
+import { Scope } from '../render/scope';
 import type { Stage } from '../render/stage';
 import type { Theme } from '../render/theme';
 import type { WidgetEntry } from '../widgets/registry';
 import type { WidgetInstance, WidgetModule } from '../widgets/types';
+import type { Lang } from '../ui/i18n';
 import type { ActionName } from '../ui/shortcuts';
 import { seededRandom } from '../core';
 import { parseState, serializeState, type Schema } from '../widgets/schema';
+import { APP_STRINGS } from './strings';
 import { embedUrl, readParam, writeWidgetParams } from './url';
+import { fill, pick } from '../ui/i18n';
 
 export interface HostOptions {
   readonly stage: Stage;
   readonly theme: Theme;
   readonly embed: boolean;
   readonly testMode: boolean;
+  readonly lang: Lang;
+  readonly reducedMotion: boolean;
 }
 
 /**
@@ -25,7 +31,11 @@ export class WidgetHost {
   private readonly linkOut: HTMLInputElement;
   private module: WidgetModule | null = null;
   private instance: WidgetInstance<Schema> | null = null;
+  /** Owns everything the mounted instance created; disposed on unmount. */
+  private scope: Scope | null = null;
   private writeTimer = 0;
+  private readonly problems: { url: string[]; widget: string[] } = { url: [], widget: [] };
+  private readonly s: (typeof APP_STRINGS)['en'];
   private options: HostOptions;
 
   constructor(
@@ -34,6 +44,7 @@ export class WidgetHost {
     options: HostOptions,
   ) {
     this.options = options;
+    this.s = pick(options.lang, APP_STRINGS);
     const frame = document.createElement('section');
     frame.className = 'ib-widget';
     frame.dataset.widget = entry.id;
@@ -49,13 +60,13 @@ export class WidgetHost {
     const copy = document.createElement('button');
     copy.type = 'button';
     copy.className = 'ib-button ib-copy-link';
-    copy.textContent = options.embed ? 'Copy link' : 'Copy embed link';
-    copy.setAttribute('aria-label', `Copy a link to this ${entry.title} configuration`);
+    copy.textContent = options.embed ? this.s.copyLink : this.s.copyEmbedLink;
+    copy.setAttribute('aria-label', fill(this.s.copyLabel, { title: entry.title }));
     this.linkOut = document.createElement('input');
     this.linkOut.className = 'ib-link-out';
     this.linkOut.readOnly = true;
     this.linkOut.hidden = true;
-    this.linkOut.setAttribute('aria-label', 'Link to this configuration');
+    this.linkOut.setAttribute('aria-label', this.s.linkLabel);
     copy.addEventListener('click', () => void this.copyLink());
     bar.append(copy, this.linkOut);
     frame.append(this.notice, this.body, bar);
@@ -87,18 +98,35 @@ export class WidgetHost {
   private mountWith(state: Record<string, unknown>): void {
     const module = this.module;
     if (!module) return;
+    const scope = new Scope();
+    this.scope = scope;
     try {
       this.instance = module.mount(this.body, {
         stage: this.options.stage,
         theme: this.options.theme,
+        scope,
+        lang: this.options.lang,
         embed: this.options.embed,
         testMode: this.options.testMode,
+        reducedMotion: this.options.reducedMotion,
         random: this.options.testMode ? seededRandom(1) : Math.random,
         initial: state as never,
         changed: () => this.scheduleWrite(),
+        notify: (problems) => this.showProblems(problems, 'widget'),
       }) as WidgetInstance<Schema>;
     } catch (err) {
+      this.disposeScope();
       this.showFailure(err);
+    }
+  }
+
+  private disposeScope(): void {
+    const scope = this.scope;
+    this.scope = null;
+    try {
+      scope?.dispose();
+    } catch (err) {
+      console.error(err);
     }
   }
 
@@ -106,29 +134,45 @@ export class WidgetHost {
     const p = document.createElement('p');
     p.className = 'ib-error';
     p.setAttribute('role', 'alert');
-    p.textContent = `This widget could not start: ${err instanceof Error ? err.message : String(err)}`;
+    p.textContent = fill(this.s.couldNotStart, { message: err instanceof Error ? err.message : String(err) });
     this.body.replaceChildren(p);
     console.error(err);
   }
 
-  showProblems(problems: readonly string[]): void {
-    if (problems.length === 0) {
+  /**
+   * The notice above the widget: what the link had wrong (source 'url') and what the widget refused
+   * (source 'widget'), each replaced independently; hidden when both are empty.
+   */
+  showProblems(problems: readonly string[], source: 'url' | 'widget' = 'url'): void {
+    this.problems[source] = [...problems];
+    const { url, widget } = this.problems;
+    if (url.length === 0 && widget.length === 0) {
       this.notice.hidden = true;
       return;
     }
-    const title = document.createElement('strong');
-    title.textContent = 'Some link parameters were not understood: ';
-    const list = document.createElement('span');
-    list.textContent = problems.join(' ');
+    const parts: Node[] = [];
+    if (url.length) {
+      const title = document.createElement('strong');
+      title.textContent = `${this.s.notUnderstood} `;
+      const list = document.createElement('span');
+      list.textContent = url.join(' ');
+      parts.push(title, list);
+    }
+    if (widget.length) {
+      const list = document.createElement('span');
+      list.className = 'ib-notice-widget';
+      list.textContent = widget.join(' ');
+      parts.push(list);
+    }
     const close = document.createElement('button');
     close.type = 'button';
     close.className = 'ib-notice-close';
     close.textContent = '×';
-    close.setAttribute('aria-label', 'Dismiss this notice');
+    close.setAttribute('aria-label', this.s.dismiss);
     close.addEventListener('click', () => {
       this.notice.hidden = true;
     });
-    this.notice.replaceChildren(title, list, close);
+    this.notice.replaceChildren(...parts, close);
     this.notice.hidden = false;
   }
 
@@ -168,9 +212,9 @@ export class WidgetHost {
     this.linkOut.select();
     try {
       await navigator.clipboard.writeText(url);
-      this.linkOut.title = 'Copied to the clipboard';
+      this.linkOut.title = this.s.copied;
     } catch {
-      this.linkOut.title = 'Select and copy this link';
+      this.linkOut.title = this.s.selectToCopy;
     }
   }
 
@@ -179,6 +223,19 @@ export class WidgetHost {
     if (!fn) return false;
     fn();
     return true;
+  }
+
+  /** The deck's `goto`: a step or a parameter value, when the widget has one. */
+  goto(target: number): boolean {
+    const fn = this.instance?.actions?.goto;
+    if (!fn) return false;
+    fn(target);
+    return true;
+  }
+
+  /** Test mode: the widget's probe values (sampled curves, poses), or null. */
+  probe(): Record<string, unknown> | null {
+    return this.instance?.probe?.() ?? null;
   }
 
   getState(): Record<string, unknown> | null {
@@ -198,8 +255,12 @@ export class WidgetHost {
   }
 
   unmount(): void {
-    this.instance?.dispose();
-    this.instance = null;
+    try {
+      this.instance?.dispose?.();
+    } finally {
+      this.instance = null;
+      this.disposeScope();
+    }
   }
 
   /** Mount again after unmount, from the URL state. */

@@ -39,6 +39,7 @@ export class Grid2D {
     view.overlay.prepend(this.labelLayer);
     this.offLayout = view.onLayout(() => this.rebuild());
     this.rebuild();
+    view.scope.add(this);
   }
 
   private rebuild(): void {

@@ -3,6 +3,7 @@ import {
   BufferGeometry,
   CircleGeometry,
   Color,
+  DoubleSide,
   Group,
   Mesh,
   MeshBasicMaterial,
@@ -30,6 +31,7 @@ export class Disc {
   private readonly halo: Mesh<RingGeometry, MeshBasicMaterial>;
   private readonly offRender: () => void;
   private state: DiscState = { hover: false, focus: false, active: false };
+  private disposed = false;
 
   constructor(
     private readonly view: View,
@@ -63,6 +65,7 @@ export class Disc {
       if (v.kind === '3d') this.group.quaternion.copy(v.camera.quaternion);
     });
     view.scene.add(this.group);
+    view.scope.add(this);
   }
 
   setPosition(p: ArrayLike<number>): void {
@@ -86,6 +89,8 @@ export class Disc {
   }
 
   dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
     this.offRender();
     this.group.removeFromParent();
     for (const m of [this.fill, this.outline, this.halo]) {
@@ -96,8 +101,10 @@ export class Disc {
 }
 
 /**
- * An arrow from a tail to a tip point in the plane of a 2D view: a thick shaft and a filled head whose
- * size is in CSS px. Zero-length arrows are hidden (no direction to draw).
+ * An arrow from a tail to a tip point: a thick shaft and a filled head of constant size in CSS px. In a 2D
+ * view the head lies in the plane; in a 3D view it is a flat triangle facing the camera, pointing along the
+ * arrow as seen on screen (re-laid out every frame, since orbiting changes that). Zero-length arrows are
+ * hidden (no direction to draw).
  */
 export class Arrow {
   private readonly shaft: ThickLine;
@@ -107,6 +114,7 @@ export class Arrow {
   private readonly tip = new Vector3();
   private readonly offRender: () => void;
   private shown = true;
+  private disposed = false;
   /** Head size (world units) the buffers were last written for; NaN forces a rewrite. */
   private laidOutSize = NaN;
 
@@ -119,11 +127,12 @@ export class Arrow {
     this.shaft = new ThickLine(view, 2, { color, width, renderOrder: 5 });
     const geometry = new BufferGeometry();
     geometry.setAttribute('position', new BufferAttribute(this.headPositions, 3));
-    this.head = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(color), depthTest: false }));
+    this.head = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(color), depthTest: false, side: DoubleSide }));
     this.head.renderOrder = 6;
     this.head.frustumCulled = false;
     view.scene.add(this.head);
     this.offRender = view.onBeforeRender((v) => this.layoutHead(v));
+    view.scope.add(this);
   }
 
   set(tail: ArrayLike<number>, tip: ArrayLike<number>): void {
@@ -134,49 +143,57 @@ export class Arrow {
   }
 
   set visible(v: boolean) {
+    if (v === this.shown) return;
     this.shown = v;
     this.laidOutSize = NaN;
+    this.view.invalidate();
   }
 
   private layoutHead(v: View): void {
-    const dx = this.tip.x - this.tail.x;
-    const dy = this.tip.y - this.tail.y;
-    const len = Math.hypot(dx, dy);
     const size = this.headPx * v.worldPerPixelAt(this.tip);
-    // Rewrite the buffers only when the arrow moved or the zoom changed, not on every frame.
-    if (size === this.laidOutSize) return;
+    // Rewrite the buffers only when the arrow moved or the zoom changed (2D), not on every frame.
+    if (v.kind === '2d' && size === this.laidOutSize) return;
     this.laidOutSize = size;
-    const visible = this.shown && len > 1e-9;
+    // The arrow's direction projected onto the plane facing the camera (in 2D that is the xy plane).
+    const facing = v.kind === '2d' ? FACING.set(0, 0, 1) : v.camera.getWorldDirection(FACING).negate();
+    const axis = AXIS.subVectors(this.tip, this.tail);
+    axis.addScaledVector(facing, -axis.dot(facing));
+    const len = axis.length();
+    const visible = this.shown && len > 1e-9 * Math.max(1, size);
     this.head.visible = visible;
     this.shaft.visible = visible;
     if (!visible) return;
+    axis.multiplyScalar(1 / len);
+    const side = SIDE.crossVectors(facing, axis);
     // Head length is at most 60% of the arrow, so short vectors still read as arrows.
     const h = Math.min(size, len * 0.6);
-    const ux = dx / len;
-    const uy = dy / len;
-    const bx = this.tip.x - ux * h;
-    const by = this.tip.y - uy * h;
     const w = h * 0.45;
+    const base = BASE.copy(this.tip).addScaledVector(axis, -h);
     const p = this.headPositions;
     p[0] = this.tip.x;
     p[1] = this.tip.y;
-    p[2] = 0;
-    p[3] = bx - uy * w;
-    p[4] = by + ux * w;
-    p[5] = 0;
-    p[6] = bx + uy * w;
-    p[7] = by - ux * w;
-    p[8] = 0;
+    p[2] = this.tip.z;
+    p[3] = base.x + side.x * w;
+    p[4] = base.y + side.y * w;
+    p[5] = base.z + side.z * w;
+    p[6] = base.x - side.x * w;
+    p[7] = base.y - side.y * w;
+    p[8] = base.z - side.z * w;
     (this.head.geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
     // The shaft stops inside the head so its square end does not poke out of the point.
-    SHAFT_END[0] = this.tip.x - ux * h * 0.8;
-    SHAFT_END[1] = this.tip.y - uy * h * 0.8;
+    SHAFT_END.copy(this.tip).addScaledVector(axis, -h * 0.8);
     SHAFT_TAIL[0] = this.tail.x;
     SHAFT_TAIL[1] = this.tail.y;
-    this.shaft.setSegment(SHAFT_TAIL, SHAFT_END);
+    SHAFT_TAIL[2] = this.tail.z;
+    SHAFT_TIP[0] = SHAFT_END.x;
+    SHAFT_TIP[1] = SHAFT_END.y;
+    SHAFT_TIP[2] = SHAFT_END.z;
+    this.shaft.setSegment(SHAFT_TAIL, SHAFT_TIP);
   }
 
   dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
     this.offRender();
     this.shaft.dispose();
     this.head.removeFromParent();
@@ -185,5 +202,10 @@ export class Arrow {
   }
 }
 
-const SHAFT_END = [0, 0];
-const SHAFT_TAIL = [0, 0];
+const FACING = new Vector3();
+const AXIS = new Vector3();
+const SIDE = new Vector3();
+const BASE = new Vector3();
+const SHAFT_END = new Vector3();
+const SHAFT_TAIL = [0, 0, 0];
+const SHAFT_TIP = [0, 0, 0];

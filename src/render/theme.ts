@@ -12,14 +12,30 @@ export interface Theme {
   readonly curve: string;
   readonly cursor: string;
   readonly focus: string;
-  /** Colour per lecture symbol: p0, p1, v0, v1 and the generic control points. */
-  readonly symbol: Readonly<Record<'p0' | 'p1' | 'v0' | 'v1' | 'q' | 'control' | 'ghost', string>>;
+  /**
+   * Colour per lecture symbol: p0, p1, v0, v1, Q(t) and generic control points; the frame T, N, B (and the
+   * transported normal V); the arm's S, α, β, its points a, b, c and pieces A (forearm) and B (upper arm).
+   */
+  readonly symbol: Readonly<Record<SymbolName, string>>;
+  /** Control points P0…P10, each its own colour (index i for Pᵢ). */
+  readonly controlPoints: readonly string[];
+  /** De Casteljau levels 1…10 (index r − 1 for level r), each its own colour. */
+  readonly levels: readonly string[];
+  /** A diverging scale for signed values (torsion, curvature comb): negative, zero, positive. */
+  readonly diverging: readonly [string, string, string];
+  /** Fill of shaded regions (convex hull, implicit f < 0), as a CSS colour with alpha. */
+  readonly shade: string;
   readonly curveWidth: number;
   readonly auxWidth: number;
   readonly gridWidth: number;
   /** Drawn radius of a handle disc, CSS px (the DOM hit target is larger, see HIT_RADIUS_PX). */
   readonly handleRadius: number;
 }
+
+export type SymbolName =
+  | 'p0' | 'p1' | 'v0' | 'v1' | 'q' | 'control' | 'ghost'
+  | 'T' | 'N' | 'B' | 'V'
+  | 'S' | 'alpha' | 'beta' | 'a' | 'b' | 'c' | 'forearm' | 'upperArm';
 
 export const DEFAULT_THEME: Theme = {
   name: 'default',
@@ -39,7 +55,23 @@ export const DEFAULT_THEME: Theme = {
     q: '#c2410c',
     control: '#475569',
     ghost: '#94a3b8',
+    T: '#dc2626',
+    N: '#16a34a',
+    B: '#2563eb',
+    V: '#9333ea',
+    S: '#0f766e',
+    alpha: '#c2410c',
+    beta: '#7c3aed',
+    a: '#b45309',
+    b: '#0369a1',
+    c: '#be185d',
+    forearm: '#f59e0b',
+    upperArm: '#38bdf8',
   },
+  controlPoints: ['#1d4ed8', '#0e7490', '#15803d', '#a16207', '#b91c1c', '#a21caf', '#4338ca', '#0f766e', '#c2410c', '#be123c', '#475569'],
+  levels: ['#64748b', '#0891b2', '#16a34a', '#ca8a04', '#ea580c', '#dc2626', '#db2777', '#9333ea', '#4f46e5', '#0284c7'],
+  diverging: ['#2563eb', '#9ca3af', '#dc2626'],
+  shade: 'rgba(37, 99, 235, 0.10)',
   curveWidth: 3.5,
   auxWidth: 2,
   gridWidth: 1,
@@ -62,7 +94,23 @@ export const PROJECTOR_THEME: Theme = {
     q: '#d04000',
     control: '#222222',
     ghost: '#6b7280',
+    T: '#cc0000',
+    N: '#007a00',
+    B: '#0033cc',
+    V: '#7a00b3',
+    S: '#005f56',
+    alpha: '#b33600',
+    beta: '#5b00b3',
+    a: '#8a4b00',
+    b: '#00508f',
+    c: '#a3004d',
+    forearm: '#d97706',
+    upperArm: '#0284c7',
   },
+  controlPoints: ['#0033cc', '#006b7a', '#006600', '#7a5c00', '#cc0000', '#8a008a', '#2e1f99', '#005f56', '#b33600', '#a3002d', '#222222'],
+  levels: ['#334155', '#006b8f', '#007a00', '#8a6d00', '#c24100', '#cc0000', '#b3005c', '#7a00b3', '#2e1f99', '#00508f'],
+  diverging: ['#0033cc', '#6b7280', '#cc0000'],
+  shade: 'rgba(0, 51, 204, 0.14)',
   curveWidth: 6,
   auxWidth: 3.5,
   gridWidth: 1.5,

@@ -14,29 +14,29 @@ export interface ThickLineOptions {
 }
 
 /**
- * A polyline of fixed capacity drawn with three's Line2 (screen-space thick lines). `setPoints` writes into
- * the existing instance buffer — LineGeometry.setPositions would allocate new buffers on every drag.
+ * A polyline drawn with three's Line2 (screen-space thick lines). `setPoints` writes into the existing
+ * instance buffer — LineGeometry.setPositions would allocate new buffers on every drag. Given more points
+ * than it has room for, it grows (capacity doubles, one new geometry); it never truncates.
  */
 export class ThickLine {
   readonly object: Line2;
-  private readonly geometry: LineGeometry;
+  private geometry: LineGeometry;
   private readonly material: LineMaterial;
-  private readonly segments: Float32Array;
-  private readonly buffer: InstancedInterleavedBuffer;
+  // Both set by allocate().
+  private segments!: Float32Array;
+  private buffer!: InstancedInterleavedBuffer;
+  private disposed = false;
   private readonly offLayout: () => void;
+  private room: number;
 
   constructor(
     private readonly view: View,
-    readonly capacity: number,
+    capacity: number,
     options: ThickLineOptions,
   ) {
-    if (capacity < 2) throw new RangeError(`ThickLine capacity must be at least 2, got ${capacity}`);
-    this.geometry = new LineGeometry();
-    this.segments = new Float32Array((capacity - 1) * 6);
-    this.buffer = new InstancedInterleavedBuffer(this.segments, 6, 1);
-    this.geometry.setAttribute('instanceStart', new InterleavedBufferAttribute(this.buffer, 3, 0));
-    this.geometry.setAttribute('instanceEnd', new InterleavedBufferAttribute(this.buffer, 3, 3));
-    this.geometry.instanceCount = 0;
+    if (!(capacity >= 2)) throw new RangeError(`ThickLine capacity must be at least 2, got ${capacity}`);
+    this.room = Math.ceil(capacity);
+    this.geometry = this.allocate(this.room);
     this.material = new LineMaterial({
       color: new Color(options.color).getHex(),
       linewidth: options.width,
@@ -50,6 +50,34 @@ export class ThickLine {
     this.syncResolution();
     this.offLayout = view.onLayout(() => this.syncResolution());
     view.scene.add(this.object);
+    view.scope.add(this);
+  }
+
+  /** Points it can hold without growing. */
+  get capacity(): number {
+    return this.room;
+  }
+
+  /** A geometry with room for `points` points, wired to fresh segment buffers. */
+  private allocate(points: number): LineGeometry {
+    const geometry = new LineGeometry();
+    this.segments = new Float32Array((points - 1) * 6);
+    this.buffer = new InstancedInterleavedBuffer(this.segments, 6, 1);
+    geometry.setAttribute('instanceStart', new InterleavedBufferAttribute(this.buffer, 3, 0));
+    geometry.setAttribute('instanceEnd', new InterleavedBufferAttribute(this.buffer, 3, 3));
+    geometry.instanceCount = 0;
+    return geometry;
+  }
+
+  /** Make room for `points` points: a new geometry twice as large (the old one is freed on the GPU). */
+  private grow(points: number): void {
+    let room = this.room;
+    while (room < points) room *= 2;
+    const old = this.geometry;
+    this.room = room;
+    this.geometry = this.allocate(room);
+    this.object.geometry = this.geometry;
+    old.dispose();
   }
 
   private syncResolution(): void {
@@ -71,10 +99,11 @@ export class ThickLine {
 
   /**
    * Set the polyline from interleaved coordinates (`dim` 2 or 3 per point, z = 0 for 2D); `count` points
-   * are used (≤ capacity). No allocation.
+   * are used. No allocation unless count exceeds the capacity (then it grows once).
    */
   setPoints(src: ArrayLike<number>, count: number, dim: 2 | 3 = 2): void {
-    const n = Math.min(count, this.capacity);
+    const n = Math.max(0, Math.floor(count));
+    if (n > this.room) this.grow(n);
     const seg = this.segments;
     for (let i = 0; i + 1 < n; i++) {
       const a = i * dim;
@@ -88,6 +117,13 @@ export class ThickLine {
       seg[o + 5] = dim === 3 ? src[b + 2] : 0;
     }
     this.geometry.instanceCount = Math.max(n - 1, 0);
+    this.upload(Math.max(n - 1, 0));
+  }
+
+  /** Upload only the segments in use, not the whole capacity. */
+  private upload(segments: number): void {
+    this.buffer.clearUpdateRanges();
+    this.buffer.addUpdateRange(0, Math.max(segments, 1) * 6);
     this.buffer.needsUpdate = true;
   }
 
@@ -101,10 +137,12 @@ export class ThickLine {
     seg[4] = b[1];
     seg[5] = b.length > 2 ? b[2] : 0;
     this.geometry.instanceCount = 1;
-    this.buffer.needsUpdate = true;
+    this.upload(1);
   }
 
   dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
     this.offLayout();
     this.object.removeFromParent();
     this.geometry.dispose();

@@ -9,6 +9,8 @@ import {
   Vector3,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { clampToRectInto } from '../core/rect';
+import { Scope } from './scope';
 import type { Stage } from './stage';
 
 /** An axis-aligned rectangle of the world plane z = 0 (2D views). */
@@ -23,7 +25,10 @@ export interface View2DOptions {
   readonly kind: '2d';
   /** The region that must stay visible; the view widens one axis to keep unit aspect ratio. */
   readonly bounds: Bounds2;
-  /** Drag on empty space pans, wheel (Ctrl/⌘ + wheel on the lecture page) zooms, double-click resets. */
+  /**
+   * Drag on empty space pans, wheel (Ctrl/⌘ + wheel on the lecture page) zooms, double-click resets
+   * (unless a double-click handler is set with `onEmptyDoubleClick`, e.g. to add a point).
+   */
   readonly panZoom?: boolean;
 }
 
@@ -49,6 +54,11 @@ export type ViewOptions = (View2DOptions | View3DOptions) & {
  */
 export class View {
   readonly element: HTMLElement;
+  /**
+   * Owns everything drawn in this view (lines, discs, labels, handles register here when created);
+   * disposed with the view, before the view itself.
+   */
+  readonly scope = new Scope();
   /** DOM layer above the canvas for handle proxies and labels (positioned in local px). */
   readonly overlay: HTMLElement;
   readonly scene = new Scene();
@@ -69,8 +79,11 @@ export class View {
   private readonly cleanups: Array<() => void> = [];
   private readonly controls: OrbitControls | null = null;
   private readonly detach: () => void;
+  private emptyDoubleClick: ((x: number, y: number) => void) | null = null;
 
+  /** The view registers itself with `owner` (the widget's scope), so it is disposed with the widget. */
   constructor(
+    owner: Scope,
     readonly stage: Stage,
     element: HTMLElement,
     options: ViewOptions,
@@ -117,11 +130,35 @@ export class View {
       element.appendChild(msg);
       element.classList.add('ib-view-unavailable');
     }
+    // Double-click on empty space: the widget's handler (add a point) or, in a pannable 2D view, reset.
+    const dbl = (e: MouseEvent) => {
+      if (e.target !== element && e.target !== this.overlay) return;
+      if (this.emptyDoubleClick) {
+        const r = element.getBoundingClientRect();
+        this.emptyDoubleClick(e.clientX - r.left, e.clientY - r.top);
+      } else if (options.kind === '2d' && options.panZoom) this.resetView();
+    };
+    element.addEventListener('dblclick', dbl);
+    this.cleanups.push(() => element.removeEventListener('dblclick', dbl));
     // A resize of the element (not only of the window) needs a redraw at the new size.
     const ro = new ResizeObserver(() => this.invalidate());
     ro.observe(element);
     this.cleanups.push(() => ro.disconnect());
     this.detach = stage.addView(this);
+    owner.add(this);
+  }
+
+  /** The orbit controls of a 3D view (null in 2D or without WebGL). */
+  get orbit(): OrbitControls | null {
+    return this.controls;
+  }
+
+  /**
+   * Double-click on empty space calls `fn` with local px instead of resetting the view (a point list
+   * adds a point there); the '0' shortcut still resets.
+   */
+  onEmptyDoubleClick(fn: ((x: number, y: number) => void) | null): void {
+    this.emptyDoubleClick = fn;
   }
 
   /** Ask the stage for a frame. */
@@ -205,6 +242,17 @@ export class View {
     return { xmin: cam.left, xmax: cam.right, ymin: cam.bottom, ymax: cam.top };
   }
 
+  /**
+   * Clamp a 2D world point in place into the visible rectangle shrunk by `marginPx` CSS px (a dragged
+   * point cannot leave the view); returns it. No allocation (this runs per pointer move).
+   */
+  clampToVisible(p: number[], marginPx: number): number[] {
+    const cam = this.camera;
+    if (!(cam instanceof OrthographicCamera)) return p;
+    const m = marginPx * this.unitsPerPixel;
+    return clampToRectInto(p, p, cam.left + m, cam.right - m, cam.bottom + m, cam.top - m);
+  }
+
   /** World units covered by one CSS px at a world point (constant in 2D, depth-dependent in 3D). */
   worldPerPixelAt(p: Readonly<Vector3>): number {
     const cam = this.camera;
@@ -283,27 +331,23 @@ export class View {
       const r = el.getBoundingClientRect();
       this.zoomAt(Math.exp(e.deltaY * 0.0015), e.clientX - r.left, e.clientY - r.top);
     };
-    const dbl = (e: MouseEvent) => {
-      if (e.target === el || e.target === this.overlay) this.resetView();
-    };
     el.addEventListener('pointerdown', down);
     el.addEventListener('pointermove', move);
     el.addEventListener('pointerup', up);
     el.addEventListener('pointercancel', up);
     el.addEventListener('wheel', wheel, { passive: false });
-    el.addEventListener('dblclick', dbl);
     this.cleanups.push(() => {
       el.removeEventListener('pointerdown', down);
       el.removeEventListener('pointermove', move);
       el.removeEventListener('pointerup', up);
       el.removeEventListener('pointercancel', up);
       el.removeEventListener('wheel', wheel);
-      el.removeEventListener('dblclick', dbl);
     });
   }
 
   /** Remove the view from the stage and free what it owns (scene contents are disposed by their owners). */
   dispose(): void {
+    this.scope.dispose();
     this.detach();
     this.controls?.dispose();
     for (const off of this.cleanups.splice(0)) off();

@@ -2,22 +2,15 @@
  * Constraints for draggable points: pure functions from a proposed position to an allowed one.
  * They compose with `compose(a, b)` (a first, then b). No DOM, no three.
  */
+import { clampToRectInto } from '../core/rect';
+
 export type Constraint = (p: readonly number[]) => number[];
 
 export const free: Constraint = (p) => [...p];
 
 /** Keep x and y inside a rectangle shrunk by `margin` on every side (z untouched). */
 export function clampToRect(rect: { xmin: number; xmax: number; ymin: number; ymax: number }, margin = 0): Constraint {
-  const x0 = rect.xmin + margin;
-  const x1 = rect.xmax - margin;
-  const y0 = rect.ymin + margin;
-  const y1 = rect.ymax - margin;
-  return (p) => {
-    const out = [...p];
-    out[0] = x0 <= x1 ? Math.min(Math.max(p[0], x0), x1) : (rect.xmin + rect.xmax) / 2;
-    out[1] = y0 <= y1 ? Math.min(Math.max(p[1], y0), y1) : (rect.ymin + rect.ymax) / 2;
-    return out;
-  };
+  return (p) => clampToRectInto(new Array<number>(p.length), p, rect.xmin + margin, rect.xmax - margin, rect.ymin + margin, rect.ymax - margin);
 }
 
 /** Snap every coordinate to a multiple of `step`. */

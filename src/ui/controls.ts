@@ -1,9 +1,21 @@
+import { formatNumber } from '../core/format';
+import type { Scope } from '../render/scope';
 import { renderTex } from './tex';
 
+/**
+ * Small form controls shared by every widget. Each is a native element (keyboard and screen-reader
+ * behaviour for free), created inside `host` and removed with the scope. Labels may contain TeX between
+ * `$…$`; text is never parsed as HTML.
+ */
+
+export interface Checkbox {
+  readonly input: HTMLInputElement;
+  set(v: boolean): void;
+}
+
 /** A labelled checkbox; `label` may contain TeX between $…$. */
-export function checkbox(host: HTMLElement, label: string, value: boolean, onChange: (value: boolean) => void): { set(v: boolean): void; dispose(): void } {
-  const wrap = document.createElement('label');
-  wrap.className = 'ib-check';
+export function checkbox(scope: Scope, host: HTMLElement, label: string, value: boolean, onChange: (value: boolean) => void): Checkbox {
+  const wrap = scope.element(host, 'label', 'ib-check');
   const input = document.createElement('input');
   input.type = 'checkbox';
   input.checked = value;
@@ -11,26 +23,143 @@ export function checkbox(host: HTMLElement, label: string, value: boolean, onCha
   const text = document.createElement('span');
   appendRichText(text, label);
   wrap.append(input, text);
-  host.appendChild(wrap);
   return {
+    input,
     set(v) {
-      input.checked = v;
-    },
-    dispose() {
-      wrap.remove();
+      if (input.checked !== v) input.checked = v;
     },
   };
 }
 
-export function button(host: HTMLElement, text: string, onClick: () => void, ariaLabel?: string): HTMLButtonElement {
-  const b = document.createElement('button');
+export function button(scope: Scope, host: HTMLElement, text: string, onClick: () => void, ariaLabel?: string): HTMLButtonElement {
+  const b = scope.element(host, 'button', 'ib-button');
   b.type = 'button';
-  b.className = 'ib-button';
-  b.textContent = text;
+  appendRichText(b, text);
   if (ariaLabel) b.setAttribute('aria-label', ariaLabel);
   b.addEventListener('click', onClick);
-  host.appendChild(b);
   return b;
+}
+
+export interface ChoiceOption<V extends string> {
+  readonly value: V;
+  /** Shown text; `$…$` is TeX. */
+  readonly label: string;
+}
+
+export interface ChoiceControl<V extends string> {
+  readonly element: HTMLElement;
+  set(v: V): void;
+}
+
+/**
+ * One of a few values as a row of radio buttons (a segmented control): every option visible at once,
+ * which suits a projector better than a drop-down. Arrow keys move within the group (native radios).
+ */
+export function choice<V extends string>(
+  scope: Scope,
+  host: HTMLElement,
+  legend: string,
+  options: readonly ChoiceOption<V>[],
+  value: V,
+  onChange: (value: V) => void,
+): ChoiceControl<V> {
+  const set = scope.element(host, 'fieldset', 'ib-choice');
+  const lg = document.createElement('legend');
+  appendRichText(lg, legend);
+  set.appendChild(lg);
+  const name = `ib-choice-${CHOICE_IDS++}`;
+  const inputs: HTMLInputElement[] = [];
+  for (const o of options) {
+    const label = document.createElement('label');
+    const input = document.createElement('input');
+    input.type = 'radio';
+    input.name = name;
+    input.value = o.value;
+    input.checked = o.value === value;
+    input.addEventListener('change', () => {
+      if (input.checked) onChange(o.value);
+    });
+    const text = document.createElement('span');
+    appendRichText(text, o.label);
+    label.append(input, text);
+    set.appendChild(label);
+    inputs.push(input);
+  }
+  return {
+    element: set,
+    set(v) {
+      for (const i of inputs) if (i.checked !== (i.value === v)) i.checked = i.value === v;
+    },
+  };
+}
+
+let CHOICE_IDS = 0;
+
+export interface NumberFieldOptions {
+  /** TeX of the name shown before the field. */
+  readonly tex: string;
+  /** Accessible name. */
+  readonly label: string;
+  readonly min?: number;
+  readonly max?: number;
+  readonly step?: number;
+  readonly digits?: number;
+  readonly value: number;
+  readonly onChange: (value: number) => void;
+}
+
+export interface NumberField {
+  readonly input: HTMLInputElement;
+  set(v: number): void;
+}
+
+/**
+ * A number typed by hand. Out-of-range or malformed text is refused with a message beside the field and
+ * the last good value stays (never NaN into the state).
+ */
+export function numberField(scope: Scope, host: HTMLElement, o: NumberFieldOptions): NumberField {
+  const wrap = scope.element(host, 'label', 'ib-number');
+  const name = document.createElement('span');
+  name.className = 'ib-number-name';
+  renderTex(name, o.tex);
+  const input = document.createElement('input');
+  input.type = 'number';
+  input.inputMode = 'decimal';
+  if (o.min !== undefined) input.min = String(o.min);
+  if (o.max !== undefined) input.max = String(o.max);
+  input.step = String(o.step ?? 'any');
+  input.setAttribute('aria-label', o.label);
+  const digits = o.digits ?? 2;
+  const show = (v: number) => String(Number(v.toFixed(digits)));
+  input.value = show(o.value);
+  const error = document.createElement('span');
+  error.className = 'ib-field-error';
+  error.setAttribute('role', 'status');
+  wrap.append(name, input, error);
+  let last = o.value;
+  input.addEventListener('change', () => {
+    const v = Number(input.value);
+    const ok = input.value.trim() !== '' && Number.isFinite(v) && (o.min === undefined || v >= o.min) && (o.max === undefined || v <= o.max);
+    if (!ok) {
+      error.textContent = `Enter a number${o.min !== undefined && o.max !== undefined ? ` from ${formatNumber(o.min, digits, '')} to ${formatNumber(o.max, digits, '')}` : ''}.`;
+      input.setAttribute('aria-invalid', 'true');
+      input.value = show(last);
+      return;
+    }
+    error.textContent = '';
+    input.removeAttribute('aria-invalid');
+    last = v;
+    o.onChange(v);
+  });
+  return {
+    input,
+    set(v) {
+      last = v;
+      if (document.activeElement === input) return; // do not overwrite what is being typed
+      const text = show(v);
+      if (input.value !== text) input.value = text;
+    },
+  };
 }
 
 /** Append text where $…$ spans are typeset as TeX (no HTML parsing). */
@@ -47,10 +176,10 @@ export function appendRichText(host: HTMLElement, text: string): void {
   });
 }
 
-/** A plain element with a class, appended to a host. */
-export function div(host: HTMLElement, className: string, tag: keyof HTMLElementTagNameMap = 'div'): HTMLElement {
-  const e = document.createElement(tag);
-  e.className = className;
-  host.appendChild(e);
-  return e;
+/** Replace an element's content with rich text, only when the text differs from what it shows. */
+export function setRichText(host: HTMLElement, text: string): void {
+  if (host.dataset.rich === text) return;
+  host.dataset.rich = text;
+  host.replaceChildren();
+  appendRichText(host, text);
 }

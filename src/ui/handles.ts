@@ -1,9 +1,9 @@
 import { Vector2, Vector3 } from 'three';
+import { formatNumber } from '../core/format';
 import { Disc } from '../render/marks';
 import { HIT_RADIUS_PX, type Theme } from '../render/theme';
 import type { View } from '../render/view';
-import { clampToRect, free, type Constraint } from './constraints';
-import { formatNumber } from './tex';
+import type { Constraint } from './constraints';
 
 /** What a widget says about one draggable point. */
 export interface HandleSpec {
@@ -12,7 +12,7 @@ export interface HandleSpec {
   /** Accessible name in lecture notation: "p0", "v1 tip". */
   readonly label: string;
   readonly color: string;
-  /** Current world position (2 or 3 numbers). */
+  /** Current world position (2 or 3 numbers; the length must not change over the handle's life). */
   get(): readonly number[];
   /** Apply a new (already constrained) world position, normally by updating the widget's store. */
   set(p: number[]): void;
@@ -28,8 +28,14 @@ export interface HandleSpec {
    * Arrow keys, when moving in x/y is not what the point means (a point that slides along a curve steps
    * its parameter instead). dx, dy ∈ {−1, 0, 1}; `step` is the key step for the modifier held.
    */
-  readonly nudge?: (dx: number, dy: number, step: 'normal' | 'coarse' | 'fine') => void;
+  readonly nudge?: (dx: number, dy: number, step: KeyStep) => void;
+  /** Delete or Backspace on the focused handle (a point list removes the point). */
+  readonly onDelete?: () => void;
+  /** Drag start and end (a widget highlights what the dragged point influences). */
+  readonly onDragChange?: (dragging: boolean) => void;
 }
+
+export type KeyStep = 'normal' | 'coarse' | 'fine';
 
 /** Arrow-key steps in world units: plain, with Shift (coarse) and with Alt (fine). */
 export interface KeySteps {
@@ -40,31 +46,69 @@ export interface KeySteps {
 
 export const DEFAULT_KEY_STEPS: KeySteps = { normal: 0.1, coarse: 1, fine: 0.01 };
 
-const ARROWS: Record<string, readonly [number, number]> = {
-  ArrowLeft: [-1, 0],
-  ArrowRight: [1, 0],
-  ArrowUp: [0, 1],
-  ArrowDown: [0, -1],
-};
+/** Which key step the modifiers of a key event ask for (Shift coarse, Alt fine). */
+export function keyStepOf(e: Pick<KeyboardEvent, 'shiftKey' | 'altKey'>): KeyStep {
+  return e.shiftKey ? 'coarse' : e.altKey ? 'fine' : 'normal';
+}
+
+/**
+ * Arrow keys as a move in world axes: ←/→ x, ↑/↓ y; with Ctrl (⌘ on macOS) ↑/↓ move along z in 3D
+ * views. The shortcut table (src/ui/shortcuts.ts) documents the same keys.
+ */
+function arrowMove(e: KeyboardEvent, is3d: boolean, out: number[]): boolean {
+  out[0] = out[1] = out[2] = 0;
+  const depth = is3d && (e.ctrlKey || e.metaKey);
+  switch (e.key) {
+    case 'ArrowLeft':
+      out[0] = -1;
+      return !depth;
+    case 'ArrowRight':
+      out[0] = 1;
+      return !depth;
+    case 'ArrowUp':
+      out[depth ? 2 : 1] = 1;
+      return true;
+    case 'ArrowDown':
+      out[depth ? 2 : 1] = -1;
+      return true;
+    default:
+      return false;
+  }
+}
+
+const MOVE = [0, 0, 0];
 
 /**
  * A draggable point: a WebGL disc (display) plus a DOM proxy over it (interaction). The proxy is
  * focusable, labelled, moved by arrow keys and by Pointer Events with pointer capture (mouse, pen, touch);
- * its hit area is a circle of HIT_RADIUS_PX. In a 2D view the point cannot leave the visible area.
+ * its hit area is a circle of HIT_RADIUS_PX. In a 2D view the point cannot leave the visible area; in a
+ * 3D view it is dragged in the plane through it facing the camera.
+ *
+ * Per frame it writes the proxy's transform only when its screen position changed; per pointer move it
+ * allocates only the new position array handed to `spec.set` (the widget's immutable state keeps it).
  */
 export class Handle {
   readonly proxy: HTMLElement;
   private readonly description: HTMLElement;
   private readonly disc: Disc;
+  private readonly dim: number;
   private readonly screen = new Vector2();
   private readonly world = new Vector3();
   private readonly grab = new Vector3();
   private readonly pointer = new Vector3();
+  /** The view's client rect, read at pointer down (and on scroll) rather than per move. */
+  private originX = 0;
+  private originY = 0;
+  private placedX = NaN;
+  private placedY = NaN;
   private hover = false;
   private focus = false;
+  private shown = true;
   private dragId: number | null = null;
+  private label: string;
   private readonly offRender: () => void;
   private readonly described = new Vector3(NaN, NaN, NaN);
+  private disposed = false;
 
   constructor(
     private readonly view: View,
@@ -72,6 +116,8 @@ export class Handle {
     theme: Theme,
     private readonly steps: KeySteps,
   ) {
+    this.dim = spec.get().length;
+    this.label = spec.label;
     this.disc = new Disc(view, spec.color, spec.hollow ? theme.handleRadius * 0.85 : theme.handleRadius, {
       hollow: spec.hollow,
       focusColor: theme.focus,
@@ -107,60 +153,102 @@ export class Handle {
     if (!view.stage.available) proxy.hidden = true;
   }
 
+  /** The accessible name (a point list renumbers its points). */
+  setLabel(label: string): void {
+    if (label === this.label) return;
+    this.label = label;
+    this.proxy.setAttribute('aria-label', label);
+    this.described.set(NaN, NaN, NaN);
+    this.view.invalidate();
+  }
+
+  /** Hidden handles are neither drawn nor focusable. */
+  set visible(v: boolean) {
+    if (v === this.shown) return;
+    this.shown = v;
+    this.disc.visible = v;
+    this.proxy.hidden = !v || !this.view.stage.available;
+    this.view.invalidate();
+  }
+
+  get visible(): boolean {
+    return this.shown;
+  }
+
+  get dragging(): boolean {
+    return this.dragId !== null;
+  }
+
   /** Move disc and proxy to the spec's current position (called before every frame). */
   private place(): void {
+    if (!this.shown) return;
     const p = this.spec.get();
-    this.world.set(p[0], p[1], p.length > 2 ? p[2] : 0);
+    this.world.set(p[0], p[1], this.dim > 2 ? p[2] : 0);
     this.disc.setPosition(p);
     this.view.worldToLocal(this.screen, this.world);
-    this.proxy.style.transform = `translate(${this.screen.x.toFixed(1)}px, ${this.screen.y.toFixed(1)}px)`;
+    // Only a moved proxy gets a new transform (a string per frame per handle otherwise).
+    const x = Math.round(this.screen.x * 10) / 10;
+    const y = Math.round(this.screen.y * 10) / 10;
+    if (x !== this.placedX || y !== this.placedY) {
+      this.placedX = x;
+      this.placedY = y;
+      this.proxy.style.transform = `translate(${x}px, ${y}px)`;
+    }
     // The description is for assistive technology; rebuild its text only when the point moved.
-    if (p[0] !== this.described.x || p[1] !== this.described.y || (p.length > 2 ? p[2] : 0) !== this.described.z) {
+    if (this.world.x !== this.described.x || this.world.y !== this.described.y || this.world.z !== this.described.z) {
       this.described.copy(this.world);
-      this.description.textContent = `${this.spec.label} at (${p.map((x) => formatNumber(x, 2, '')).join(', ')}). Arrow keys move it; Shift moves further, Alt finer.`;
+      const coords = this.dim > 2 ? [p[0], p[1], p[2]] : [p[0], p[1]];
+      this.description.textContent = `${this.label} at (${coords.map((v) => formatNumber(v, 2, '')).join(', ')}). Arrow keys move it; Shift moves further, Alt finer${this.dim > 2 ? '; Ctrl or ⌘ with ↑ ↓ moves it in depth' : ''}${this.spec.onDelete ? '; Delete removes it' : ''}.`;
     }
   }
 
   /** The widget's constraint, then "stay inside the visible view" for 2D views. */
   private constrain(p: number[]): number[] {
-    const own = (this.spec.constrain ?? free)(p);
-    if (this.view.kind !== '2d' || this.view.size.x === 0) return own;
-    const b = this.view.visibleBounds();
-    const margin = this.view.worldPerPixelAt(this.world) * 6;
-    return clampToRect(b, margin)(own);
+    const own = this.spec.constrain ? this.spec.constrain(p) : p;
+    if (this.view.kind === '2d' && this.view.size.x > 0) this.view.clampToVisible(own, 6);
+    return own;
   }
 
   private refreshDisc(): void {
     this.disc.setState({ hover: this.hover, focus: this.focus, active: this.dragId !== null });
   }
 
-  private localPointer(e: PointerEvent): Vector3 | null {
+  private readOrigin(): void {
     const r = this.view.element.getBoundingClientRect();
-    return this.view.localToWorld(this.pointer, e.clientX - r.left, e.clientY - r.top, this.world);
+    this.originX = r.left;
+    this.originY = r.top;
   }
+
+  private localPointer(e: PointerEvent): Vector3 | null {
+    return this.view.localToWorld(this.pointer, e.clientX - this.originX, e.clientY - this.originY, this.world);
+  }
+
+  private readonly onScroll = () => this.readOrigin();
 
   private readonly onDown = (e: PointerEvent) => {
     if (e.button !== 0 || this.dragId !== null) return;
     e.preventDefault(); // no text selection, no focus steal by the page
-    e.stopPropagation(); // the view must not start panning
+    e.stopPropagation(); // the view must not start panning or orbiting
+    this.readOrigin();
     const at = this.localPointer(e);
     if (!at) return;
     this.proxy.setPointerCapture(e.pointerId);
     this.dragId = e.pointerId;
     const p = this.spec.get();
     // Keep the offset between pointer and point, so grabbing off-centre does not make the point jump.
-    this.grab.set(p[0] - at.x, p[1] - at.y, (p.length > 2 ? p[2] : 0) - at.z);
+    this.grab.set(p[0] - at.x, p[1] - at.y, (this.dim > 2 ? p[2] : 0) - at.z);
+    window.addEventListener('scroll', this.onScroll, { capture: true, passive: true });
     this.proxy.focus({ preventScroll: true });
     this.proxy.classList.add('ib-dragging');
     this.refreshDisc();
+    this.spec.onDragChange?.(true);
   };
 
   private readonly onMove = (e: PointerEvent) => {
     if (e.pointerId !== this.dragId) return;
     const at = this.localPointer(e);
     if (!at) return;
-    const dim = this.spec.get().length;
-    const next = dim > 2 ? [at.x + this.grab.x, at.y + this.grab.y, at.z + this.grab.z] : [at.x + this.grab.x, at.y + this.grab.y];
+    const next = this.dim > 2 ? [at.x + this.grab.x, at.y + this.grab.y, at.z + this.grab.z] : [at.x + this.grab.x, at.y + this.grab.y];
     this.spec.set(this.constrain(next));
     this.view.invalidate();
   };
@@ -168,9 +256,11 @@ export class Handle {
   private readonly onUp = (e: PointerEvent) => {
     if (e.pointerId !== this.dragId) return;
     this.dragId = null;
+    window.removeEventListener('scroll', this.onScroll, { capture: true });
     if (this.proxy.hasPointerCapture(e.pointerId)) this.proxy.releasePointerCapture(e.pointerId);
     this.proxy.classList.remove('ib-dragging');
     this.refreshDisc();
+    this.spec.onDragChange?.(false);
   };
 
   private readonly onEnter = () => this.setFlags(true, this.focus);
@@ -185,25 +275,35 @@ export class Handle {
   }
 
   private readonly onKey = (e: KeyboardEvent) => {
-    const dir = ARROWS[e.key];
-    if (!dir) return;
+    if ((e.key === 'Delete' || e.key === 'Backspace') && this.spec.onDelete) {
+      e.preventDefault();
+      e.stopPropagation();
+      this.spec.onDelete();
+      this.view.invalidate();
+      return;
+    }
+    const is3d = this.dim > 2 && this.view.kind === '3d';
+    if (!arrowMove(e, is3d, MOVE)) return;
+    if ((e.ctrlKey || e.metaKey) && !is3d) return; // Ctrl+arrows stay the browser's in 2D
     e.preventDefault(); // the arrows belong to the handle while it has focus, not to the slide deck
     e.stopPropagation();
-    const size = e.shiftKey ? 'coarse' : e.altKey ? 'fine' : 'normal';
+    const size = keyStepOf(e);
     if (this.spec.nudge) {
-      this.spec.nudge(dir[0], dir[1], size);
+      this.spec.nudge(MOVE[0], MOVE[1] + MOVE[2], size);
       this.view.invalidate();
       return;
     }
     const step = this.steps[size];
-    const p = [...this.spec.get()];
-    p[0] += dir[0] * step;
-    p[1] += dir[1] * step;
+    const p = Array.from(this.spec.get());
+    for (let j = 0; j < this.dim && j < 3; j++) p[j] += MOVE[j] * step;
     this.spec.set(this.constrain(p));
     this.view.invalidate();
   };
 
   dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    window.removeEventListener('scroll', this.onScroll, { capture: true });
     this.offRender();
     this.disc.dispose();
     this.proxy.remove();
@@ -212,7 +312,7 @@ export class Handle {
 
 let HANDLE_IDS = 0;
 
-/** Creates and owns the handles of one view. */
+/** Creates and owns the handles of one view (disposed with the view). */
 export class HandleLayer {
   private readonly handles: Handle[] = [];
 
@@ -220,7 +320,9 @@ export class HandleLayer {
     private readonly view: View,
     private readonly theme: Theme,
     private readonly steps: KeySteps = DEFAULT_KEY_STEPS,
-  ) {}
+  ) {
+    view.scope.add(this);
+  }
 
   add(spec: HandleSpec): Handle {
     const h = new Handle(this.view, spec, this.theme, this.steps);
@@ -228,8 +330,20 @@ export class HandleLayer {
     return h;
   }
 
+  /** Dispose one handle now (a point list shrinking). */
+  remove(handle: Handle): void {
+    const i = this.handles.indexOf(handle);
+    if (i >= 0) this.handles.splice(i, 1);
+    handle.dispose();
+  }
+
   get(name: string): Handle | undefined {
     return this.handles.find((h) => h.spec.name === name);
+  }
+
+  /** Whether any handle of this layer is being dragged. */
+  get dragging(): boolean {
+    return this.handles.some((h) => h.dragging);
   }
 
   dispose(): void {

@@ -41,6 +41,7 @@ export class Label {
       if (endAnchored && x - this.width < 2) x = this.screen.x + Math.abs(ox) + this.width;
       this.element.style.transform = `translate(${x.toFixed(1)}px, ${(this.screen.y + oy).toFixed(1)}px) translate(0, -50%)`;
     });
+    view.scope.add(this);
   }
 
   setPosition(p: ArrayLike<number>): void {

@@ -1,14 +1,15 @@
+import type { Scope } from '../render/scope';
 import { appendRichText } from './controls';
 
 /**
- * The common widget layout: a main view, a side panel (plots), a formula strip and a control bar, as
- * CSS grid areas that stack on narrow screens. Widgets ask for the areas they use.
+ * The common widget layout: a main view, a side panel (plots), a formula strip, a control bar and a
+ * caption, as CSS grid areas that stack on narrow screens. Widgets ask for the areas they use; a widget
+ * with two main views asks for 'main' and 'side' and puts a view in each.
  */
 export type Area = 'main' | 'side' | 'formula' | 'controls' | 'caption';
 
-export function widgetLayout<A extends Area>(host: HTMLElement, id: string, areas: readonly A[]): Record<A, HTMLElement> & { root: HTMLElement } {
-  const root = document.createElement('div');
-  root.className = `ib-layout ib-w-${id}`;
+export function widgetLayout<A extends Area>(scope: Scope, host: HTMLElement, id: string, areas: readonly A[]): Record<A, HTMLElement> & { root: HTMLElement } {
+  const root = scope.element(host, 'div', `ib-layout ib-w-${id}`);
   const out: Record<string, HTMLElement> = { root };
   for (const a of areas) {
     const e = document.createElement('div');
@@ -16,7 +17,6 @@ export function widgetLayout<A extends Area>(host: HTMLElement, id: string, area
     root.appendChild(e);
     out[a] = e;
   }
-  host.appendChild(root);
   return out as Record<A, HTMLElement> & { root: HTMLElement };
 }
 
@@ -36,4 +36,16 @@ export function viewHost(area: HTMLElement, title: string): HTMLElement {
   v.className = 'ib-view-host';
   area.appendChild(v);
   return v;
+}
+
+/** A caption paragraph in the caption area (rich text), with a live status span for warnings. */
+export function caption(area: HTMLElement, text: string): { paragraph: HTMLElement; warning: HTMLElement } {
+  const paragraph = document.createElement('p');
+  appendRichText(paragraph, text);
+  const warning = document.createElement('span');
+  warning.className = 'ib-warning';
+  warning.setAttribute('role', 'status');
+  paragraph.append(' ', warning);
+  area.appendChild(paragraph);
+  return { paragraph, warning };
 }

@@ -1,4 +1,5 @@
 import { formatNumber, formatTick, niceStep } from '../core/format';
+import type { Scope } from '../render/scope';
 import { renderTex } from './tex';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -9,6 +10,8 @@ export interface PlotSeries {
   /** Plain-text name for assistive technology, e.g. "H0 of t". */
   readonly label: string;
   readonly color: string;
+  /** Dashed stroke (a reference or a second reading of the same quantity). */
+  readonly dashed?: boolean;
 }
 
 export interface PlotOptions {
@@ -19,9 +22,14 @@ export interface PlotOptions {
   readonly series: readonly PlotSeries[];
   /** Dragging (or clicking) in the plot moves the cursor: the linked parameter. */
   readonly onScrub?: (x: number) => void;
+  /** Samples per series for setSeriesFunction (default 161). */
   readonly samples?: number;
   /** Stroke width of the series, CSS px (the theme's auxiliary line width). */
   readonly lineWidth?: number;
+  /** Hide the legend (a plot whose series are named elsewhere). */
+  readonly legend?: boolean;
+  /** Digits of the legend's live values (default 3). */
+  readonly digits?: number;
 }
 
 const MARGIN = { left: 38, right: 12, top: 10, bottom: 26 };
@@ -33,40 +41,57 @@ function el<K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string,
 }
 
 /**
- * A function plot over a parameter (t or time) in SVG: axes with ticks, one polyline per series, a cursor
- * at the linked parameter with a dot on each series, and a legend with the live values. Dragging in the
- * plot scrubs the parameter. SVG, not WebGL: text stays crisp and it costs no GL context.
+ * A function plot over a parameter (t, time, arc length) in SVG: axes with ticks, one polyline per series,
+ * a cursor at the linked parameter with a dot on each series, optional vertical markers (keys, knots), and
+ * a legend with the live values. Dragging in the plot scrubs the parameter. SVG, not WebGL: text stays
+ * crisp and it costs no GL context. Sizes come from a ResizeObserver, so updates never read layout; moving
+ * the cursor rewrites a few attributes, not the series.
  */
 export class Plot {
   readonly element: HTMLElement;
   private readonly svg: SVGSVGElement;
   private readonly axes: SVGGElement;
+  private readonly markerLayer: SVGGElement;
   private readonly lines: SVGPolylineElement[] = [];
   private readonly dots: SVGCircleElement[] = [];
   private readonly cursor: SVGLineElement;
   private readonly values: HTMLElement[] = [];
-  private readonly data: Float64Array[];
+  private readonly items: HTMLElement[] = [];
+  /** Per series: y values, and x values (null: evenly spaced over the x domain). */
+  private readonly ys: Float64Array[];
+  private readonly xs: (Float64Array | null)[];
+  private readonly counts: number[];
   private readonly samples: number;
+  private xDomain: [number, number];
+  private yDomain: [number, number];
+  private markers: number[] = [];
   private width = 0;
   private height = 0;
   private cursorX = 0;
-  private cursorValues: number[] = [];
+  private readonly cursorValues: Float64Array;
   private readonly ro: ResizeObserver;
 
   constructor(
+    scope: Scope,
     host: HTMLElement,
     private readonly options: PlotOptions,
   ) {
     this.samples = options.samples ?? 161;
-    this.data = options.series.map(() => new Float64Array(this.samples));
-    this.element = document.createElement('figure');
-    this.element.className = 'ib-plot';
+    this.xDomain = [options.xDomain[0], options.xDomain[1]];
+    this.yDomain = [options.yDomain[0], options.yDomain[1]];
+    this.ys = options.series.map(() => new Float64Array(this.samples));
+    this.xs = options.series.map(() => null);
+    this.counts = options.series.map(() => 0);
+    this.cursorValues = new Float64Array(options.series.length).fill(NaN);
+    this.element = scope.element(host, 'figure', 'ib-plot');
     this.svg = el('svg', { role: 'img', 'aria-label': options.label });
     this.svg.classList.add('ib-plot-svg');
     this.axes = el('g', { class: 'ib-plot-axes' });
-    this.svg.appendChild(this.axes);
+    this.markerLayer = el('g', { class: 'ib-plot-markers' });
+    this.svg.append(this.axes, this.markerLayer);
     for (const s of options.series) {
       const line = el('polyline', { fill: 'none', stroke: s.color, 'stroke-width': options.lineWidth ?? 2.5, 'stroke-linejoin': 'round' });
+      if (s.dashed) line.setAttribute('stroke-dasharray', '6 4');
       this.lines.push(line);
       this.svg.appendChild(line);
     }
@@ -77,72 +102,143 @@ export class Plot {
       this.dots.push(dot);
       this.svg.appendChild(dot);
     }
-    const legend = document.createElement('figcaption');
-    legend.className = 'ib-plot-legend';
-    for (const s of options.series) {
-      const item = document.createElement('span');
-      item.className = 'ib-plot-legend-item';
-      item.style.setProperty('--ib-series', s.color);
-      const name = document.createElement('span');
-      renderTex(name, `${s.tex} =`);
-      const value = document.createElement('span');
-      value.className = 'ib-num';
-      value.dataset.series = s.label;
-      this.values.push(value);
-      item.append(name, value);
-      legend.appendChild(item);
+    this.element.appendChild(this.svg);
+    if (options.legend ?? true) {
+      const legend = document.createElement('figcaption');
+      legend.className = 'ib-plot-legend';
+      for (const s of options.series) {
+        const item = document.createElement('span');
+        item.className = 'ib-plot-legend-item';
+        item.style.setProperty('--ib-series', s.color);
+        const name = document.createElement('span');
+        renderTex(name, `${s.tex} =`);
+        const value = document.createElement('span');
+        value.className = 'ib-num';
+        value.dataset.series = s.label;
+        this.values.push(value);
+        this.items.push(item);
+        item.append(name, value);
+        legend.appendChild(item);
+      }
+      this.element.appendChild(legend);
     }
-    this.element.append(this.svg, legend);
-    host.appendChild(this.element);
     if (options.onScrub) this.enableScrub(options.onScrub);
-    this.ro = new ResizeObserver(() => this.layout());
+    this.ro = new ResizeObserver((entries) => {
+      const box = entries[entries.length - 1].contentRect;
+      this.layout(box.width, box.height);
+    });
     this.ro.observe(this.svg);
+    scope.add(this);
   }
 
-  /** Sample series i from a function of x over the x domain. */
+  /** Sample series i from a function of x over the x domain (evenly spaced). */
   setSeriesFunction(i: number, f: (x: number) => number): void {
-    const [x0, x1] = this.options.xDomain;
-    const ys = this.data[i];
+    const [x0, x1] = this.xDomain;
+    const ys = this.ys[i];
     for (let k = 0; k < this.samples; k++) ys[k] = f(x0 + ((x1 - x0) * k) / (this.samples - 1));
+    this.xs[i] = null;
+    this.counts[i] = this.samples;
     this.drawSeries(i);
   }
 
-  setCursor(x: number, values: readonly number[]): void {
+  /**
+   * Series i from data: `count` values ys (copied), at xs (copied) or, when xs is null, evenly spaced over
+   * the x domain. Buffers grow when needed and are reused otherwise.
+   */
+  setSeriesData(i: number, xs: ArrayLike<number> | null, ys: ArrayLike<number>, count = ys.length): void {
+    if (this.ys[i].length < count) this.ys[i] = new Float64Array(count);
+    const y = this.ys[i];
+    for (let k = 0; k < count; k++) y[k] = ys[k];
+    if (xs) {
+      let x = this.xs[i];
+      if (!x || x.length < count) x = this.xs[i] = new Float64Array(count);
+      for (let k = 0; k < count; k++) x[k] = xs[k];
+    } else this.xs[i] = null;
+    this.counts[i] = count;
+    this.drawSeries(i);
+  }
+
+  /** Change the axes' ranges (redraws axes, series and cursor). */
+  setDomain(xDomain: readonly [number, number] | null, yDomain: readonly [number, number] | null): void {
+    const same = (!xDomain || (xDomain[0] === this.xDomain[0] && xDomain[1] === this.xDomain[1])) && (!yDomain || (yDomain[0] === this.yDomain[0] && yDomain[1] === this.yDomain[1]));
+    if (same) return;
+    if (xDomain) this.xDomain = [xDomain[0], xDomain[1]];
+    if (yDomain) this.yDomain = [yDomain[0], yDomain[1]];
+    this.redrawAll();
+  }
+
+  get domain(): { x: readonly [number, number]; y: readonly [number, number] } {
+    return { x: this.xDomain, y: this.yDomain };
+  }
+
+  /** Draw series i thicker and the others faded (null: all alike). */
+  emphasize(i: number | null): void {
+    for (let k = 0; k < this.lines.length; k++) {
+      const line = this.lines[k];
+      line.classList.toggle('ib-plot-emphasis', i === k);
+      line.classList.toggle('ib-plot-faded', i !== null && i !== k);
+    }
+  }
+
+  setSeriesVisible(i: number, visible: boolean): void {
+    this.lines[i].style.display = visible ? '' : 'none';
+    this.dots[i].style.visibility = visible ? '' : 'hidden';
+    if (this.items[i]) this.items[i].hidden = !visible;
+  }
+
+  /** Vertical marker lines at these x values (key frames, knots, joints). */
+  setMarkers(xs: readonly number[]): void {
+    this.markers = [...xs];
+    this.drawMarkers();
+  }
+
+  /** Move the cursor to x with the series' values there (copied; no allocation). */
+  setCursor(x: number, values: ArrayLike<number>): void {
     this.cursorX = x;
-    this.cursorValues = [...values];
-    for (let i = 0; i < this.values.length; i++) {
-      const text = formatNumber(values[i] ?? NaN, 3);
-      if (this.values[i].textContent !== text) this.values[i].textContent = text;
+    const digits = this.options.digits ?? 3;
+    for (let i = 0; i < this.cursorValues.length; i++) {
+      const v = i < values.length ? values[i] : NaN;
+      this.cursorValues[i] = v;
+      const cell = this.values[i];
+      if (!cell) continue;
+      const text = formatNumber(v, digits);
+      if (cell.textContent !== text) cell.textContent = text;
     }
     this.drawCursor();
   }
 
   private sx(x: number): number {
-    const [x0, x1] = this.options.xDomain;
-    return MARGIN.left + ((x - x0) / (x1 - x0)) * (this.width - MARGIN.left - MARGIN.right);
+    const [x0, x1] = this.xDomain;
+    return MARGIN.left + ((x - x0) / (x1 - x0 || 1)) * (this.width - MARGIN.left - MARGIN.right);
   }
 
   private sy(y: number): number {
-    const [y0, y1] = this.options.yDomain;
-    return MARGIN.top + ((y1 - y) / (y1 - y0)) * (this.height - MARGIN.top - MARGIN.bottom);
+    const [y0, y1] = this.yDomain;
+    // Off-scale values are pinned just outside the frame (an SVG coordinate must stay finite).
+    const v = Number.isFinite(y) ? Math.min(Math.max(y, y0 - (y1 - y0)), y1 + (y1 - y0)) : y0;
+    return MARGIN.top + ((y1 - v) / (y1 - y0 || 1)) * (this.height - MARGIN.top - MARGIN.bottom);
   }
 
-  private layout(): void {
-    const r = this.svg.getBoundingClientRect();
-    if (r.width === this.width && r.height === this.height) return;
-    this.width = r.width;
-    this.height = r.height;
-    this.svg.setAttribute('viewBox', `0 0 ${r.width} ${r.height}`);
+  private layout(width: number, height: number): void {
+    if (width === this.width && height === this.height) return;
+    this.width = width;
+    this.height = height;
+    this.svg.setAttribute('viewBox', `0 0 ${width} ${height}`);
+    this.redrawAll();
+  }
+
+  private redrawAll(): void {
     this.drawAxes();
     for (let i = 0; i < this.lines.length; i++) this.drawSeries(i);
+    this.drawMarkers();
     this.drawCursor();
   }
 
   private drawAxes(): void {
     this.axes.replaceChildren();
     if (this.width === 0) return;
-    const [x0, x1] = this.options.xDomain;
-    const [y0, y1] = this.options.yDomain;
+    const [x0, x1] = this.xDomain;
+    const [y0, y1] = this.yDomain;
     const xStep = niceStep((x1 - x0) / 5);
     const yStep = niceStep((y1 - y0) / 4);
     const digits = (step: number) => Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
@@ -167,14 +263,26 @@ export class Plot {
 
   private drawSeries(i: number): void {
     if (this.width === 0) return;
-    const [x0, x1] = this.options.xDomain;
-    const ys = this.data[i];
-    const parts: string[] = [];
-    for (let k = 0; k < this.samples; k++) {
-      const x = x0 + ((x1 - x0) * k) / (this.samples - 1);
-      parts.push(`${this.sx(x).toFixed(1)},${this.sy(ys[k]).toFixed(1)}`);
+    const [x0, x1] = this.xDomain;
+    const ys = this.ys[i];
+    const xs = this.xs[i];
+    const n = this.counts[i];
+    let points = '';
+    for (let k = 0; k < n; k++) {
+      if (!Number.isFinite(ys[k])) continue; // a gap where the value is undefined
+      const x = xs ? xs[k] : x0 + ((x1 - x0) * k) / Math.max(n - 1, 1);
+      points += `${this.sx(x).toFixed(1)},${this.sy(ys[k]).toFixed(1)} `;
     }
-    this.lines[i].setAttribute('points', parts.join(' '));
+    this.lines[i].setAttribute('points', points);
+  }
+
+  private drawMarkers(): void {
+    this.markerLayer.replaceChildren();
+    if (this.width === 0) return;
+    for (const x of this.markers) {
+      const px = this.sx(x);
+      this.markerLayer.appendChild(el('line', { x1: px, x2: px, y1: MARGIN.top, y2: this.height - MARGIN.bottom, class: 'ib-plot-marker' }));
+    }
   }
 
   private drawCursor(): void {
@@ -185,8 +293,10 @@ export class Plot {
     this.cursor.setAttribute('y1', String(MARGIN.top));
     this.cursor.setAttribute('y2', String(this.height - MARGIN.bottom));
     for (let i = 0; i < this.dots.length; i++) {
+      const v = this.cursorValues[i];
+      this.dots[i].style.display = Number.isFinite(v) ? '' : 'none';
       this.dots[i].setAttribute('cx', px);
-      this.dots[i].setAttribute('cy', this.sy(this.cursorValues[i] ?? 0).toFixed(1));
+      this.dots[i].setAttribute('cy', this.sy(Number.isFinite(v) ? v : 0).toFixed(1));
     }
   }
 
@@ -194,16 +304,21 @@ export class Plot {
     const svg = this.svg;
     svg.classList.add('ib-plot-scrub');
     let id: number | null = null;
+    let left = 0;
+    let width = 1;
     const toX = (e: PointerEvent) => {
-      const r = svg.getBoundingClientRect();
-      const [x0, x1] = this.options.xDomain;
-      const f = (e.clientX - r.left - MARGIN.left) / Math.max(r.width - MARGIN.left - MARGIN.right, 1);
+      const [x0, x1] = this.xDomain;
+      const f = (e.clientX - left - MARGIN.left) / Math.max(width - MARGIN.left - MARGIN.right, 1);
       return x0 + Math.min(Math.max(f, 0), 1) * (x1 - x0);
     };
     svg.addEventListener('pointerdown', (e) => {
       if (e.button !== 0) return;
       id = e.pointerId;
       svg.setPointerCapture(e.pointerId);
+      // The rect once per scrub, not per move.
+      const r = svg.getBoundingClientRect();
+      left = r.left;
+      width = r.width;
       onScrub(toX(e));
     });
     svg.addEventListener('pointermove', (e) => {

@@ -3,7 +3,15 @@
  * slide deck needs (Space, PageUp/PageDown, the arrows, F, B, '.') are never taken globally; the arrows
  * act only on a focused handle (src/ui/handles.ts) or slider.
  */
-export type ActionName = 'help' | 'play' | 'resetView' | 'resetState' | 'tBack' | 'tForward' | 'projector';
+export type ActionName = 'help' | 'play' | 'next' | 'prev' | 'reset' | 'resetView' | 'resetState' | 'tBack' | 'tForward' | 'projector';
+
+/**
+ * What a widget does for each action (keys here; the slide-deck protocol sends next, prev, goto, reset).
+ * `goto` takes a step (StepPlayer) or a parameter value / frame (ParameterControl).
+ */
+export interface ActionHandlers extends Partial<Record<ActionName, () => void>> {
+  goto?(target: number): void;
+}
 
 export interface Shortcut {
   /** KeyboardEvent.key values that trigger it (empty: documented only, handled elsewhere). */
@@ -16,14 +24,18 @@ export interface Shortcut {
 
 export const SHORTCUTS: readonly Shortcut[] = [
   { keys: ['?'], display: '?', action: 'help', description: 'Show or hide this help' },
-  { keys: ['p', 'P'], display: 'P', action: 'play', description: 'Play or pause the animation of t' },
-  { keys: [','], display: ',', action: 'tBack', description: 'Step t back by 0.05' },
-  { keys: [';'], display: ';', action: 'tForward', description: 'Step t forward by 0.05' },
+  { keys: ['k', 'K'], display: 'K', action: 'play', description: 'Play or pause (t, the steps or the timeline)' },
+  { keys: ['n', 'N'], display: 'N', action: 'next', description: 'Next step of a construction (De Casteljau, the arm, a traversal)' },
+  { keys: ['p', 'P'], display: 'P', action: 'prev', description: 'Previous step of a construction' },
+  { keys: [','], display: ',', action: 'tBack', description: 'Step t (or the frame) back' },
+  { keys: [';'], display: ';', action: 'tForward', description: 'Step t (or the frame) forward' },
   { keys: ['0'], display: '0', action: 'resetView', description: 'Reset pan and zoom of the views' },
   { keys: ['R'], display: 'Shift+R', action: 'resetState', description: 'Reset the widget to its starting configuration' },
   { keys: ['h', 'H'], display: 'H', action: 'projector', description: 'Toggle the high-contrast projector theme' },
   { keys: [], display: 'Tab / Shift+Tab', action: null, description: 'Move between draggable points and controls' },
   { keys: [], display: '← → ↑ ↓', action: null, description: 'Move the focused point (Shift: further, Alt: finer)' },
+  { keys: [], display: 'Ctrl/⌘ + ↑ ↓', action: null, description: 'Move the focused point in depth (z) in a 3D view' },
+  { keys: [], display: 'Delete', action: null, description: 'Remove the focused point of a point list (Add point adds one; so does a double-click on empty space)' },
   { keys: [], display: 'Drag', action: null, description: 'Move a point; drag empty space to pan; Ctrl + wheel zooms; double-click resets' },
 ];
 

@@ -1,3 +1,4 @@
+import type { Scope } from '../render/scope';
 import { renderTex } from './tex';
 
 export interface SliderOptions {
@@ -20,10 +21,9 @@ export class Slider {
   private readonly output: HTMLOutputElement;
   private readonly digits: number;
 
-  constructor(host: HTMLElement, options: SliderOptions) {
+  constructor(scope: Scope, host: HTMLElement, options: SliderOptions) {
     this.digits = options.digits ?? 2;
-    this.element = document.createElement('label');
-    this.element.className = 'ib-slider';
+    this.element = scope.element(host, 'label', 'ib-slider');
     const name = document.createElement('span');
     name.className = 'ib-slider-name';
     renderTex(name, options.tex);
@@ -43,7 +43,6 @@ export class Slider {
       options.onInput(v);
     });
     this.element.append(name, this.input, this.output);
-    host.appendChild(this.element);
   }
 
   set(value: number): void {
@@ -51,10 +50,6 @@ export class Slider {
     if (this.output.textContent === text) return;
     this.input.value = String(value);
     this.output.textContent = text;
-  }
-
-  dispose(): void {
-    this.element.remove();
   }
 }
 
@@ -69,9 +64,12 @@ export class Animator {
   private readonly listeners = new Set<(playing: boolean) => void>();
 
   constructor(
+    scope: Scope,
     private readonly onFrame: (dt: number) => void,
     private readonly fixedStep: boolean,
-  ) {}
+  ) {
+    scope.add(this);
+  }
 
   get playing(): boolean {
     return this.running;
@@ -116,23 +114,16 @@ export class Animator {
 }
 
 /** A play/pause button bound to an Animator. */
-export function playButton(host: HTMLElement, animator: Animator, what: string): { dispose(): void } {
-  const button = document.createElement('button');
+export function playButton(scope: Scope, host: HTMLElement, animator: Animator, what: string): HTMLButtonElement {
+  const button = scope.element(host, 'button', 'ib-button ib-play');
   button.type = 'button';
-  button.className = 'ib-button ib-play';
   const sync = (playing: boolean) => {
     button.textContent = playing ? '❚❚ Pause' : '▶ Play';
     button.setAttribute('aria-label', `${playing ? 'Pause' : 'Play'} ${what}`);
     button.setAttribute('aria-pressed', String(playing));
   };
   sync(animator.playing);
-  const off = animator.onChange(sync);
+  scope.onDispose(animator.onChange(sync));
   button.addEventListener('click', () => animator.toggle());
-  host.appendChild(button);
-  return {
-    dispose() {
-      off();
-      button.remove();
-    },
-  };
+  return button;
 }

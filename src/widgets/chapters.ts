@@ -9,7 +9,7 @@ export interface Chapter {
   readonly text: readonly string[];
 }
 
-export const CHAPTERS: readonly Chapter[] = [
+export const CHAPTERS = [
   { id: 'modeling', title: 'Modeling with transformations', text: ['Create elementary geometric objects, then rotate, translate and scale them until you define a model.'] },
   { id: 'hierarchy', title: 'Hierarchical transforms: an articulated arm', text: ['Shoulder position $S$, shoulder angle $\\beta$ and elbow angle $\\alpha$ are the parameters of the model; $a$, $b$ and $c$ are structural constants.'] },
   { id: 'scene-graph', title: 'Scene graph', text: ['Down the graph is a push operation, up the graph a pop operation.'] },
@@ -30,5 +30,8 @@ export const CHAPTERS: readonly Chapter[] = [
   { id: 'catmull-rom', title: 'Catmull-Rom splines', text: ['The tangent at point $P_i$ is half of the vector connecting $P_{i-1}$ to $P_{i+1}$.'] },
   { id: 'animation-paths', title: 'Parametric curves and animation of objects', text: ['Use the parameter $t$ of a curve $\\mathbf{Q}(t)$ to represent time in animation.'] },
   { id: 'surfaces', title: '3D modeling with spline surfaces', text: ['Spline patches built from curves in two directions.'] },
-  { id: 'framing', title: 'Curve framing', text: ['Defining an orientation for every point of the curve: Frenet frames, parallel transport (Hansen et al. 1995), torsion.'] },
-];
+  { id: 'framing', title: 'Curve framing', text: ['Defining an orientation for every point of the curve: Frenet frames, parallel transport (Hanson and Ma 1995; the slide says “Hansen et al.”), torsion.'] },
+] as const satisfies readonly Chapter[];
+
+/** A chapter id: the registry's entries are checked against it, so a typo cannot hide a widget. */
+export type ChapterId = (typeof CHAPTERS)[number]['id'];

@@ -5,7 +5,19 @@
  */
 export type Field =
   | { readonly kind: 'vec'; readonly dim: 2 | 3; readonly default: readonly number[]; readonly min?: number; readonly max?: number; readonly digits?: number }
-  | { readonly kind: 'number'; readonly default: number; readonly min?: number; readonly max?: number; readonly digits?: number }
+  | { readonly kind: 'number'; readonly default: number; readonly min?: number; readonly max?: number; readonly digits?: number; readonly integer?: boolean }
+  | {
+      /** A variable-length list of points, in the URL as `x,y;x,y;…` (or `x,y,z;…`). */
+      readonly kind: 'points';
+      readonly dim: 2 | 3;
+      readonly default: readonly (readonly number[])[];
+      readonly minCount: number;
+      readonly maxCount: number;
+      /** Range of every coordinate. */
+      readonly min?: number;
+      readonly max?: number;
+      readonly digits?: number;
+    }
   | { readonly kind: 'bool'; readonly default: boolean }
   | { readonly kind: 'choice'; readonly values: readonly string[]; readonly default: string };
 
@@ -13,7 +25,9 @@ export type Schema = Readonly<Record<string, Field>>;
 
 type FieldValue<F extends Field> = F extends { kind: 'vec' }
   ? number[]
-  : F extends { kind: 'number' }
+  : F extends { kind: 'points' }
+    ? number[][]
+    : F extends { kind: 'number' }
     ? number
     : F extends { kind: 'bool' }
       ? boolean
@@ -25,15 +39,26 @@ export type VecField = Extract<Field, { kind: 'vec' }>;
 export type NumberField = Extract<Field, { kind: 'number' }>;
 export type BoolField = Extract<Field, { kind: 'bool' }>;
 export type ChoiceField = Extract<Field, { kind: 'choice' }>;
+export type PointsField = Extract<Field, { kind: 'points' }>;
 
-export const vec2 = (x: number, y: number, range?: { min?: number; max?: number }): VecField => ({ kind: 'vec', dim: 2, default: [x, y], ...range });
+export const vec2 = (x: number, y: number, range?: { min?: number; max?: number; digits?: number }): VecField => ({ kind: 'vec', dim: 2, default: [x, y], ...range });
+export const vec3 = (x: number, y: number, z: number, range?: { min?: number; max?: number; digits?: number }): VecField => ({ kind: 'vec', dim: 3, default: [x, y, z], ...range });
 export const num = (value: number, range?: { min?: number; max?: number; digits?: number }): NumberField => ({ kind: 'number', default: value, ...range });
+/** A whole number in [min, max] (a step index, a degree, a sample count). */
+export const int = (value: number, min: number, max: number): NumberField => ({ kind: 'number', default: value, min, max, digits: 0, integer: true });
+type PointsOptions = { readonly minCount: number; readonly maxCount: number; readonly min?: number; readonly max?: number; readonly digits?: number };
+/** A list of 2D points (minCount…maxCount of them). */
+export const points2 = (list: readonly (readonly number[])[], options: PointsOptions): PointsField => ({ kind: 'points', dim: 2, default: list, ...options });
+/** A list of 3D points (minCount…maxCount of them). */
+export const points3 = (list: readonly (readonly number[])[], options: PointsOptions): PointsField => ({ kind: 'points', dim: 3, default: list, ...options });
 export const bool = (value: boolean): BoolField => ({ kind: 'bool', default: value });
 export const choice = (values: readonly string[], value: string): ChoiceField => ({ kind: 'choice', values, default: value });
 
 export function defaults<S extends Schema>(schema: S): StateOf<S> {
   const out: Record<string, unknown> = {};
-  for (const [key, f] of Object.entries(schema)) out[key] = f.kind === 'vec' ? [...f.default] : f.default;
+  for (const [key, f] of Object.entries(schema)) {
+    out[key] = f.kind === 'vec' ? [...f.default] : f.kind === 'points' ? f.default.map((p) => [...p]) : f.default;
+  }
   return out as StateOf<S>;
 }
 
@@ -79,8 +104,23 @@ export function parseState<S extends Schema>(schema: S, get: (key: string) => st
       }
       case 'number': {
         const v = parseNumber(raw);
-        if (v === null || !inRange(v, f)) problems.push(`“${key}=${shown}” is not a number${rangeText(f)}; using ${f.default}.`);
-        else state[key] = v;
+        if (v === null || !inRange(v, f) || (f.integer && !Number.isInteger(v))) {
+          problems.push(`“${key}=${shown}” is not ${f.integer ? 'a whole number' : 'a number'}${rangeText(f)}; using ${f.default}.`);
+        } else state[key] = v;
+        break;
+      }
+      case 'points': {
+        const entries = raw.split(';');
+        const list = entries.map((e) => e.split(',').map(parseNumber));
+        const ok =
+          entries.length >= f.minCount &&
+          entries.length <= f.maxCount &&
+          list.every((p) => p.length === f.dim && p.every((x) => x !== null && inRange(x, f)));
+        if (!ok) {
+          problems.push(
+            `“${key}=${shown}” is not a list of ${f.minCount} to ${f.maxCount} points (${f.dim} numbers${rangeText(f)} each, separated by commas; points by semicolons); using the default ${f.default.length} points.`,
+          );
+        } else state[key] = list as number[][];
         break;
       }
       case 'bool': {
@@ -116,6 +156,9 @@ export function serializeState<S extends Schema>(schema: S, state: StateOf<S>): 
         break;
       case 'number':
         out.push([key, formatParamNumber(v as number, f.digits ?? 3)]);
+        break;
+      case 'points':
+        out.push([key, (v as number[][]).map((p) => p.map((x) => formatParamNumber(x, f.digits ?? 3)).join(',')).join(';')]);
         break;
       case 'bool':
         out.push([key, v ? '1' : '0']);

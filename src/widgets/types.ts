@@ -1,32 +1,55 @@
-import type { Schema, StateOf } from './schema';
+import type { Scope } from '../render/scope';
 import type { Stage } from '../render/stage';
 import type { Theme } from '../render/theme';
-import type { ActionName } from '../ui/shortcuts';
+import type { Lang } from '../ui/i18n';
+import type { ActionHandlers } from '../ui/shortcuts';
+import type { Schema, StateOf } from './schema';
 
 /** What the app hands a widget when mounting it. */
 export interface WidgetContext<S extends Schema> {
   readonly stage: Stage;
   readonly theme: Theme;
+  /**
+   * Owns everything the widget creates: register views, DOM, listeners and GPU resources here (most
+   * shared parts register themselves when given the scope or a view). The host disposes it after the
+   * instance's own `dispose`, so a widget needs no hand-written dispose list.
+   */
+  readonly scope: Scope;
+  /** Interface language ('en' or 'pl'); pick strings with `pick(ctx.lang, table)` (src/ui/i18n.ts). */
+  readonly lang: Lang;
   /** Embed mode: the widget fills the window (wheel zoom needs no modifier, no page scrolls). */
   readonly embed: boolean;
   /** Test mode: no autoplay, fixed time step, seeded randomness. */
   readonly testMode: boolean;
+  /** The user asked for reduced motion: no autoplay, step transitions jump. */
+  readonly reducedMotion: boolean;
   /** Uniform random numbers in [0, 1): seeded (repeatable) in test mode, Math.random otherwise. */
   readonly random: () => number;
   /** The starting state, already read from the URL (bad values replaced by defaults). */
   readonly initial: StateOf<S>;
   /** Tell the app the state changed (it writes the URL). */
   readonly changed: () => void;
+  /** Show (or, with an empty list, clear) a notice in the widget's frame, e.g. for refused input. */
+  readonly notify: (problems: readonly string[]) => void;
 }
+
+/**
+ * What a widget does when asked by a shortcut or by a slide deck (src/ui/shortcuts.ts for the keys; the
+ * postMessage protocol routes `next`, `prev`, `goto` and `reset` here). Widgets with steps route them to
+ * their StepPlayer; widgets with a parameter to their ParameterControl.
+ */
+export type WidgetActions = ActionHandlers;
 
 /** A mounted widget. */
 export interface WidgetInstance<S extends Schema> {
-  /** Release every geometry, material, DOM node and listener it created. */
-  dispose(): void;
   getState(): StateOf<S>;
   setState(patch: Partial<StateOf<S>>): void;
-  /** Handlers for the shared keyboard shortcuts (see src/ui/shortcuts.ts). */
-  readonly actions?: Partial<Record<ActionName, () => void>>;
+  /** Handlers for the shared keyboard shortcuts and the deck protocol. */
+  readonly actions?: WidgetActions;
+  /** Test mode: values tests read instead of pixels (sampled curves, poses); JSON-serialisable. */
+  readonly probe?: () => Record<string, unknown>;
+  /** Extra release work beyond the scope (rarely needed: the scope is disposed right after). */
+  dispose?(): void;
 }
 
 /** A widget module: the default export of src/widgets/<id>/index.ts, loaded lazily. */

@@ -23,8 +23,10 @@ describe('keyboard shortcuts', () => {
   });
   it('map keys to actions from the same table the help shows', () => {
     expect(actionForKey({ key: '?', ctrlKey: false, metaKey: false, altKey: false })).toBe('help');
-    expect(actionForKey({ key: 'p', ctrlKey: false, metaKey: false, altKey: false })).toBe('play');
-    expect(actionForKey({ key: 'p', ctrlKey: true, metaKey: false, altKey: false })).toBeNull();
+    expect(actionForKey({ key: 'k', ctrlKey: false, metaKey: false, altKey: false })).toBe('play');
+    expect(actionForKey({ key: 'n', ctrlKey: false, metaKey: false, altKey: false })).toBe('next');
+    expect(actionForKey({ key: 'p', ctrlKey: false, metaKey: false, altKey: false })).toBe('prev');
+    expect(actionForKey({ key: 'k', ctrlKey: true, metaKey: false, altKey: false })).toBeNull();
     const keys = SHORTCUTS.flatMap((s) => s.keys);
     expect(new Set(keys).size).toBe(keys.length);
   });

@@ -1,19 +1,21 @@
 import { HERMITE, basisWeights, hermiteSpline, nearestParameter, type Spline } from '../../core';
-import { bool, num, vec2, type StateOf } from '../schema';
 import { Grid2D } from '../../render/grid';
 import { Arrow, Disc } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
-import { checkbox, button, appendRichText } from '../../ui/controls';
+import { button, checkbox, setRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
 import { HandleLayer } from '../../ui/handles';
+import { pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
-import { viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { ParameterControl } from '../../ui/parameter';
 import { Plot } from '../../ui/plot';
-import { Animator, Slider, playButton } from '../../ui/slider';
 import { Store } from '../../ui/store';
 import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
+import { bool, num, vec2, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { STRINGS } from './strings';
 
 /** Hermite curve state: endpoints p0, p1, velocities v0, v1 (world units), the scrubbed t. */
 const schema = {
@@ -30,25 +32,27 @@ type HermiteState = StateOf<typeof schema>;
 const SAMPLES = 257;
 /** Tangent arrows are drawn at a third of v: then v0's tip is exactly the Bezier point P1 = p0 + v0/3. */
 const ARROW_SCALE = 1 / 3;
+const CELLS = ['t3', 't2', 't1', 'd3', 'd2', 'd1', 'qx', 'qy', 'dqx', 'dqy', 'g00', 'g01', 'g10', 'g11', 'g20', 'g21', 'g30', 'g31'] as const;
 
 export default defineWidget({
   id: 'hermite',
   schema,
   mount(host, ctx) {
-    const { theme } = ctx;
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
     const store = new Store<HermiteState>(ctx.initial);
-    const areas = widgetLayout(host, 'hermite', ['main', 'side', 'formula', 'controls', 'caption']);
+    const areas = widgetLayout(scope, host, 'hermite', ['main', 'side', 'formula', 'controls', 'caption']);
 
     // ---- 1. Curve view -------------------------------------------------------------------------
-    const view = new View(ctx.stage, viewHost(areas.main, 'Curve $\\mathbf{Q}(t)$ — drag the points; drag empty space to pan'), {
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
       kind: '2d',
-      label: 'Hermite curve view: drag p0, p1 and the tips of v0 and v1',
+      label: s.viewLabel,
       bounds: { xmin: -6.5, xmax: 6.5, ymin: -4, ymax: 4 },
       panZoom: true,
       wheelZoom: ctx.embed,
       background: theme.background,
     });
-    const grid = new Grid2D(view, theme);
+    new Grid2D(view, theme);
     const curve = new ThickLine(view, SAMPLES, { color: theme.curve, width: theme.curveWidth, renderOrder: 2 });
     const samples = new Float32Array(SAMPLES * 2);
     const arrowV0 = new Arrow(view, theme.symbol.v0, theme.auxWidth);
@@ -73,6 +77,25 @@ export default defineWidget({
     const qTip = [0, 0];
     const p2 = [0, 0];
 
+    // ---- Controls: t (slider, play, shortcuts, the Q(t) nudge) ------------------------------------
+    const param = new ParameterControl(scope, areas.controls, {
+      tex: 't',
+      label: s.tLabel,
+      playLabel: s.play,
+      min: 0,
+      max: 1,
+      step: 0.001,
+      digits: 3,
+      duration: 3, // one pass over [0, 1] takes 3 s
+      get: () => store.state.t,
+      set: (t) => store.set({ t }),
+      testMode: ctx.testMode,
+    });
+    const bezierToggle = checkbox(scope, areas.controls, s.bezier, store.state.bezier, (v) => store.set({ bezier: v }));
+    const initial = ctx.initial;
+    button(scope, areas.controls, s.reset, () => store.set(initial), s.resetLabel);
+    const { warning } = caption(areas.caption, s.caption);
+
     // Tab order p0, v0 tip, p1, v1 tip, Q(t). Where they overlap, a tangent tip wins over its point (so a
     // zero tangent can be pulled out again) and both win over Q(t) (which sits on p0 at t = 0).
     const handles = new HandleLayer(view, theme);
@@ -80,30 +103,27 @@ export default defineWidget({
       const o = store.state[base];
       store.set({ [key]: [(p[0] - o[0]) / ARROW_SCALE, (p[1] - o[1]) / ARROW_SCALE] });
     };
-    handles.add({ name: 'p0', label: 'p0', color: theme.symbol.p0, layer: 2, get: () => store.state.p0, set: (p) => store.set({ p0: p }) });
-    handles.add({ name: 'v0', label: 'v0 tip', color: theme.symbol.v0, hollow: true, layer: 3, get: () => tip0, set: tipSetter('v0', 'p0') });
-    handles.add({ name: 'p1', label: 'p1', color: theme.symbol.p1, layer: 2, get: () => store.state.p1, set: (p) => store.set({ p1: p }) });
-    handles.add({ name: 'v1', label: 'v1 tip', color: theme.symbol.v1, hollow: true, layer: 3, get: () => tip1, set: tipSetter('v1', 'p1') });
+    handles.add({ name: 'p0', label: s.p0, color: theme.symbol.p0, layer: 2, get: () => store.state.p0, set: (p) => store.set({ p0: p }) });
+    handles.add({ name: 'v0', label: s.v0Tip, color: theme.symbol.v0, hollow: true, layer: 3, get: () => tip0, set: tipSetter('v0', 'p0') });
+    handles.add({ name: 'p1', label: s.p1, color: theme.symbol.p1, layer: 2, get: () => store.state.p1, set: (p) => store.set({ p1: p }) });
+    handles.add({ name: 'v1', label: s.v1Tip, color: theme.symbol.v1, hollow: true, layer: 3, get: () => tip1, set: tipSetter('v1', 'p1') });
     handles.add({
       name: 'q',
-      label: 'Q(t), point on the curve: drag along the curve to change t',
+      label: s.q,
       color: theme.symbol.q,
       layer: 1,
       get: () => q,
       set: (p) => store.set({ t: nearestParameter(spline, p) }),
       // → and ↑ advance t by 0.01 (Shift 0.1, Alt 0.001), ← and ↓ go back.
-      nudge: (dx, dy, step) => {
-        const dt = (dx + dy) * { normal: 0.01, coarse: 0.1, fine: 0.001 }[step];
-        store.set({ t: Math.min(1, Math.max(0, Math.round((store.state.t + dt) * 1000) / 1000)) });
-      },
+      nudge: param.nudge,
     });
 
     // ---- 2. Basis view -------------------------------------------------------------------------
     const basisNames = ['p_0', 'p_1', 'v_0', 'v_1'] as const;
     const basisColors = [theme.symbol.p0, theme.symbol.p1, theme.symbol.v0, theme.symbol.v1];
-    viewTitle(areas.side, 'Blending functions: the columns of $[t^3\\ t^2\\ t\\ 1] \\cdot M_H$');
-    const plot = new Plot(areas.side, {
-      label: 'Hermite blending functions of t, with the cursor at the current t',
+    viewTitle(areas.side, s.basisTitle);
+    const plot = new Plot(scope, areas.side, {
+      label: s.basisLabel,
       xTex: 't',
       xDomain: [0, 1],
       yDomain: [-0.25, 1.05],
@@ -116,6 +136,7 @@ export default defineWidget({
 
     // ---- 3. Formula view -----------------------------------------------------------------------
     const formula = new Formula(
+      scope,
       areas.formula,
       [
         '\\begin{aligned}',
@@ -124,85 +145,56 @@ export default defineWidget({
         `\\mathbf{Q}'(t) &= \\begin{bmatrix} ${texCell('d3')} & ${texCell('d2')} & ${texCell('d1')} & 0 \\end{bmatrix} \\cdot M_H \\cdot G = \\begin{bmatrix} ${texCell('dqx')} & ${texCell('dqy')} \\end{bmatrix}`,
         '\\end{aligned}',
       ].join(' '),
-      { label: 'Q of t equals the row t cubed, t squared, t, 1, times the Hermite matrix M H, times the geometry matrix p0, p1, v0, v1' },
+      CELLS,
+      { label: s.formulaLabel },
     );
-
-    // ---- Controls ------------------------------------------------------------------------------
-    const animator = new Animator((dt) => {
-      const t = store.state.t + dt / 3; // one pass over [0, 1] takes 3 s
-      store.set({ t: t > 1 ? 0 : t });
-    }, ctx.testMode);
-    const play = playButton(areas.controls, animator, 't along the curve');
-    const slider = new Slider(areas.controls, {
-      tex: 't',
-      label: 't, the curve parameter from 0 to 1',
-      min: 0,
-      max: 1,
-      step: 0.001,
-      value: store.state.t,
-      digits: 3,
-      onInput: (t) => store.set({ t }),
-    });
-    const bezierToggle = checkbox(areas.controls, 'Bezier points $P_1, P_2$', store.state.bezier, (v) => store.set({ bezier: v }));
-    const initial = ctx.initial;
-    button(areas.controls, 'Reset', () => store.set(initial), 'Reset the curve to its starting configuration');
-    const caption = document.createElement('p');
-    appendRichText(
-      caption,
-      'Arrows are drawn at a third of the velocity: the tip of $\\tfrac13\\mathbf{v}_0$ is the Bezier point $P_1 = \\mathbf{p}_0 + \\tfrac13\\mathbf{v}_0$, and the hollow point is $P_2 = \\mathbf{p}_1 - \\tfrac13\\mathbf{v}_1$. ',
-    );
-    const warning = document.createElement('span');
-    warning.className = 'ib-warning';
-    warning.setAttribute('role', 'status');
-    caption.appendChild(warning);
-    areas.caption.appendChild(caption);
 
     // ---- Linking: one update from the store to every view --------------------------------------
     const row = [0, 0, 0, 0];
-    function update(s: HermiteState, prev?: HermiteState): void {
-      const geometryChanged = !prev || prev.p0 !== s.p0 || prev.p1 !== s.p1 || prev.v0 !== s.v0 || prev.v1 !== s.v1;
+    const gCells = [['g00', 'g01'], ['g10', 'g11'], ['g20', 'g21'], ['g30', 'g31']] as const;
+    function update(st: HermiteState, prev?: HermiteState): void {
+      const geometryChanged = !prev || prev.p0 !== st.p0 || prev.p1 !== st.p1 || prev.v0 !== st.v0 || prev.v1 !== st.v1;
       if (geometryChanged) {
-        spline = hermiteSpline([s.p0, s.p1], [s.v0, s.v1]);
+        spline = hermiteSpline([st.p0, st.p1], [st.v0, st.v1]);
         spline.sampleInto(samples, SAMPLES);
         curve.setPoints(samples, SAMPLES, 2);
-        tip0[0] = s.p0[0] + s.v0[0] * ARROW_SCALE;
-        tip0[1] = s.p0[1] + s.v0[1] * ARROW_SCALE;
-        tip1[0] = s.p1[0] + s.v1[0] * ARROW_SCALE;
-        tip1[1] = s.p1[1] + s.v1[1] * ARROW_SCALE;
-        p2[0] = s.p1[0] - s.v1[0] * ARROW_SCALE;
-        p2[1] = s.p1[1] - s.v1[1] * ARROW_SCALE;
-        arrowV0.set(s.p0, tip0);
-        arrowV1.set(s.p1, tip1);
-        bezierLeg.setSegment(s.p1, p2);
+        tip0[0] = st.p0[0] + st.v0[0] * ARROW_SCALE;
+        tip0[1] = st.p0[1] + st.v0[1] * ARROW_SCALE;
+        tip1[0] = st.p1[0] + st.v1[0] * ARROW_SCALE;
+        tip1[1] = st.p1[1] + st.v1[1] * ARROW_SCALE;
+        p2[0] = st.p1[0] - st.v1[0] * ARROW_SCALE;
+        p2[1] = st.p1[1] - st.v1[1] * ARROW_SCALE;
+        arrowV0.set(st.p0, tip0);
+        arrowV1.set(st.p1, tip1);
+        bezierLeg.setSegment(st.p1, p2);
         bezierP2.setPosition(p2);
-        labels.p0.setPosition(s.p0);
-        labels.p1.setPosition(s.p1);
+        labels.p0.setPosition(st.p0);
+        labels.p1.setPosition(st.p1);
         labels.v0.setPosition(tip0);
         labels.v1.setPosition(tip1);
         labels.p2.setPosition(p2);
-        const rows = [s.p0, s.p1, s.v0, s.v1];
-        for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) formula.set(`g${r}${c}`, rows[r][c]);
-        const still = [Math.hypot(s.v0[0], s.v0[1]) < 1e-9 ? '$\\mathbf{v}_0 = 0$: the curve leaves $\\mathbf{p}_0$ at rest. ' : '', Math.hypot(s.v1[0], s.v1[1]) < 1e-9 ? '$\\mathbf{v}_1 = 0$: the curve arrives at $\\mathbf{p}_1$ at rest.' : ''].join('');
-        warning.replaceChildren();
-        appendRichText(warning, still);
+        const rows = [st.p0, st.p1, st.v0, st.v1];
+        for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) formula.set(gCells[r][c], rows[r][c]);
+        // Re-typeset only when the message changes (not on every move while a tangent is zero).
+        setRichText(warning, (Math.hypot(st.v0[0], st.v0[1]) < 1e-9 ? s.v0Zero : '') + (Math.hypot(st.v1[0], st.v1[1]) < 1e-9 ? s.v1Zero : ''));
       }
-      spline.point(s.t, q);
-      spline.derivative(s.t, 1, dq);
+      spline.point(st.t, q);
+      spline.derivative(st.t, 1, dq);
       qTip[0] = q[0] + dq[0] * ARROW_SCALE;
       qTip[1] = q[1] + dq[1] * ARROW_SCALE;
       arrowQ.set(q, qTip);
       labels.q.setPosition(q);
-      bezierLeg.visible = s.bezier;
-      bezierP2.visible = s.bezier;
-      labels.p2.visible = s.bezier;
-      bezierToggle.set(s.bezier);
-      slider.set(s.t);
-      plot.setCursor(s.t, basisWeights(HERMITE, s.t, row));
-      formula.set('t3', s.t ** 3, 3);
-      formula.set('t2', s.t ** 2, 3);
-      formula.set('t1', s.t, 3);
-      formula.set('d3', 3 * s.t ** 2, 3);
-      formula.set('d2', 2 * s.t, 3);
+      bezierLeg.visible = st.bezier;
+      bezierP2.visible = st.bezier;
+      labels.p2.visible = st.bezier;
+      bezierToggle.set(st.bezier);
+      param.sync(st.t);
+      plot.setCursor(st.t, basisWeights(HERMITE, st.t, row));
+      formula.set('t3', st.t ** 3, 3);
+      formula.set('t2', st.t ** 2, 3);
+      formula.set('t1', st.t, 3);
+      formula.set('d3', 3 * st.t ** 2, 3);
+      formula.set('d2', 2 * st.t, 3);
       formula.set('d1', 1, 3);
       formula.set('qx', q[0]);
       formula.set('qy', q[1]);
@@ -211,30 +203,18 @@ export default defineWidget({
       view.invalidate();
     }
     update(store.state);
-    store.subscribe((s, prev) => {
-      update(s, prev);
+    scope.onDispose(store.subscribe((st, prev) => {
+      update(st, prev);
       ctx.changed();
-    });
+    }));
 
     return {
       getState: () => store.state,
       setState: (patch) => store.set(patch),
       actions: {
-        play: () => animator.toggle(),
-        tBack: () => store.set({ t: Math.max(0, store.state.t - 0.05) }),
-        tForward: () => store.set({ t: Math.min(1, store.state.t + 0.05) }),
+        ...param.actions,
         resetView: () => view.resetView(),
         resetState: () => store.set(initial),
-      },
-      dispose() {
-        animator.dispose();
-        play.dispose();
-        store.clear();
-        handles.dispose();
-        for (const l of Object.values(labels)) l.dispose();
-        for (const o of [grid, curve, arrowV0, arrowV1, arrowQ, bezierLeg, bezierP2, plot, formula, slider, bezierToggle]) o.dispose();
-        view.dispose();
-        areas.root.remove();
       },
     };
   },

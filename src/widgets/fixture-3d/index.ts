@@ -1,0 +1,56 @@
+import { GroundGrid } from '../../render/ground';
+import { Arrow } from '../../render/marks';
+import { View } from '../../render/view';
+import { HandleLayer } from '../../ui/handles';
+import { viewHost, widgetLayout } from '../../ui/layout';
+import { Store } from '../../ui/store';
+import { vec3, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+
+/**
+ * Test-only fixture (registered with `testOnly`, reachable at `?embed=fixture-3d&test=1`): the 3D parts of
+ * the shared layer — an orbit view, two draggable 3D points and an arrow between them — so their e2e test
+ * does not depend on any lecture widget.
+ */
+const schema = {
+  a: vec3(-1, 0.5, 0, { min: -20, max: 20 }),
+  b: vec3(1.5, 1.5, 1, { min: -20, max: 20 }),
+};
+
+type FixtureState = StateOf<typeof schema>;
+
+export default defineWidget({
+  id: 'fixture-3d',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const store = new Store<FixtureState>(ctx.initial);
+    const areas = widgetLayout(scope, host, 'fixture-3d', ['main']);
+    const view = new View(scope, ctx.stage, viewHost(areas.main, '3D handles'), {
+      kind: '3d',
+      label: '3D fixture view: drag a and b',
+      position: [5, 4, 7],
+      target: [0, 0.5, 0],
+      background: theme.background,
+    });
+    new GroundGrid(view, theme);
+    const arrow = new Arrow(view, theme.symbol.v0, theme.auxWidth);
+    const handles = new HandleLayer(view, theme);
+    handles.add({ name: 'a', label: 'a', color: theme.symbol.p0, get: () => store.state.a, set: (p) => store.set({ a: p }) });
+    handles.add({ name: 'b', label: 'b', color: theme.symbol.p1, get: () => store.state.b, set: (p) => store.set({ b: p }) });
+    const update = (s: FixtureState) => {
+      arrow.set(s.a, s.b);
+      view.invalidate();
+    };
+    update(store.state);
+    scope.onDispose(store.subscribe((s) => {
+      update(s);
+      ctx.changed();
+    }));
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      probe: () => ({ camera: view.camera.position.toArray() }),
+    };
+  },
+});

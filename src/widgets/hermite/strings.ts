@@ -1,0 +1,46 @@
+import { defineStrings } from '../../ui/i18n';
+
+export const STRINGS = defineStrings({
+  en: {
+    viewTitle: 'Curve $\\mathbf{Q}(t)$ — drag the points; drag empty space to pan',
+    viewLabel: 'Hermite curve view: drag p0, p1 and the tips of v0 and v1',
+    p0: 'p0',
+    p1: 'p1',
+    v0Tip: 'v0 tip',
+    v1Tip: 'v1 tip',
+    q: 'Q(t), point on the curve: drag along the curve to change t',
+    basisTitle: 'Blending functions: the columns of $[t^3\\ t^2\\ t\\ 1] \\cdot M_H$',
+    basisLabel: 'Hermite blending functions of t, with the cursor at the current t',
+    formulaLabel: 'Q of t equals the row t cubed, t squared, t, 1, times the Hermite matrix M H, times the geometry matrix p0, p1, v0, v1',
+    tLabel: 't, the curve parameter from 0 to 1',
+    play: 't along the curve',
+    bezier: 'Bezier points $P_1, P_2$',
+    reset: 'Reset',
+    resetLabel: 'Reset the curve to its starting configuration',
+    caption:
+      'Arrows are drawn at a third of the velocity: the tip of $\\tfrac13\\mathbf{v}_0$ is the Bezier point $P_1 = \\mathbf{p}_0 + \\tfrac13\\mathbf{v}_0$, and the hollow point is $P_2 = \\mathbf{p}_1 - \\tfrac13\\mathbf{v}_1$.',
+    v0Zero: '$\\mathbf{v}_0 = 0$: the curve leaves $\\mathbf{p}_0$ at rest. ',
+    v1Zero: '$\\mathbf{v}_1 = 0$: the curve arrives at $\\mathbf{p}_1$ at rest.',
+  },
+  pl: {
+    viewTitle: 'Krzywa $\\mathbf{Q}(t)$ — przeciągaj punkty; przeciągnij puste miejsce, by przesunąć widok',
+    viewLabel: 'Widok krzywej Hermite’a: przeciągaj p0, p1 oraz końce v0 i v1',
+    p0: 'p0',
+    p1: 'p1',
+    v0Tip: 'koniec v0',
+    v1Tip: 'koniec v1',
+    q: 'Q(t), punkt na krzywej: przeciągnij wzdłuż krzywej, by zmienić t',
+    basisTitle: 'Funkcje mieszające: kolumny $[t^3\\ t^2\\ t\\ 1] \\cdot M_H$',
+    basisLabel: 'Funkcje mieszające Hermite’a w zależności od t, z kursorem w bieżącym t',
+    formulaLabel: 'Q od t równa się wiersz t do sześcianu, t do kwadratu, t, 1, razy macierz Hermite’a M H, razy macierz geometrii p0, p1, v0, v1',
+    tLabel: 't, parametr krzywej od 0 do 1',
+    play: 't wzdłuż krzywej',
+    bezier: 'Punkty Béziera $P_1, P_2$',
+    reset: 'Resetuj',
+    resetLabel: 'Przywróć początkowy kształt krzywej',
+    caption:
+      'Strzałki mają jedną trzecią długości prędkości: koniec $\\tfrac13\\mathbf{v}_0$ to punkt Béziera $P_1 = \\mathbf{p}_0 + \\tfrac13\\mathbf{v}_0$, a pusty punkt to $P_2 = \\mathbf{p}_1 - \\tfrac13\\mathbf{v}_1$.',
+    v0Zero: '$\\mathbf{v}_0 = 0$: krzywa rusza z $\\mathbf{p}_0$ ze spoczynku. ',
+    v1Zero: '$\\mathbf{v}_1 = 0$: krzywa dochodzi do $\\mathbf{p}_1$ ze spoczynkiem.',
+  },
+});
