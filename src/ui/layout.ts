@@ -9,7 +9,8 @@ import { appendRichText } from './controls';
 export type Area = 'main' | 'side' | 'formula' | 'controls' | 'caption';
 
 export function widgetLayout<A extends Area>(scope: Scope, host: HTMLElement, id: string, areas: readonly A[]): Record<A, HTMLElement> & { root: HTMLElement } {
-  const root = scope.element(host, 'div', `ib-layout ib-w-${id}`);
+  // Without a side panel the main view takes the full width.
+  const root = scope.element(host, 'div', `ib-layout ib-w-${id}${areas.includes('side' as A) ? '' : ' ib-layout-wide'}`);
   const out: Record<string, HTMLElement> = { root };
   for (const a of areas) {
     const e = document.createElement('div');

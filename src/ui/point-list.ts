@@ -112,7 +112,7 @@ export class PointList {
 
   private makeHandle(i: number): Handle {
     const o = this.options;
-    return this.layer.add({
+    const handle = this.layer.add({
       name: `${o.name}${i}`,
       label: o.label(i, o.get().length),
       color: o.color(i),
@@ -132,6 +132,11 @@ export class PointList {
         o.onDrag?.(dragging ? i : null);
       },
     });
+    // The button takes the focus when clicked: remember which point had it.
+    handle.proxy.addEventListener('focus', () => {
+      this.lastFocused = i;
+    });
+    return handle;
   }
 
   private say(text: string): void {

@@ -40,6 +40,14 @@ const ALL: readonly WidgetEntry[] = [
     load: lazy(() => import('./fixture-3d/index')),
     testOnly: true,
   },
+  {
+    id: 'fixture-parts',
+    title: 'Shared 2D parts (test fixture)',
+    chapter: 'bezier',
+    summary: 'Test-only: a point list, a step player and a parameter control.',
+    load: lazy(() => import('./fixture-parts/index')),
+    testOnly: true,
+  },
 ];
 
 /** The widgets of this page: test-only fixtures appear in test mode only. */

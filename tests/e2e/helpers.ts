@@ -4,6 +4,11 @@ import { PNG } from 'pngjs';
 /** The test-mode hook the app installs on window (src/app/main.ts). */
 interface InbetweenHook {
   state(id: string): Record<string, unknown> | null;
+  /** The widget's test probe (sampled curves, poses), or null. */
+  probe(id: string): Record<string, unknown> | null;
+  /** Run a widget action (next, prev, reset, play, …); false when it has none. */
+  action(id: string, name: string): boolean;
+  goto(id: string, target: number): boolean;
   host(id: string): { unmount(): void; mountFromUrl(): void; setState(p: Record<string, unknown>): void } | null;
   memory(): { geometries: number; textures: number };
   frames(): number;
@@ -60,6 +65,11 @@ export async function waitForWidget(page: Page, id: string): Promise<Locator> {
 /** The widget's state as the app sees it. */
 export function widgetState<T = Record<string, unknown>>(page: Page, id: string): Promise<T> {
   return page.evaluate((wid) => window.__inbetween.state(wid), id) as Promise<T>;
+}
+
+/** The widget's test probe (what it draws, as numbers: sampled curves, poses). */
+export function widgetProbe<T = Record<string, unknown>>(page: Page, id: string): Promise<T> {
+  return page.evaluate((wid) => window.__inbetween.probe(wid), id) as Promise<T>;
 }
 
 /** Drag a handle by its DOM proxy with the mouse, by (dx, dy) CSS px, in several moves. */
