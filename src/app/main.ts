@@ -4,7 +4,7 @@ import { themeByName, type Theme } from '../render/theme';
 import { appendRichText } from '../ui/controls';
 import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
-import { widgetById, widgets } from '../widgets/registry';
+import { titleOf, widgetById, widgets } from '../widgets/registry';
 import { CHAPTERS } from '../widgets/chapters';
 import { APP_STRINGS } from './strings';
 import { readParam } from './url';
@@ -55,7 +55,7 @@ function startEmbed(stage: Stage, id: string): void {
     root.appendChild(p);
     return;
   }
-  document.title = `${entry.title} — Inbetween`;
+  document.title = `${titleOf(entry, lang)} — Inbetween`;
   const host = new WidgetHost(entry, root, hostOptions(stage, true));
   hosts.push(host);
   activeHost = host;

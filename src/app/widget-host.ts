@@ -1,7 +1,7 @@
 import { Scope } from '../render/scope';
 import type { Stage } from '../render/stage';
 import type { Theme } from '../render/theme';
-import type { WidgetEntry } from '../widgets/registry';
+import { titleOf, type WidgetEntry } from '../widgets/registry';
 import type { WidgetInstance, WidgetModule } from '../widgets/types';
 import type { Lang } from '../ui/i18n';
 import type { ActionName } from '../ui/shortcuts';
@@ -48,7 +48,8 @@ export class WidgetHost {
     const frame = document.createElement('section');
     frame.className = 'ib-widget';
     frame.dataset.widget = entry.id;
-    frame.setAttribute('aria-label', entry.title);
+    frame.setAttribute('aria-label', titleOf(entry, options.lang));
+    frame.setAttribute('aria-description', entry.strings[options.lang].description);
     this.notice = document.createElement('div');
     this.notice.className = 'ib-notice';
     this.notice.setAttribute('role', 'status');
@@ -61,7 +62,7 @@ export class WidgetHost {
     copy.type = 'button';
     copy.className = 'ib-button ib-copy-link';
     copy.textContent = options.embed ? this.s.copyLink : this.s.copyEmbedLink;
-    copy.setAttribute('aria-label', fill(this.s.copyLabel, { title: entry.title }));
+    copy.setAttribute('aria-label', fill(this.s.copyLabel, { title: titleOf(entry, options.lang) }));
     this.linkOut = document.createElement('input');
     this.linkOut.className = 'ib-link-out';
     this.linkOut.readOnly = true;

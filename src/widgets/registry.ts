@@ -1,15 +1,31 @@
+import type { Lang, StringTable } from '../ui/i18n';
 import type { ChapterId } from './chapters';
+import { STRINGS as FIXTURE_3D } from './fixture-3d/strings';
+import { STRINGS as FIXTURE_PARTS } from './fixture-parts/strings';
+import { STRINGS as HERMITE } from './hermite/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
 
-/** One registered widget: its id (the `?embed=` value), title, lecture chapter and lazy loader. */
+/**
+ * The strings every widget's table has (src/widgets/<id>/strings.ts), loaded with the registry (small) so
+ * the page can name and introduce a widget before its code arrives.
+ */
+export type EntryKey =
+  /** The section heading and the widget's accessible name. */
+  | 'title'
+  /** One line for the embed picker and the README gallery. */
+  | 'summary'
+  /** A few sentences for the lecture page, in the lecture's words and notation (`$…$` is TeX). */
+  | 'intro'
+  /** What the picture shows, in words: the accessible description and the printed picture's alt text. */
+  | 'description';
+
+/** One registered widget: its id (the `?embed=` value), lecture chapter, strings and lazy loader. */
 export interface WidgetEntry {
   readonly id: string;
-  readonly title: string;
   /** Chapter id in src/widgets/chapters.ts (checked by the compiler). */
   readonly chapter: ChapterId;
-  /** One-line summary for the lecture page and the embed picker. */
-  readonly summary: string;
+  readonly strings: StringTable<EntryKey>;
   readonly load: () => Promise<WidgetModule>;
   /** Only in test mode (`?test=1`): fixtures for the shared parts, never on the lecture page. */
   readonly testOnly?: boolean;
@@ -25,29 +41,9 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
 
 /** Every widget, in lecture order. Each loader is its own code chunk. */
 const ALL: readonly WidgetEntry[] = [
-  {
-    id: 'hermite',
-    title: 'Hermite curves',
-    chapter: 'hermite',
-    summary: 'Drag p0, p1 and the tangents v0, v1; scrub t and watch Q(t) = [t³ t² t 1]·M_H·G.',
-    load: lazy(() => import('./hermite/index')),
-  },
-  {
-    id: 'fixture-3d',
-    title: '3D handles (test fixture)',
-    chapter: 'surfaces',
-    summary: 'Test-only: two draggable 3D points and an arrow in an orbit view.',
-    load: lazy(() => import('./fixture-3d/index')),
-    testOnly: true,
-  },
-  {
-    id: 'fixture-parts',
-    title: 'Shared 2D parts (test fixture)',
-    chapter: 'bezier',
-    summary: 'Test-only: a point list, a step player and a parameter control.',
-    load: lazy(() => import('./fixture-parts/index')),
-    testOnly: true,
-  },
+  { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
+  { id: 'fixture-3d', chapter: 'surfaces', strings: FIXTURE_3D, load: lazy(() => import('./fixture-3d/index')), testOnly: true },
+  { id: 'fixture-parts', chapter: 'bezier', strings: FIXTURE_PARTS, load: lazy(() => import('./fixture-parts/index')), testOnly: true },
 ];
 
 /** The widgets of this page: test-only fixtures appear in test mode only. */
@@ -60,4 +56,9 @@ export const WIDGETS: readonly WidgetEntry[] = widgets(false);
 
 export function widgetById(id: string, testMode = false): WidgetEntry | undefined {
   return widgets(testMode).find((w) => w.id === id);
+}
+
+/** A widget's title in a language. */
+export function titleOf(entry: WidgetEntry, lang: Lang): string {
+  return entry.strings[lang].title;
 }

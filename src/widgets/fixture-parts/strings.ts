@@ -1,0 +1,7 @@
+import { defineStrings } from '../../ui/i18n';
+
+/** Test fixture: only the strings the registry needs. */
+export const STRINGS = defineStrings({
+  en: { title: 'Test fixture: fixture-parts', summary: 'Test-only fixture for the shared parts.', intro: 'A test fixture.', description: 'A test fixture for the shared parts.' },
+  pl: { title: 'Wzorzec testowy: fixture-parts', summary: 'Wzorzec testowy części wspólnych.', intro: 'Wzorzec testowy.', description: 'Wzorzec testowy części wspólnych.' },
+});
