@@ -22,3 +22,7 @@ export type { ArcLength } from './arclength';
 export { curvature, torsion } from './differential';
 export { nearestParameter } from './nearest';
 export { seededRandom } from './random';
+export { convexHull, insideConvex } from './hull';
+export { segmentsMovedBy } from './local-control';
+export { formatNumber, formatTick, niceStep } from './format';
+export { clampToRectInto } from './rect';
