@@ -77,15 +77,13 @@ export function nearestParameter(spline: Spline, p: ReadonlyVec, samples = 64): 
     mid = next;
   }
   // The ends are candidates too: the nearest point may be an endpoint of an open curve.
-  const candidates = [mid, 0, span];
   let u = mid;
   let du = squaredDistanceAt(spline, mid, p);
-  for (const c of candidates) {
-    const d = squaredDistanceAt(spline, c, p);
-    if (d < du) {
-      du = d;
-      u = c;
-    }
+  const d0 = squaredDistanceAt(spline, 0, p);
+  if (d0 < du) {
+    du = d0;
+    u = 0;
   }
+  if (squaredDistanceAt(spline, span, p) < du) u = span;
   return u;
 }

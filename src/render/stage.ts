@@ -9,6 +9,10 @@ import type { View } from './view';
  * The canvas is fixed over the window with `pointer-events: none`; each view follows its DOM element's
  * box, and DOM overlays (handle proxies, labels) sit above it. Rendering is on demand: `requestRender()`
  * schedules one frame; a frame draws only the views whose element is on screen.
+ *
+ * Layout is read only when it may have changed — after a scroll, a resize of the window, of the page's
+ * content or of a view (`invalidateLayout`) — never per frame: reading element boxes in a frame after a
+ * drag changed some text forces a synchronous layout (measured at 4–6 ms per move in Hermite).
  */
 export class Stage {
   readonly canvas: HTMLCanvasElement | null;
@@ -20,6 +24,12 @@ export class Stage {
   private contextLost = false;
   private frameCount = 0;
   private readonly listeners: Array<() => void> = [];
+  /** Whether the cached viewport size and view rectangles are current. */
+  private layoutValid = false;
+  private viewportWidth = 0;
+  private viewportHeight = 0;
+  private readonly rects = new Map<View, ViewRect>();
+  private readonly resizeObserver: ResizeObserver | null = null;
 
   constructor(doc: Document = document) {
     const canvas = doc.createElement('canvas');
@@ -41,9 +51,14 @@ export class Stage {
     doc.body.appendChild(canvas);
 
     const win = doc.defaultView ?? window;
-    const onChange = () => this.requestRender();
+    const onChange = () => this.invalidateLayout();
     this.on(win, 'resize', onChange);
     this.on(win, 'scroll', onChange, { passive: true, capture: true });
+    // Content growing or shrinking (a widget mounting above, a notice) moves the views below it.
+    this.resizeObserver = new ResizeObserver(onChange);
+    this.resizeObserver.observe(doc.body);
+    this.resizeObserver.observe(canvas);
+    this.listeners.push(() => this.resizeObserver?.disconnect());
     this.on(canvas, 'webglcontextlost', (e: Event) => {
       // preventDefault tells the browser we will handle restoration; three re-initialises its state.
       e.preventDefault();
@@ -85,11 +100,37 @@ export class Stage {
 
   addView(view: View): () => void {
     this.views.add(view);
-    this.requestRender();
+    this.resizeObserver?.observe(view.element);
+    this.invalidateLayout();
     return () => {
       this.views.delete(view);
+      this.rects.delete(view);
+      this.resizeObserver?.unobserve(view.element);
       this.requestRender();
     };
+  }
+
+  /** Element boxes may have moved: read them again before the next frame (and draw one). */
+  invalidateLayout(): void {
+    this.layoutValid = false;
+    this.requestRender();
+  }
+
+  /** Read the viewport size and every view's box, once per layout change. */
+  private measure(doc: Document): void {
+    // The layout viewport without scrollbars: the box the fixed canvas covers and rects are measured in.
+    this.viewportWidth = doc.documentElement.clientWidth;
+    this.viewportHeight = doc.documentElement.clientHeight;
+    for (const view of this.views) {
+      const r = view.element.getBoundingClientRect();
+      let cached = this.rects.get(view);
+      if (!cached) this.rects.set(view, (cached = { left: 0, top: 0, width: 0, height: 0 }));
+      cached.left = r.left;
+      cached.top = r.top;
+      cached.width = r.width;
+      cached.height = r.height;
+    }
+    this.layoutValid = true;
   }
 
   requestRender(): void {
@@ -107,9 +148,9 @@ export class Stage {
     const canvas = this.canvas;
     if (!renderer || !canvas || this.contextLost) return;
     const win = canvas.ownerDocument.defaultView ?? window;
-    // The layout viewport without scrollbars: the box the fixed canvas covers and rects are measured in.
-    const width = canvas.ownerDocument.documentElement.clientWidth;
-    const height = canvas.ownerDocument.documentElement.clientHeight;
+    if (!this.layoutValid) this.measure(canvas.ownerDocument);
+    const width = this.viewportWidth;
+    const height = this.viewportHeight;
     const dpr = win.devicePixelRatio || 1;
     if (renderer.getPixelRatio() !== dpr) renderer.setPixelRatio(dpr);
     const size = renderer.getSize(SIZE);
@@ -120,14 +161,16 @@ export class Stage {
     renderer.clear(true, true, true);
     renderer.setScissorTest(true);
     for (const view of this.views) {
-      const rect = view.element.getBoundingClientRect();
+      const rect = this.rects.get(view);
+      if (!rect) continue;
       if (rect.width < 1 || rect.height < 1) continue;
-      if (rect.bottom < 0 || rect.top > height || rect.right < 0 || rect.left > width) continue;
+      const bottom = rect.top + rect.height;
+      if (bottom < 0 || rect.top > height || rect.left + rect.width < 0 || rect.left > width) continue;
       view.layout(rect);
       view.beforeRender();
       // three's viewport/scissor take CSS px with a bottom-left origin and apply the pixel ratio themselves.
       const x = rect.left;
-      const y = height - rect.bottom;
+      const y = height - bottom;
       renderer.setViewport(x, y, rect.width, rect.height);
       renderer.setScissor(x, y, rect.width, rect.height);
       renderer.setClearColor(view.background, view.backgroundAlpha);
@@ -143,6 +186,14 @@ export class Stage {
     this.renderer?.dispose();
     this.canvas?.remove();
   }
+}
+
+/** A view's box in CSS px relative to the viewport (what getBoundingClientRect gave at the last measure). */
+interface ViewRect {
+  left: number;
+  top: number;
+  width: number;
+  height: number;
 }
 
 const SIZE = new Vector2();

@@ -140,10 +140,6 @@ export class View {
     };
     element.addEventListener('dblclick', dbl);
     this.cleanups.push(() => element.removeEventListener('dblclick', dbl));
-    // A resize of the element (not only of the window) needs a redraw at the new size.
-    const ro = new ResizeObserver(() => this.invalidate());
-    ro.observe(element);
-    this.cleanups.push(() => ro.disconnect());
     this.detach = stage.addView(this);
     owner.add(this);
   }

@@ -14,6 +14,8 @@ export class Label {
   private shown = true;
   /** Rendered width in CSS px, measured once on first show (the text never changes). */
   private width = 0;
+  private placedX = NaN;
+  private placedY = NaN;
 
   constructor(
     view: View,
@@ -31,15 +33,22 @@ export class Label {
     this.offRender = view.onBeforeRender((v) => {
       v.worldToLocal(this.screen, this.anchor);
       const inside = this.screen.x >= 0 && this.screen.y >= 0 && this.screen.x <= v.size.x && this.screen.y <= v.size.y;
-      this.element.hidden = !this.shown || !inside;
-      if (this.element.hidden) return;
+      const hidden = !this.shown || !inside;
+      // Writes only on change: an unchanged attribute or transform written per frame still costs style work.
+      if (hidden !== this.element.hidden) this.element.hidden = hidden;
+      if (hidden) return;
       // Near the right (or, for end-anchored labels, the left) edge the label flips to the other side
       // of its point instead of being cut off.
       this.width ||= this.element.offsetWidth;
       let x = this.screen.x + ox;
       if (!endAnchored && x + this.width > v.size.x - 2) x = this.screen.x - Math.abs(ox) - this.width;
       if (endAnchored && x - this.width < 2) x = this.screen.x + Math.abs(ox) + this.width;
-      this.element.style.transform = `translate(${x.toFixed(1)}px, ${(this.screen.y + oy).toFixed(1)}px) translate(0, -50%)`;
+      const px = Math.round(x * 10) / 10;
+      const py = Math.round((this.screen.y + oy) * 10) / 10;
+      if (px === this.placedX && py === this.placedY) return;
+      this.placedX = px;
+      this.placedY = py;
+      this.element.style.transform = `translate(${px}px, ${py}px) translate(0, -50%)`;
     });
     view.scope.add(this);
   }
@@ -50,7 +59,7 @@ export class Label {
 
   set visible(v: boolean) {
     this.shown = v;
-    this.element.hidden = !v;
+    if (this.element.hidden !== !v) this.element.hidden = !v;
   }
 
   dispose(): void {

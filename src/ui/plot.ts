@@ -69,6 +69,9 @@ export class Plot {
   private height = 0;
   private cursorX = 0;
   private readonly cursorValues: Float64Array;
+  /** What the cursor and the dots show now (skip writes that change nothing). */
+  private cursorPx = '';
+  private readonly dotKeys: string[] = [];
   private readonly ro: ResizeObserver;
 
   constructor(
@@ -228,6 +231,8 @@ export class Plot {
   }
 
   private redrawAll(): void {
+    this.cursorPx = '';
+    this.dotKeys.length = 0;
     this.drawAxes();
     for (let i = 0; i < this.lines.length; i++) this.drawSeries(i);
     this.drawMarkers();
@@ -287,16 +292,25 @@ export class Plot {
 
   private drawCursor(): void {
     if (this.width === 0) return;
+    // Identical values are not written again: even an unchanged SVG attribute invalidates paint.
     const px = this.sx(this.cursorX).toFixed(1);
-    this.cursor.setAttribute('x1', px);
-    this.cursor.setAttribute('x2', px);
-    this.cursor.setAttribute('y1', String(MARGIN.top));
-    this.cursor.setAttribute('y2', String(this.height - MARGIN.bottom));
+    if (px !== this.cursorPx) {
+      this.cursorPx = px;
+      this.cursor.setAttribute('x1', px);
+      this.cursor.setAttribute('x2', px);
+      this.cursor.setAttribute('y1', String(MARGIN.top));
+      this.cursor.setAttribute('y2', String(this.height - MARGIN.bottom));
+    }
     for (let i = 0; i < this.dots.length; i++) {
       const v = this.cursorValues[i];
-      this.dots[i].style.display = Number.isFinite(v) ? '' : 'none';
+      const cy = Number.isFinite(v) ? this.sy(v).toFixed(1) : '';
+      const key = `${px},${cy}`;
+      if (key === this.dotKeys[i]) continue;
+      this.dotKeys[i] = key;
+      this.dots[i].style.display = cy ? '' : 'none';
+      if (!cy) continue;
       this.dots[i].setAttribute('cx', px);
-      this.dots[i].setAttribute('cy', this.sy(Number.isFinite(v) ? v : 0).toFixed(1));
+      this.dots[i].setAttribute('cy', cy);
     }
   }
 
