@@ -6,6 +6,7 @@ import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
 import { titleOf, widgetById, widgets } from '../widgets/registry';
 import { CHAPTERS } from '../widgets/chapters';
+import { connectDeck } from './deck-bridge';
 import { APP_STRINGS } from './strings';
 import { readParam } from './url';
 import { WidgetHost, type HostOptions } from './widget-host';
@@ -57,6 +58,7 @@ function startEmbed(stage: Stage, id: string): void {
   }
   document.title = `${titleOf(entry, lang)} — Inbetween`;
   const host = new WidgetHost(entry, root, hostOptions(stage, true));
+  connectDeck(host, stage, readParam('origin'));
   hosts.push(host);
   activeHost = host;
   void host.load();

@@ -6,7 +6,7 @@ import type { WidgetInstance, WidgetModule } from '../widgets/types';
 import type { Lang } from '../ui/i18n';
 import type { ActionName } from '../ui/shortcuts';
 import { seededRandom } from '../core';
-import { parseState, serializeState, type Schema } from '../widgets/schema';
+import { parsePatch, parseState, serializeState, type Schema } from '../widgets/schema';
 import { APP_STRINGS } from './strings';
 import { embedUrl, readParam, writeWidgetParams } from './url';
 import { fill, pick } from '../ui/i18n';
@@ -245,6 +245,19 @@ export class WidgetHost {
     const fn = this.instance?.actions?.goto;
     if (!fn) return false;
     fn(target);
+    return true;
+  }
+
+  /**
+   * Apply settings given as parameter text (a slide deck's setState): validated by the widget's schema;
+   * refused ones are named in the notice, the rest applied. Returns whether anything was applied.
+   */
+  applyParams(raw: ReadonlyMap<string, string>): boolean {
+    if (!this.instance || !this.module) return false;
+    const { patch, problems } = parsePatch(this.module.schema, raw);
+    this.showProblems(problems, 'widget');
+    if (Object.keys(patch).length === 0) return false;
+    this.instance.setState(patch as never);
     return true;
   }
 

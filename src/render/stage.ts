@@ -30,6 +30,7 @@ export class Stage {
   private viewportHeight = 0;
   private readonly rects = new Map<View, ViewRect>();
   private readonly resizeObserver: ResizeObserver | null = null;
+  private paused = false;
 
   constructor(doc: Document = document) {
     const canvas = doc.createElement('canvas');
@@ -133,8 +134,22 @@ export class Stage {
     this.layoutValid = true;
   }
 
+  /**
+   * Stop drawing (a slide deck hid this widget's slide): requests are remembered and one frame is drawn
+   * on resume, so a hidden iframe costs nothing.
+   */
+  setPaused(paused: boolean): void {
+    if (paused === this.paused) return;
+    this.paused = paused;
+    if (!paused) this.invalidateLayout();
+  }
+
+  get isPaused(): boolean {
+    return this.paused;
+  }
+
   requestRender(): void {
-    if (this.frameRequested || !this.renderer) return;
+    if (this.paused || this.frameRequested || !this.renderer) return;
     this.frameRequested = true;
     requestAnimationFrame(() => {
       this.frameRequested = false;

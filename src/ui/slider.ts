@@ -1,4 +1,5 @@
 import type { Scope } from '../render/scope';
+import { registerPlayable } from './playback';
 import { renderTex } from './tex';
 
 export interface SliderOptions {
@@ -69,6 +70,7 @@ export class Animator {
     private readonly fixedStep: boolean,
   ) {
     scope.add(this);
+    scope.onDispose(registerPlayable(this));
   }
 
   get playing(): boolean {

@@ -1,6 +1,7 @@
 import type { Scope } from '../render/scope';
 import { appendRichText, setRichText } from './controls';
 import { pick, type Lang, defineStrings } from './i18n';
+import { registerPlayable } from './playback';
 import type { ActionHandlers } from './shortcuts';
 
 /** One step of a construction: a stable id and the sentence shown while it is current (`$…$` is TeX). */
@@ -58,7 +59,7 @@ export class StepPlayer {
   private elapsed = 0;
   private frame = 0;
   private last = 0;
-  private playing = false;
+  private isPlaying = false;
   private dwellLeft = 0;
   private disposed = false;
 
@@ -116,6 +117,7 @@ export class StepPlayer {
       goto: (step: number) => this.goto(step),
     };
     scope.add(this);
+    scope.onDispose(registerPlayable(this));
     options.onPosition(start);
   }
 
@@ -131,6 +133,10 @@ export class StepPlayer {
   /** The displayed position (a fraction while a transition runs). */
   get displayed(): number {
     return this.position;
+  }
+
+  get playing(): boolean {
+    return this.isPlaying;
   }
 
   /** Whether a transition is under way. */
@@ -173,14 +179,14 @@ export class StepPlayer {
   }
 
   togglePlay(): void {
-    if (this.playing) this.pause();
+    if (this.isPlaying) this.pause();
     else this.play();
   }
 
   play(): void {
-    if (this.playing) return;
+    if (this.isPlaying) return;
     if (this.target >= this.count - 1) this.goto(0);
-    this.playing = true;
+    this.isPlaying = true;
     this.dwellLeft = this.options.dwell ?? 1.6;
     this.playButton.textContent = this.s.pause;
     this.playButton.setAttribute('aria-pressed', 'true');
@@ -188,8 +194,8 @@ export class StepPlayer {
   }
 
   pause(): void {
-    if (!this.playing) return;
-    this.playing = false;
+    if (!this.isPlaying) return;
+    this.isPlaying = false;
     this.playButton.textContent = this.s.play;
     this.playButton.setAttribute('aria-pressed', 'false');
   }
@@ -222,7 +228,7 @@ export class StepPlayer {
       const f = total > 0 ? Math.min(this.elapsed / total, 1) : 1;
       this.position = f >= 1 ? this.target : this.from + (this.target - this.from) * ease(f);
       this.options.onPosition(this.position);
-    } else if (this.playing) {
+    } else if (this.isPlaying) {
       this.dwellLeft -= dt;
       if (this.dwellLeft <= 0) {
         if (this.target >= this.count - 1) this.pause();
@@ -232,7 +238,7 @@ export class StepPlayer {
         }
       }
     }
-    if (this.position !== this.target || this.playing) this.ensureTicking();
+    if (this.position !== this.target || this.isPlaying) this.ensureTicking();
   };
 
   dispose(): void {

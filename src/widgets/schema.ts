@@ -85,6 +85,49 @@ function rangeText(f: { min?: number; max?: number }): string {
   return f.min !== undefined && f.max !== undefined ? ` between ${f.min} and ${f.max}` : '';
 }
 
+type FieldParse = { readonly ok: true; readonly value: unknown } | { readonly ok: false; readonly problem: string };
+
+/** One field from its raw text: the value, or a sentence saying what was wrong and what is used instead. */
+function parseField(key: string, f: Field, raw: string): FieldParse {
+  const shown = raw.length > 24 ? `${raw.slice(0, 24)}…` : raw;
+  const bad = (problem: string): FieldParse => ({ ok: false, problem });
+  switch (f.kind) {
+    case 'vec': {
+      const parts = raw.split(',');
+      const values = parts.map(parseNumber);
+      if (parts.length !== f.dim || values.some((x) => x === null || !inRange(x, f))) {
+        return bad(`“${key}=${shown}” is not ${f.dim} numbers${rangeText(f)} separated by commas; using ${f.default.join(',')}.`);
+      }
+      return { ok: true, value: values as number[] };
+    }
+    case 'number': {
+      const v = parseNumber(raw);
+      if (v === null || !inRange(v, f) || (f.integer && !Number.isInteger(v))) {
+        return bad(`“${key}=${shown}” is not ${f.integer ? 'a whole number' : 'a number'}${rangeText(f)}; using ${f.default}.`);
+      }
+      return { ok: true, value: v };
+    }
+    case 'points': {
+      const entries = raw.split(';');
+      const list = entries.map((e) => e.split(',').map(parseNumber));
+      const ok = entries.length >= f.minCount && entries.length <= f.maxCount && list.every((p) => p.length === f.dim && p.every((x) => x !== null && inRange(x, f)));
+      if (!ok) {
+        return bad(
+          `“${key}=${shown}” is not a list of ${f.minCount} to ${f.maxCount} points (${f.dim} numbers${rangeText(f)} each, separated by commas; points by semicolons); using the default ${f.default.length} points.`,
+        );
+      }
+      return { ok: true, value: list as number[][] };
+    }
+    case 'bool':
+      if (raw === '1' || raw === 'true') return { ok: true, value: true };
+      if (raw === '0' || raw === 'false') return { ok: true, value: false };
+      return bad(`“${key}=${shown}” should be 1 or 0; using ${f.default ? 1 : 0}.`);
+    case 'choice':
+      if (f.values.includes(raw)) return { ok: true, value: raw };
+      return bad(`“${key}=${shown}” should be one of ${f.values.join(', ')}; using ${f.default}.`);
+  }
+}
+
 /** Read a widget's state; `get(key)` returns the raw parameter (null when absent). */
 export function parseState<S extends Schema>(schema: S, get: (key: string) => string | null): ParseResult<S> {
   const state = defaults(schema) as Record<string, unknown>;
@@ -92,51 +135,31 @@ export function parseState<S extends Schema>(schema: S, get: (key: string) => st
   for (const [key, f] of Object.entries(schema)) {
     const raw = get(key);
     if (raw === null) continue;
-    const shown = raw.length > 24 ? `${raw.slice(0, 24)}…` : raw;
-    switch (f.kind) {
-      case 'vec': {
-        const parts = raw.split(',');
-        const values = parts.map(parseNumber);
-        if (parts.length !== f.dim || values.some((x) => x === null || !inRange(x, f))) {
-          problems.push(`“${key}=${shown}” is not ${f.dim} numbers${rangeText(f)} separated by commas; using ${f.default.join(',')}.`);
-        } else state[key] = values as number[];
-        break;
-      }
-      case 'number': {
-        const v = parseNumber(raw);
-        if (v === null || !inRange(v, f) || (f.integer && !Number.isInteger(v))) {
-          problems.push(`“${key}=${shown}” is not ${f.integer ? 'a whole number' : 'a number'}${rangeText(f)}; using ${f.default}.`);
-        } else state[key] = v;
-        break;
-      }
-      case 'points': {
-        const entries = raw.split(';');
-        const list = entries.map((e) => e.split(',').map(parseNumber));
-        const ok =
-          entries.length >= f.minCount &&
-          entries.length <= f.maxCount &&
-          list.every((p) => p.length === f.dim && p.every((x) => x !== null && inRange(x, f)));
-        if (!ok) {
-          problems.push(
-            `“${key}=${shown}” is not a list of ${f.minCount} to ${f.maxCount} points (${f.dim} numbers${rangeText(f)} each, separated by commas; points by semicolons); using the default ${f.default.length} points.`,
-          );
-        } else state[key] = list as number[][];
-        break;
-      }
-      case 'bool': {
-        if (raw === '1' || raw === 'true') state[key] = true;
-        else if (raw === '0' || raw === 'false') state[key] = false;
-        else problems.push(`“${key}=${shown}” should be 1 or 0; using ${f.default ? 1 : 0}.`);
-        break;
-      }
-      case 'choice': {
-        if (f.values.includes(raw)) state[key] = raw;
-        else problems.push(`“${key}=${shown}” should be one of ${f.values.join(', ')}; using ${f.default}.`);
-        break;
-      }
-    }
+    const r = parseField(key, f, raw);
+    if (r.ok) state[key] = r.value;
+    else problems.push(r.problem);
   }
   return { state: state as StateOf<S>, problems };
+}
+
+/**
+ * Some fields from raw text (a slide deck's setState): the valid ones as a patch, a sentence for each
+ * refused one, and for each name the schema does not have.
+ */
+export function parsePatch<S extends Schema>(schema: S, raw: ReadonlyMap<string, string>): { patch: Partial<StateOf<S>>; problems: string[] } {
+  const patch: Record<string, unknown> = {};
+  const problems: string[] = [];
+  for (const [key, text] of raw) {
+    const f = Object.prototype.hasOwnProperty.call(schema, key) ? schema[key] : undefined;
+    if (!f) {
+      problems.push(`“${key.slice(0, 24)}” is not a setting of this widget; ignored.`);
+      continue;
+    }
+    const r = parseField(key, f, text);
+    if (r.ok) patch[key] = r.value;
+    else problems.push(r.problem);
+  }
+  return { patch: patch as Partial<StateOf<S>>, problems };
 }
 
 function formatParamNumber(x: number, digits: number): string {

@@ -1,0 +1,91 @@
+/**
+ * The slide-deck message protocol of an embedded widget (`index.html?embed=<id>` in an iframe).
+ *
+ * Inbound (from the parent window, `postMessage` with a plain object):
+ *   { type: 'inbetween:next' } · { type: 'inbetween:prev' } · { type: 'inbetween:reset' }
+ *   { type: 'inbetween:goto', step: n }   (also `frame: n` or `value: x`: a StepPlayer's step, a frame, a t)
+ *   { type: 'inbetween:setState', state: { field: value, … } }   (validated by the widget's schema)
+ *   { type: 'inbetween:getState', requestId?: string | number }  → replies { type: 'inbetween:state', … }
+ * and reveal.js's string messages 'slide:start' / 'slide:stop' (sent to iframes on the shown / hidden slide).
+ * Anything else — unknown types, wrong field types, arrays, strings that are not those two — is ignored
+ * without error. Outbound: the `inbetween:state` reply, and reveal.js's own postMessage API
+ * (`JSON.stringify({ method: 'next' })`) for a clicker's PageDown/PageUp pressed inside the widget.
+ * Pure: parsing only, no DOM (unit-tested in tests/unit/protocol.test.ts).
+ */
+export type InboundMessage =
+  | { readonly kind: 'next' | 'prev' | 'reset' | 'slideStart' | 'slideStop' }
+  | { readonly kind: 'goto'; readonly target: number }
+  | { readonly kind: 'setState'; readonly state: Readonly<Record<string, unknown>> }
+  | { readonly kind: 'getState'; readonly requestId: string | number | null };
+
+function isPlainObject(x: unknown): x is Record<string, unknown> {
+  if (x === null || typeof x !== 'object' || Array.isArray(x)) return false;
+  const proto = Object.getPrototypeOf(x);
+  return proto === Object.prototype || proto === null;
+}
+
+const own = (o: object, k: string) => Object.prototype.hasOwnProperty.call(o, k);
+
+/** A message the widget understands, or null for anything else (never throws). */
+export function parseMessage(data: unknown): InboundMessage | null {
+  if (data === 'slide:start') return { kind: 'slideStart' };
+  if (data === 'slide:stop') return { kind: 'slideStop' };
+  if (!isPlainObject(data) || !own(data, 'type') || typeof data.type !== 'string') return null;
+  switch (data.type) {
+    case 'inbetween:next':
+      return { kind: 'next' };
+    case 'inbetween:prev':
+      return { kind: 'prev' };
+    case 'inbetween:reset':
+      return { kind: 'reset' };
+    case 'inbetween:goto': {
+      for (const key of ['step', 'frame', 'value']) {
+        if (own(data, key)) {
+          const v = data[key];
+          return typeof v === 'number' && Number.isFinite(v) ? { kind: 'goto', target: v } : null;
+        }
+      }
+      return null;
+    }
+    case 'inbetween:setState': {
+      if (!own(data, 'state') || !isPlainObject(data.state)) return null;
+      // Copy own enumerable keys only, into an object without a prototype: "__proto__" stays a plain key.
+      const state: Record<string, unknown> = Object.create(null);
+      for (const k of Object.keys(data.state)) state[k] = data.state[k];
+      return { kind: 'setState', state };
+    }
+    case 'inbetween:getState': {
+      const id = own(data, 'requestId') ? data.requestId : null;
+      return { kind: 'getState', requestId: typeof id === 'string' || (typeof id === 'number' && Number.isFinite(id)) ? id : null };
+    }
+    default:
+      return null;
+  }
+}
+
+/**
+ * A setState message's values as URL parameter text, so the widget's schema codec validates them exactly
+ * as it validates a link: numbers and booleans as text, vectors as "x,y", point lists as "x,y;x,y". Values
+ * of other shapes are passed as text the codec will refuse (and name in its notice).
+ */
+export function stateToParams(state: Readonly<Record<string, unknown>>): Map<string, string> {
+  const out = new Map<string, string>();
+  const text = (v: unknown): string => {
+    if (typeof v === 'number' || typeof v === 'string') return String(v);
+    if (typeof v === 'boolean') return v ? '1' : '0';
+    if (Array.isArray(v)) return v.every((x) => Array.isArray(x)) ? v.map((p) => (p as unknown[]).map(String).join(',')).join(';') : v.map(String).join(',');
+    return '\u0000'; // never valid
+  };
+  for (const k of Object.keys(state)) out.set(k, text(state[k]));
+  return out;
+}
+
+/** Whether a message from `origin` may drive the widget: any, unless `?origin=` names the one allowed. */
+export function originAllowed(allowed: string | null, origin: string): boolean {
+  return allowed === null || allowed === '' || allowed === origin;
+}
+
+/** reveal.js's postMessage API call for the deck's next/previous fragment or slide. */
+export function revealCommand(direction: 'next' | 'prev'): string {
+  return JSON.stringify({ method: direction, args: [] });
+}

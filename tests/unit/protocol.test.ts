@@ -1,0 +1,63 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { originAllowed, parseMessage, revealCommand, stateToParams } from '../../src/app/protocol';
+import { parsePatch, num, points2, vec2 } from '../../src/widgets/schema';
+
+describe('deck message protocol', () => {
+  it('understands its messages', () => {
+    expect(parseMessage({ type: 'inbetween:next' })).toEqual({ kind: 'next' });
+    expect(parseMessage({ type: 'inbetween:prev' })).toEqual({ kind: 'prev' });
+    expect(parseMessage({ type: 'inbetween:reset' })).toEqual({ kind: 'reset' });
+    expect(parseMessage({ type: 'inbetween:goto', step: 3 })).toEqual({ kind: 'goto', target: 3 });
+    expect(parseMessage({ type: 'inbetween:goto', frame: 437 })).toEqual({ kind: 'goto', target: 437 });
+    expect(parseMessage({ type: 'inbetween:goto', value: 0.25 })).toEqual({ kind: 'goto', target: 0.25 });
+    expect(parseMessage({ type: 'inbetween:getState', requestId: 'a1' })).toEqual({ kind: 'getState', requestId: 'a1' });
+    expect(parseMessage({ type: 'inbetween:getState' })).toEqual({ kind: 'getState', requestId: null });
+    expect(parseMessage('slide:start')).toEqual({ kind: 'slideStart' });
+    expect(parseMessage('slide:stop')).toEqual({ kind: 'slideStop' });
+    const set = parseMessage({ type: 'inbetween:setState', state: { t: 0.5 } });
+    expect(set?.kind).toBe('setState');
+  });
+  it('ignores anything else without throwing', () => {
+    const junk: unknown[] = [
+      null, undefined, 0, 'inbetween:next', '{"type":"inbetween:next"}', [], [{ type: 'inbetween:next' }],
+      { type: 'inbetween:jump' }, { type: 7 }, { kind: 'next' }, { type: 'inbetween:goto' },
+      { type: 'inbetween:goto', step: '3' }, { type: 'inbetween:goto', step: NaN }, { type: 'inbetween:goto', step: Infinity },
+      { type: 'inbetween:setState' }, { type: 'inbetween:setState', state: [1, 2] }, { type: 'inbetween:setState', state: 'x' },
+      Object.create({ type: 'inbetween:next' }), new Date(), { type: 'inbetween:getState', requestId: { x: 1 } },
+    ];
+    for (const j of junk) {
+      const m = parseMessage(j);
+      if (m?.kind === 'getState') expect(m.requestId).toBeNull();
+      else expect(m, JSON.stringify(j) ?? String(j)).toBeNull();
+    }
+    fc.assert(fc.property(fc.anything(), (x) => {
+      parseMessage(x);
+    }));
+  });
+  it('keeps "__proto__" a plain key and never pollutes prototypes', () => {
+    const m = parseMessage(JSON.parse('{"type":"inbetween:setState","state":{"__proto__":{"polluted":1},"t":"0.5"}}'));
+    expect(m?.kind).toBe('setState');
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+    const params = stateToParams((m as { state: Record<string, unknown> }).state);
+    const schema = { t: num(0, { min: 0, max: 1 }) };
+    const { patch, problems } = parsePatch(schema, params);
+    expect(patch).toEqual({ t: 0.5 });
+    expect(problems.join(' ')).toContain('__proto__');
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+  });
+  it('turns state values into the text the schema codec validates', () => {
+    const schema = { p: vec2(0, 0), P: points2([[0, 0], [1, 1]], { minCount: 2, maxCount: 5 }), t: num(0, { min: 0, max: 1 }) };
+    const ok = parsePatch(schema, stateToParams({ p: [1, 2], P: [[0, 1], [2, 3], [4, 5]], t: 1 }));
+    expect(ok.patch).toEqual({ p: [1, 2], P: [[0, 1], [2, 3], [4, 5]], t: 1 });
+    const bad = parsePatch(schema, stateToParams({ p: { x: 1 }, t: 7, nope: 1 }));
+    expect(bad.patch).toEqual({});
+    expect(bad.problems).toHaveLength(3);
+  });
+  it('restricts origins only when asked, and speaks reveal.js to the deck', () => {
+    expect(originAllowed(null, 'https://evil.example')).toBe(true);
+    expect(originAllowed('https://deck.example', 'https://deck.example')).toBe(true);
+    expect(originAllowed('https://deck.example', 'https://evil.example')).toBe(false);
+    expect(JSON.parse(revealCommand('next'))).toEqual({ method: 'next', args: [] });
+  });
+});
