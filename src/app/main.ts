@@ -1,12 +1,11 @@
 import './style.css';
 import { sharedStage, type Stage } from '../render/stage';
 import { themeByName, type Theme } from '../render/theme';
-import { appendRichText } from '../ui/controls';
 import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
 import { titleOf, widgetById, widgets } from '../widgets/registry';
-import { CHAPTERS } from '../widgets/chapters';
 import { connectDeck } from './deck-bridge';
+import { startLecturePage } from './lecture-page';
 import { APP_STRINGS } from './strings';
 import { readParam } from './url';
 import { WidgetHost, type HostOptions } from './widget-host';
@@ -66,52 +65,7 @@ function startEmbed(stage: Stage, id: string): void {
 
 function startLecture(stage: Stage): void {
   const root = document.getElementById('app')!;
-  const toc = document.getElementById('toc');
-  root.replaceChildren();
-  const observer =
-    'IntersectionObserver' in window
-      ? new IntersectionObserver(
-          (entries) => {
-            for (const e of entries) {
-              if (!e.isIntersecting) continue;
-              const host = hosts.find((h) => h.frame === e.target);
-              observer?.unobserve(e.target);
-              void host?.load();
-            }
-          },
-          { rootMargin: '400px 0px' },
-        )
-      : null;
-  for (const chapter of CHAPTERS) {
-    const inChapter = widgets(false).filter((w) => w.chapter === chapter.id);
-    if (inChapter.length === 0) continue;
-    const section = document.createElement('section');
-    section.className = 'ib-chapter';
-    section.id = chapter.id;
-    const h2 = document.createElement('h2');
-    h2.textContent = chapter.title;
-    section.appendChild(h2);
-    for (const para of chapter.text) {
-      const p = document.createElement('p');
-      appendRichText(p, para);
-      section.appendChild(p);
-    }
-    for (const w of inChapter) {
-      const host = new WidgetHost(w, section, hostOptions(stage, false));
-      hosts.push(host);
-      if (observer) observer.observe(host.frame);
-      else void host.load();
-    }
-    root.appendChild(section);
-    if (toc) {
-      const li = document.createElement('li');
-      const a = document.createElement('a');
-      a.href = `#${chapter.id}`;
-      a.textContent = chapter.title;
-      li.appendChild(a);
-      toc.appendChild(li);
-    }
-  }
+  hosts.push(...startLecturePage(root, document.getElementById('toc'), stage, (st) => hostOptions(st, false), lang));
   activeHost = hosts[0] ?? null;
 }
 

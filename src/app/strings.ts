@@ -13,6 +13,11 @@ export const APP_STRINGS = defineStrings({
     notUnderstood: 'Some link parameters were not understood:',
     dismiss: 'Dismiss this notice',
     noSuchWidget: 'There is no widget called “{id}”. Available: ',
+    contents: 'Chapters',
+    embed: 'Embed',
+    embedLabel: 'Copy an iframe snippet that shows this {title} configuration in a slide',
+    fullscreen: 'Fullscreen',
+    fullscreenLabel: 'Show {title} full screen',
   },
   pl: {
     copyLink: 'Kopiuj link',
@@ -25,5 +30,10 @@ export const APP_STRINGS = defineStrings({
     notUnderstood: 'Niektóre parametry linku są niezrozumiałe:',
     dismiss: 'Zamknij to powiadomienie',
     noSuchWidget: 'Nie ma widżetu o nazwie „{id}”. Dostępne: ',
+    contents: 'Rozdziały',
+    embed: 'Osadź',
+    embedLabel: 'Kopiuj kod iframe, który pokaże tę konfigurację ({title}) na slajdzie',
+    fullscreen: 'Pełny ekran',
+    fullscreenLabel: 'Pokaż {title} na pełnym ekranie',
   },
 });

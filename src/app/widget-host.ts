@@ -11,6 +11,23 @@ import { APP_STRINGS } from './strings';
 import { embedUrl, readParam, writeWidgetParams } from './url';
 import { fill, pick } from '../ui/i18n';
 
+/** Four corner brackets (SVG, so no font needs the glyph). */
+function fullscreenIcon(): SVGSVGElement {
+  const ns = 'http://www.w3.org/2000/svg';
+  const svg = document.createElementNS(ns, 'svg');
+  svg.setAttribute('viewBox', '0 0 16 16');
+  svg.setAttribute('width', '1em');
+  svg.setAttribute('height', '1em');
+  svg.setAttribute('aria-hidden', 'true');
+  const path = document.createElementNS(ns, 'path');
+  path.setAttribute('d', 'M1 5V1h4M11 1h4v4M15 11v4h-4M5 15H1v-4');
+  path.setAttribute('fill', 'none');
+  path.setAttribute('stroke', 'currentColor');
+  path.setAttribute('stroke-width', '2');
+  svg.appendChild(path);
+  return svg;
+}
+
 /** The address bar follows the state once it has been still this long. */
 const URL_QUIET_MS = 250;
 
@@ -33,6 +50,7 @@ export class WidgetHost {
   private readonly notice: HTMLElement;
   private readonly linkOut: HTMLInputElement;
   private module: WidgetModule | null = null;
+  private loading: Promise<void> | null = null;
   private instance: WidgetInstance<Schema> | null = null;
   /** Owns everything the mounted instance created; disposed on unmount. */
   private scope: Scope | null = null;
@@ -72,8 +90,28 @@ export class WidgetHost {
     this.linkOut.readOnly = true;
     this.linkOut.hidden = true;
     this.linkOut.setAttribute('aria-label', this.s.linkLabel);
-    copy.addEventListener('click', () => void this.copyLink());
-    bar.append(copy, this.linkOut);
+    copy.addEventListener('click', () => void this.copyText(this.link()));
+    bar.appendChild(copy);
+    if (!options.embed) {
+      const embed = document.createElement('button');
+      embed.type = 'button';
+      embed.className = 'ib-button ib-embed-snippet';
+      embed.textContent = this.s.embed;
+      embed.setAttribute('aria-label', fill(this.s.embedLabel, { title: titleOf(entry, options.lang) }));
+      embed.addEventListener('click', () => void this.copyText(this.iframeSnippet()));
+      bar.appendChild(embed);
+    }
+    const full = document.createElement('button');
+    full.type = 'button';
+    full.className = 'ib-button ib-fullscreen';
+    // In embed mode the bar shares the top row with the widget's controls: an icon is enough there.
+    if (options.embed) full.appendChild(fullscreenIcon());
+    else full.textContent = this.s.fullscreen;
+    full.title = this.s.fullscreen;
+    full.setAttribute('aria-label', fill(this.s.fullscreenLabel, { title: titleOf(entry, options.lang) }));
+    full.addEventListener('click', () => void this.toggleFullscreen());
+    bar.append(full, this.linkOut);
+    frame.classList.add('ib-widget-pending');
     frame.append(this.notice, this.body, bar);
     parent.appendChild(frame);
     this.frame = frame;
@@ -88,16 +126,21 @@ export class WidgetHost {
     return this.instance !== null;
   }
 
-  async load(): Promise<void> {
-    if (this.module) return;
-    try {
-      this.module = await this.entry.load();
-      const { state, problems } = this.stateFromUrl(this.module);
-      this.mountWith(state);
-      this.showProblems(problems);
-    } catch (err) {
-      this.showFailure(err);
-    }
+  /** Load the widget's code and mount it (once, however often it is asked for). */
+  load(): Promise<void> {
+    this.loading ??= (async () => {
+      try {
+        this.module = await this.entry.load();
+        const { state, problems } = this.stateFromUrl(this.module);
+        this.mountWith(state);
+        this.showProblems(problems);
+      } catch (err) {
+        this.showFailure(err);
+      } finally {
+        this.frame.classList.remove('ib-widget-pending');
+      }
+    })();
+    return this.loading;
   }
 
   private mountWith(state: Record<string, unknown>): void {
@@ -219,9 +262,24 @@ export class WidgetHost {
     return embedUrl(this.entry.id, this.params());
   }
 
-  private async copyLink(): Promise<void> {
+  /** The iframe that shows this configuration in a slide (the lecture page's Embed button copies it). */
+  iframeSnippet(): string {
+    const title = titleOf(this.entry, this.options.lang).replace(/[<>&"]/g, '');
+    return `<iframe src="${this.link().replace(/"/g, '%22')}" width="1280" height="720" style="border:0" allow="fullscreen; clipboard-write" title="${title}"></iframe>`;
+  }
+
+  private async toggleFullscreen(): Promise<void> {
+    try {
+      if (document.fullscreenElement) await document.exitFullscreen();
+      else await this.frame.requestFullscreen();
+    } catch {
+      // Not allowed here (an iframe without allow="fullscreen"): the button simply does nothing.
+    }
+  }
+
+  private async copyText(text: string): Promise<void> {
     this.writeUrl();
-    const url = this.link();
+    const url = text;
     this.linkOut.value = url;
     this.linkOut.hidden = false;
     this.linkOut.select();

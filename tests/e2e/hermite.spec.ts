@@ -238,8 +238,9 @@ test.describe('hermite widget on the lecture page', () => {
   test('sits in its chapter and behaves the same', async ({ page }) => {
     const problems = watchConsole(page);
     await page.goto('./?test=1');
-    const chapter = page.locator('section.ib-chapter#hermite');
-    await expect(chapter.locator('h2')).toHaveText('Hermite curves');
+    const chapter = page.locator('section.ib-widget-section#hermite');
+    await expect(chapter.locator('> h3')).toHaveText('Hermite curves');
+    await expect(page.locator('section.ib-chapter#ch-hermite > h2')).toHaveText('Hermite curves');
     await chapter.scrollIntoViewIfNeeded();
     await waitForWidget(page, 'hermite');
     const s0 = await widgetState<HermiteState>(page, 'hermite');

@@ -1,0 +1,132 @@
+import type { Stage } from '../render/stage';
+import { appendRichText } from '../ui/controls';
+import { pick, type Lang } from '../ui/i18n';
+import { CHAPTERS, chapterText } from '../widgets/chapters';
+import { titleOf, widgets } from '../widgets/registry';
+import { APP_STRINGS } from './strings';
+import type { HostOptions } from './widget-host';
+import { WidgetHost } from './widget-host';
+
+/**
+ * The lecture page: every chapter of the lecture in order, each with its slide text and a section per
+ * widget (`id="<widget id>"`: heading, a few sentences in the lecture's notation, the widget). A table of
+ * contents follows the scroll position; a deep link (`#arm`) mounts that widget at once and scrolls to it.
+ * Widgets mount as they come near the viewport (one shared WebGL context draws them all) and the stage
+ * draws only the views on screen.
+ */
+export function startLecturePage(root: HTMLElement, toc: HTMLElement | null, stage: Stage, options: (stage: Stage) => HostOptions, lang: Lang): WidgetHost[] {
+  const s = pick(lang, APP_STRINGS);
+  const hosts: WidgetHost[] = [];
+  root.replaceChildren();
+  const near = new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) {
+        if (!e.isIntersecting) continue;
+        near.unobserve(e.target);
+        void hosts.find((h) => h.frame === e.target)?.load();
+      }
+    },
+    { rootMargin: '600px 0px' },
+  );
+  const tocLinks = new Map<Element, HTMLAnchorElement>();
+  for (const chapter of CHAPTERS) {
+    const inChapter = widgets(false).filter((w) => w.chapter === chapter.id);
+    if (inChapter.length === 0 && chapter.id !== 'summary') continue;
+    const text = chapterText(chapter, lang);
+    const section = document.createElement('section');
+    section.className = 'ib-chapter';
+    section.id = `ch-${chapter.id}`;
+    const h2 = document.createElement('h2');
+    appendRichText(h2, text.title);
+    section.appendChild(h2);
+    for (const para of text.text) {
+      const p = document.createElement('p');
+      appendRichText(p, para);
+      section.appendChild(p);
+    }
+    const li = toc ? document.createElement('li') : null;
+    if (li && toc) {
+      const a = document.createElement('a');
+      a.href = `#${section.id}`;
+      appendRichText(a, text.title);
+      li.appendChild(a);
+      toc.appendChild(li);
+      tocLinks.set(section, a);
+    }
+    const sub = inChapter.length > 1 && li ? document.createElement('ol') : null;
+    for (const w of inChapter) {
+      const ws = document.createElement('section');
+      ws.className = 'ib-widget-section';
+      ws.id = w.id;
+      const strings = w.strings[lang];
+      const h3 = document.createElement('h3');
+      appendRichText(h3, strings.title);
+      const intro = document.createElement('p');
+      intro.className = 'ib-widget-intro';
+      appendRichText(intro, strings.intro);
+      ws.append(h3, intro);
+      section.appendChild(ws);
+      const host = new WidgetHost(w, ws, options(stage));
+      hosts.push(host);
+      near.observe(host.frame);
+      if (sub) {
+        const item = document.createElement('li');
+        const a = document.createElement('a');
+        a.href = `#${w.id}`;
+        a.textContent = titleOf(w, lang);
+        item.appendChild(a);
+        sub.appendChild(item);
+      }
+    }
+    if (sub && li) li.appendChild(sub);
+    root.appendChild(section);
+  }
+  if (toc) toc.setAttribute('aria-label', s.contents);
+  followScroll(tocLinks);
+  openDeepLink(hosts);
+  window.addEventListener('hashchange', () => openDeepLink(hosts));
+  return hosts;
+}
+
+/** The chapter nearest the top of the window is marked current in the table of contents. */
+function followScroll(links: Map<Element, HTMLAnchorElement>): void {
+  const visible = new Set<Element>();
+  const mark = () => {
+    let best: Element | null = null;
+    let bestTop = Infinity;
+    for (const el of visible) {
+      const top = Math.abs(el.getBoundingClientRect().top);
+      if (top < bestTop) {
+        bestTop = top;
+        best = el;
+      }
+    }
+    for (const [el, a] of links) {
+      if (el === best) a.setAttribute('aria-current', 'true');
+      else a.removeAttribute('aria-current');
+    }
+  };
+  const spy = new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) {
+        if (e.isIntersecting) visible.add(e.target);
+        else visible.delete(e.target);
+      }
+      mark();
+    },
+    { rootMargin: '0px 0px -55% 0px' },
+  );
+  for (const el of links.keys()) spy.observe(el);
+}
+
+/** `#<widget id>` (or `#ch-<chapter>`): mount that widget now and bring it into view once it has its size. */
+function openDeepLink(hosts: readonly WidgetHost[]): void {
+  const id = decodeURIComponent(window.location.hash.slice(1));
+  if (!id) return;
+  const target = document.getElementById(id);
+  if (!target) return;
+  const host = hosts.find((h) => h.entry.id === id) ?? hosts.find((h) => target.contains(h.frame));
+  const go = () => target.scrollIntoView({ block: 'start' });
+  go();
+  void host?.load().then(() => requestAnimationFrame(go));
+}
