@@ -36,6 +36,8 @@ const ROUNDS = 3;
 /** Radius of the circle the pointer draws, CSS px: a realistic drag that stays inside any view. */
 const RADIUS = 60;
 const BUDGET = 2;
+/** Rounds of one page further apart than this factor mean a busy machine (TaskDuration is wall time). */
+const NOISY = 1.3;
 const VIEWPORT = { width: 1280, height: 720 };
 const TRACE_CATEGORIES = ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'disabled-by-default-devtools.timeline.stack'];
 
@@ -345,7 +347,7 @@ async function main(): Promise<void> {
   const browser = await chromium.launch(e2e.use?.launchOptions);
   const row = (name: string, handle = ''): Row => ({ name, handle, runs: [], refs: [] });
   const reference = row(REFERENCE.name);
-  const harness = row('harness', '(no press)');
+  const harness = row('harness', 'no press');
   const rows = new Map(widgets.map((t) => [t.name, row(t.name)]));
   try {
     for (let round = 0; round < ROUNDS; round++) {
@@ -434,6 +436,13 @@ function report(reference: Row, harness: Row, widgets: readonly Row[]): void {
       'forced: style/layout updates forced by JS per move; frames: frames drawn per move (least over the rounds); pace: wall ms per move.',
     ].join('\n'),
   );
+  const spread = [reference, ...widgets].filter((r) => !r.skipped && Math.max(...r.runs.map((x) => x.ms)) > NOISY * Math.min(...r.runs.map((x) => x.ms)));
+  if (spread.length) {
+    console.log(
+      `warning: TaskDuration varied by more than ${Math.round((NOISY - 1) * 100)}% between rounds for ${spread.map((r) => r.name).join(', ')}: ` +
+        'the machine was busy (see `uptime`), so ×ref is unreliable; ×ref cpu is the steadier figure.',
+    );
+  }
   for (const r of [reference, ...widgets]) {
     if (r.runs.some((x) => x.framesPerMove < 0.95)) console.log(`warning: ${r.name} drew fewer frames than moves, so its figure may be unfairly low`);
     for (const site of r.trace?.forcedAt ?? []) {
