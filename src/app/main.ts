@@ -1,11 +1,13 @@
 import './style.css';
 import { sharedStage, type Stage } from '../render/stage';
 import { themeByName, type Theme } from '../render/theme';
+import { appendRichText } from '../ui/controls';
 import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
 import { titleOf, widgetById, widgets } from '../widgets/registry';
 import { connectDeck } from './deck-bridge';
 import { startLecturePage } from './lecture-page';
+import { startPresentation } from './present';
 import { APP_STRINGS } from './strings';
 import { readParam } from './url';
 import { WidgetHost, type HostOptions } from './widget-host';
@@ -30,6 +32,15 @@ function chooseLang(): Lang {
 let theme: Theme = themeByName(readParam('theme'));
 const hosts: WidgetHost[] = [];
 let activeHost: WidgetHost | null = null;
+let presentation: { current(): WidgetHost | null } | null = null;
+
+/** Every mounted host: the page's, or present mode's current one. */
+function allHosts(): WidgetHost[] {
+  const current = presentation?.current();
+  return current ? [...hosts, current] : hosts;
+}
+
+const hostById = (id: string) => allHosts().find((h) => h.entry.id === id) ?? null;
 
 function applyThemeClass(): void {
   document.documentElement.dataset.theme = theme.name;
@@ -92,13 +103,30 @@ function runAction(action: ActionName, help: { toggle(): void }): boolean {
     setTheme(theme.name === 'projector' ? 'default' : 'projector');
     return true;
   }
-  return activeHost?.action(action) ?? false;
+  return (presentation?.current() ?? activeHost)?.action(action) ?? false;
+}
+
+/** The page header in the interface language (index.html carries the English text for no-JS visitors). */
+function localizeHeader(): void {
+  const s = pick(lang, APP_STRINGS);
+  const set = (id: string, text: string, label?: string) => {
+    const el = document.getElementById(id);
+    if (!el) return;
+    el.replaceChildren();
+    appendRichText(el, text);
+    if (label) el.setAttribute('aria-label', label);
+  };
+  set('tagline', s.tagline);
+  set('present-link', s.present, s.presentLabel);
+  set('theme-button', s.projector, s.projectorLabel);
+  set('help-button', s.help, s.helpLabel);
 }
 
 function start(): void {
   applyThemeClass();
   const stage = sharedStage();
-  const help = createHelpOverlay();
+  const help = createHelpOverlay(document, lang);
+  localizeHeader();
   document.getElementById('help-button')?.addEventListener('click', () => help.toggle());
   document.getElementById('theme-button')?.addEventListener('click', () => runAction('projector', help));
 
@@ -119,19 +147,22 @@ function start(): void {
     if (action && runAction(action, help)) e.preventDefault();
   });
 
+  const present = readParam('present');
   if (embedId !== null) startEmbed(stage, embedId);
-  else startLecture(stage);
+  else if (present !== null) {
+    presentation = startPresentation(document.getElementById('app')!, stage, (st) => hostOptions(st, true), lang, present);
+  } else startLecture(stage);
 
   if (testMode) {
     // A small handle for the end-to-end tests; only in test mode.
     (window as unknown as { __inbetween: unknown }).__inbetween = {
       stage,
-      hosts,
-      host: (id: string) => hosts.find((h) => h.entry.id === id) ?? null,
-      state: (id: string) => hosts.find((h) => h.entry.id === id)?.getState() ?? null,
-      probe: (id: string) => hosts.find((h) => h.entry.id === id)?.probe() ?? null,
-      action: (id: string, name: ActionName) => hosts.find((h) => h.entry.id === id)?.action(name) ?? false,
-      goto: (id: string, target: number) => hosts.find((h) => h.entry.id === id)?.goto(target) ?? false,
+      hosts: allHosts,
+      host: hostById,
+      state: (id: string) => hostById(id)?.getState() ?? null,
+      probe: (id: string) => hostById(id)?.probe() ?? null,
+      action: (id: string, name: ActionName) => hostById(id)?.action(name) ?? false,
+      goto: (id: string, target: number) => hostById(id)?.goto(target) ?? false,
       memory: () => ({ ...(stage.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
       frames: () => stage.frames,
       renderNow: () => stage.renderNow(),

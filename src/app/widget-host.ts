@@ -10,6 +10,7 @@ import { parsePatch, parseState, serializeState, type Schema } from '../widgets/
 import { APP_STRINGS } from './strings';
 import { embedUrl, readParam, writeWidgetParams } from './url';
 import { fill, pick } from '../ui/i18n';
+import { afterGesture, inGesture } from '../ui/interaction';
 
 /** Four corner brackets (SVG, so no font needs the glyph). */
 function fullscreenIcon(): SVGSVGElement {
@@ -34,7 +35,13 @@ const URL_QUIET_MS = 250;
 export interface HostOptions {
   readonly stage: Stage;
   readonly theme: Theme;
+  /** The widget fills the window (embed and present mode): full-size layout, wheel zoom without modifier. */
   readonly embed: boolean;
+  /**
+   * URL parameters are `<id>.<field>` (the lecture page and present mode share one address bar for many
+   * widgets) rather than plain `<field>` (embed mode). Default: not embed.
+   */
+  readonly namespaced?: boolean;
   readonly testMode: boolean;
   readonly lang: Lang;
   readonly reducedMotion: boolean;
@@ -119,7 +126,7 @@ export class WidgetHost {
 
   /** Parameter prefix: none in embed mode (one widget per page), `<id>.` on the lecture page. */
   private get prefix(): string {
-    return this.options.embed ? '' : `${this.entry.id}.`;
+    return (this.options.namespaced ?? !this.options.embed) ? `${this.entry.id}.` : '';
   }
 
   get mounted(): boolean {
@@ -233,12 +240,14 @@ export class WidgetHost {
     // URL writes wait until the state has been still for a moment: history.replaceState costs ~10 ms in
     // Chromium (measured during a drag), so writing while a point moves would double the cost of the drag.
     // One timer, re-armed only when it fires early (no timer churn per pointer move).
+    // During a drag it waits for the drag's end.
     this.lastChange = performance.now();
     if (this.writeTimer) return;
     const wait = (ms: number) => {
       this.writeTimer = window.setTimeout(() => {
         const quiet = performance.now() - this.lastChange;
         if (quiet < URL_QUIET_MS) wait(URL_QUIET_MS - quiet);
+        else if (inGesture()) afterGesture(() => wait(URL_QUIET_MS));
         else {
           this.writeTimer = 0;
           this.writeUrl();
@@ -296,6 +305,11 @@ export class WidgetHost {
     if (!fn) return false;
     fn();
     return true;
+  }
+
+  /** The widget's construction steps (current, count), when it has a StepPlayer. */
+  steps(): { current: number; count: number } | null {
+    return this.instance?.actions?.steps?.() ?? null;
   }
 
   /** The deck's `goto`: a step or a parameter value, when the widget has one. */

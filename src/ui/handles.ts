@@ -4,6 +4,7 @@ import { Disc } from '../render/marks';
 import { HIT_RADIUS_PX, type Theme } from '../render/theme';
 import type { View } from '../render/view';
 import type { Constraint } from './constraints';
+import { gestureEnded, gestureStarted } from './interaction';
 
 /** What a widget says about one draggable point. */
 export interface HandleSpec {
@@ -241,6 +242,7 @@ export class Handle {
     this.proxy.focus({ preventScroll: true });
     this.proxy.classList.add('ib-dragging');
     this.refreshDisc();
+    gestureStarted();
     this.spec.onDragChange?.(true);
   };
 
@@ -260,6 +262,7 @@ export class Handle {
     if (this.proxy.hasPointerCapture(e.pointerId)) this.proxy.releasePointerCapture(e.pointerId);
     this.proxy.classList.remove('ib-dragging');
     this.refreshDisc();
+    gestureEnded();
     this.spec.onDragChange?.(false);
   };
 
@@ -303,6 +306,10 @@ export class Handle {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
+    if (this.dragId !== null) {
+      this.dragId = null;
+      gestureEnded();
+    }
     window.removeEventListener('scroll', this.onScroll, { capture: true });
     this.offRender();
     this.disc.dispose();

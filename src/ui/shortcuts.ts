@@ -3,6 +3,8 @@
  * slide deck needs (Space, PageUp/PageDown, the arrows, F, B, '.') are never taken globally; the arrows
  * act only on a focused handle (src/ui/handles.ts) or slider.
  */
+import type { Lang } from './i18n';
+
 export type ActionName = 'help' | 'play' | 'next' | 'prev' | 'reset' | 'resetView' | 'resetState' | 'tBack' | 'tForward' | 'projector';
 
 /**
@@ -11,6 +13,8 @@ export type ActionName = 'help' | 'play' | 'next' | 'prev' | 'reset' | 'resetVie
  */
 export interface ActionHandlers extends Partial<Record<ActionName, () => void>> {
   goto?(target: number): void;
+  /** Where a construction stands (StepPlayer widgets): present mode shows the steps as build steps. */
+  steps?(): { readonly current: number; readonly count: number };
 }
 
 export interface Shortcut {
@@ -19,24 +23,25 @@ export interface Shortcut {
   /** How the help overlay shows the keys. */
   readonly display: string;
   readonly action: ActionName | null;
-  readonly description: string;
+  readonly description: Readonly<Record<Lang, string>>;
 }
 
 export const SHORTCUTS: readonly Shortcut[] = [
-  { keys: ['?'], display: '?', action: 'help', description: 'Show or hide this help' },
-  { keys: ['k', 'K'], display: 'K', action: 'play', description: 'Play or pause (t, the steps or the timeline)' },
-  { keys: ['n', 'N'], display: 'N', action: 'next', description: 'Next step of a construction (De Casteljau, the arm, a traversal)' },
-  { keys: ['p', 'P'], display: 'P', action: 'prev', description: 'Previous step of a construction' },
-  { keys: [','], display: ',', action: 'tBack', description: 'Step t (or the frame) back' },
-  { keys: [';'], display: ';', action: 'tForward', description: 'Step t (or the frame) forward' },
-  { keys: ['0'], display: '0', action: 'resetView', description: 'Reset pan and zoom of the views' },
-  { keys: ['R'], display: 'Shift+R', action: 'resetState', description: 'Reset the widget to its starting configuration' },
-  { keys: ['h', 'H'], display: 'H', action: 'projector', description: 'Toggle the high-contrast projector theme' },
-  { keys: [], display: 'Tab / Shift+Tab', action: null, description: 'Move between draggable points and controls' },
-  { keys: [], display: '← → ↑ ↓', action: null, description: 'Move the focused point (Shift: further, Alt: finer)' },
-  { keys: [], display: 'Ctrl/⌘ + ↑ ↓', action: null, description: 'Move the focused point in depth (z) in a 3D view' },
-  { keys: [], display: 'Delete', action: null, description: 'Remove the focused point of a point list (Add point adds one; so does a double-click on empty space)' },
-  { keys: [], display: 'Drag', action: null, description: 'Move a point; drag empty space to pan; Ctrl + wheel zooms; double-click resets' },
+  { keys: ['?'], display: '?', action: 'help', description: { en: 'Show or hide this help', pl: 'Pokaż lub ukryj tę pomoc' } },
+  { keys: ['k', 'K'], display: 'K', action: 'play', description: { en: 'Play or pause (t, the steps or the timeline)', pl: 'Odtwarzaj lub wstrzymaj (t, kroki lub oś czasu)' } },
+  { keys: ['n', 'N'], display: 'N', action: 'next', description: { en: 'Next step of a construction (De Casteljau, the arm, a traversal)', pl: 'Następny krok konstrukcji (De Casteljau, ramię, przejście grafu)' } },
+  { keys: ['p', 'P'], display: 'P', action: 'prev', description: { en: 'Previous step of a construction', pl: 'Poprzedni krok konstrukcji' } },
+  { keys: [','], display: ',', action: 'tBack', description: { en: 'Step t (or the frame) back', pl: 'Cofnij t (lub klatkę)' } },
+  { keys: [';'], display: ';', action: 'tForward', description: { en: 'Step t (or the frame) forward', pl: 'Przesuń t (lub klatkę) naprzód' } },
+  { keys: ['0'], display: '0', action: 'resetView', description: { en: 'Reset pan and zoom of the views', pl: 'Przywróć przesunięcie i powiększenie widoków' } },
+  { keys: ['R'], display: 'Shift+R', action: 'resetState', description: { en: 'Reset the widget to its starting configuration', pl: 'Przywróć początkową konfigurację widżetu' } },
+  { keys: ['h', 'H'], display: 'H', action: 'projector', description: { en: 'Toggle the high-contrast projector theme', pl: 'Włącz lub wyłącz kontrastowy motyw projektora' } },
+  { keys: [], display: 'Tab / Shift+Tab', action: null, description: { en: 'Move between draggable points and controls', pl: 'Przechodź między punktami i kontrolkami' } },
+  { keys: [], display: '← → ↑ ↓', action: null, description: { en: 'Move the focused point (Shift: further, Alt: finer)', pl: 'Przesuń zaznaczony punkt (Shift: dalej, Alt: dokładniej)' } },
+  { keys: [], display: 'Ctrl/⌘ + ↑ ↓', action: null, description: { en: 'Move the focused point in depth (z) in a 3D view', pl: 'Przesuń zaznaczony punkt w głąb (z) w widoku 3D' } },
+  { keys: [], display: 'Delete', action: null, description: { en: 'Remove the focused point of a point list (Add point adds one; so does a double-click on empty space)', pl: 'Usuń zaznaczony punkt listy (Dodaj punkt dodaje nowy; podobnie dwuklik w pustym miejscu)' } },
+  { keys: [], display: 'Drag', action: null, description: { en: 'Move a point; drag empty space to pan (2D) or orbit (3D); Ctrl + wheel zooms; double-click resets', pl: 'Przesuń punkt; przeciągnij puste miejsce, by przesunąć (2D) lub obrócić (3D) widok; Ctrl + kółko powiększa; dwuklik przywraca' } },
+  { keys: [], display: 'PageDown / PageUp', action: null, description: { en: 'In a slide: the deck’s next / previous slide (passed on to the deck); in present mode: next / previous screen', pl: 'Na slajdzie: następny / poprzedni slajd (przekazane do prezentacji); w trybie prezentacji: następny / poprzedni ekran' } },
 ];
 
 /** Keys that belong to the slide deck (reveal.js, PowerPoint, Google Slides) and must never be bound. */
@@ -50,12 +55,14 @@ export function actionForKey(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey
 }
 
 /** Builds the help overlay (a modal dialog) from the table. */
-export function createHelpOverlay(doc: Document = document): { element: HTMLDialogElement; toggle(): void } {
+const HELP = { en: { label: 'Keyboard shortcuts', title: 'Keyboard and mouse', close: 'Close' }, pl: { label: 'Skróty klawiszowe', title: 'Klawiatura i mysz', close: 'Zamknij' } } as const;
+
+export function createHelpOverlay(doc: Document = document, lang: Lang = 'en'): { element: HTMLDialogElement; toggle(): void } {
   const dialog = doc.createElement('dialog');
   dialog.className = 'ib-help';
-  dialog.setAttribute('aria-label', 'Keyboard shortcuts');
+  dialog.setAttribute('aria-label', HELP[lang].label);
   const h = doc.createElement('h2');
-  h.textContent = 'Keyboard and mouse';
+  h.textContent = HELP[lang].title;
   const table = doc.createElement('table');
   for (const s of SHORTCUTS) {
     const tr = doc.createElement('tr');
@@ -64,14 +71,14 @@ export function createHelpOverlay(doc: Document = document): { element: HTMLDial
     kbd.textContent = s.display;
     k.appendChild(kbd);
     const d = doc.createElement('td');
-    d.textContent = s.description;
+    d.textContent = s.description[lang];
     tr.append(k, d);
     table.appendChild(tr);
   }
   const close = doc.createElement('button');
   close.type = 'button';
   close.className = 'ib-button';
-  close.textContent = 'Close';
+  close.textContent = HELP[lang].close;
   close.addEventListener('click', () => dialog.close());
   dialog.append(h, table, close);
   doc.body.appendChild(dialog);

@@ -47,7 +47,7 @@ const ease = (f: number) => f * f * (3 - 2 * f);
  */
 export class StepPlayer {
   readonly element: HTMLElement;
-  readonly actions: Required<Pick<ActionHandlers, 'next' | 'prev' | 'reset' | 'play' | 'goto'>>;
+  readonly actions: Required<Pick<ActionHandlers, 'next' | 'prev' | 'reset' | 'play' | 'goto' | 'steps'>>;
   private readonly range: HTMLInputElement;
   private readonly counter: HTMLElement;
   private readonly captionEl: HTMLElement;
@@ -115,6 +115,7 @@ export class StepPlayer {
       reset: () => this.reset(),
       play: () => this.togglePlay(),
       goto: (step: number) => this.goto(step),
+      steps: () => ({ current: this.target, count: this.count }),
     };
     scope.add(this);
     scope.onDispose(registerPlayable(this));
