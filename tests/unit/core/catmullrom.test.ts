@@ -27,11 +27,14 @@ function threeCurve(P: number[][], closed: boolean, type: 'centripetal' | 'chord
 
 function expectMatchesThree(ours: Spline, theirs: CatmullRomCurve3, samples = 97): void {
   const v = new Vector3();
+  const mine: number[] = [], reference: number[] = [];
   for (let k = 0; k <= samples; k++) {
     const u = (k / samples) * ours.segmentCount;
     theirs.getPoint(u / ours.segmentCount, v);
-    expect(ours.point(u)).toBeVec([v.x, v.y, v.z], 1e-9);
+    mine.push(...ours.point(u));
+    reference.push(v.x, v.y, v.z);
   }
+  expect(mine).toBeVec(reference, 1e-9); // one matcher call per curve keeps the property tests fast
 }
 
 // Points at least 0.5 apart so the non-uniform knots stay well conditioned (and Pᵢ₋₁ ≠ Pᵢ₊₁).
@@ -181,6 +184,45 @@ describe('degenerate Catmull-Rom input is defined', () => {
       for (let k = 0; k <= 50; k++) for (const x of c.point((k / 50) * 5)) expect(Number.isFinite(x)).toBe(true);
       P.forEach((p, i) => expect(c.point(i)).toBeVec(p));
     });
+  }
+
+  // three's CatmullRomCurve3.getPoint has the same fallback for repeated points (dt1 < 1e-4 → 1, then
+  // dt0, dt2 < 1e-4 → dt1; our threshold is EPSILON): for exactly coincident points both must agree.
+  const A = [0, 0, 0], B = [2, 1, -1], C = [3, 4, 0], D = [6, 3, 2], E = [7, 0, 1];
+  const repeated: [string, number[][]][] = [
+    ['first point doubled (the reflected P₋₁ coincides too)', [A, A, B, C, D]],
+    ['an interior point doubled', [A, B, B, C, D]],
+    ['an interior point tripled', [A, B, B, B, C, D]],
+    ['last point doubled', [A, B, C, D, D]],
+    ['two separate doublings', [A, B, B, C, D, D, E]],
+    ['two points, doubled', [A, A, B, B]],
+  ];
+  for (const [name, alpha] of [['centripetal', 0.5], ['chordal', 1]] as const) {
+    it(`${name}: coincident consecutive points give three.js's curve, open (reflect ends) and closed, with no NaN`, () => {
+      for (const [, P] of repeated) {
+        const open = catmullRom(P, { alpha });
+        expectMatchesThree(open, threeCurve(P, false, name), 60);
+        const closed = catmullRom(P, { alpha, closed: true });
+        expectMatchesThree(closed, threeCurve(P, true, name), 60);
+        for (const c of [open, closed]) {
+          const out = new Float64Array(3 * 61);
+          c.sampleInto(out, 61);
+          for (const x of out) expect(Number.isFinite(x)).toBe(true);
+        }
+      }
+      // A closed loop whose last point repeats the first: the seam segment has zero length.
+      const seam = [A, B, C, D, A];
+      expectMatchesThree(catmullRom(seam, { alpha, closed: true }), threeCurve(seam, true, name), 60);
+    });
+
+    prop([spread(4, 7), fc.array(fc.nat(6), { minLength: 1, maxLength: 3 }), fc.boolean()])(
+      `${name}: random points with random repeats match three.js`,
+      (base, repeats, closed) => {
+        const P = base.slice();
+        for (const r of repeats) P.splice(r % P.length, 0, P[r % P.length]);
+        expectMatchesThree(catmullRom(P, { alpha, closed }), threeCurve(P, closed, name), 24);
+      },
+    );
   }
 
   prop([fc.constantFrom(0, 0.5, 1), points(2, 2, 6)])('never produces NaN, whatever the points', (alpha, P) => {
