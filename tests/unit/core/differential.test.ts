@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { curvature, hermiteSpline, torsion } from '../../../src/core';
+import { curvature, hermiteSpline, naturalSpline, torsion } from '../../../src/core';
 import { prop } from './helpers';
 
 describe('curvature and torsion', () => {
@@ -37,6 +37,59 @@ describe('curvature and torsion', () => {
       expect(torsion(d1, d2, d3)).toBeVec(3 / w, 1e-12);
       expect(curvature(d1, d2)).toBeVec((2 * Math.sqrt(w)) / (1 + 4 * t * t + 9 * t ** 4) ** 1.5, 1e-12);
     }
+  });
+
+  // |Q' × Q''| small but well defined: the "undefined" threshold EPSILON · max(1, |Q'||Q''|) must not
+  // swallow these (a threshold of 1e-3 would return 0 for every case below).
+  prop([fc.double({ min: 1e-6, max: 1e-4, noNaN: true }), fc.double({ min: 0.5, max: 2, noNaN: true }), angle])(
+    'a helix of tiny radius a (a cos t, a sin t, b t): τ = b/(a² + b²), κ = a/(a² + b²)',
+    (a, b, t) => {
+      const d1 = [-a * Math.sin(t), a * Math.cos(t), b];
+      const d2 = [-a * Math.cos(t), -a * Math.sin(t), 0];
+      const d3 = [a * Math.sin(t), -a * Math.cos(t), 0];
+      expect(torsion(d1, d2, d3)).toBeVec(b / (a * a + b * b), 1e-12);
+      expect(curvature(d1, d2) / (a / (a * a + b * b))).toBeVec(1, 1e-12);
+    },
+  );
+
+  prop([fc.double({ min: 1e-7, max: 1e-4, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })])(
+    'a nearly straight but twisted cubic (t, εt², εt³): κ = O(ε) yet τ = 3/(9ε²t⁴ + 9t² + 1)',
+    (e, t) => {
+      const d1 = [1, 2 * e * t, 3 * e * t * t], d2 = [0, 2 * e, 6 * e * t], d3 = [0, 0, 6 * e];
+      expect(torsion(d1, d2, d3)).toBeVec(3 / (9 * e * e * t ** 4 + 9 * t * t + 1), 1e-12);
+      // κ = |Q' × Q''| / |Q'|³ with Q' × Q'' = (6ε²t², −6εt, 2ε).
+      const kappa = (2 * e * Math.sqrt(9 * e * e * t ** 4 + 9 * t * t + 1)) / (1 + 4 * e * e * t * t + 9 * e * e * t ** 4) ** 1.5;
+      expect(curvature(d1, d2) / kappa).toBeVec(1, 1e-12);
+    },
+  );
+
+  prop([r, angle, fc.double({ min: 1e-6, max: 1e-4, noNaN: true })])('a circle traversed very slowly still has κ = 1/r', (radius, t, speed) => {
+    const d1 = [-radius * speed * Math.sin(t), radius * speed * Math.cos(t)];
+    const d2 = [-radius * speed * speed * Math.cos(t), -radius * speed * speed * Math.sin(t)];
+    expect(curvature(d1, d2)).toBeVec(1 / radius, 1e-12);
+  });
+
+  it('truly degenerate derivatives from real splines give 0, not rounding noise', () => {
+    // A natural spline through collinear, unevenly spaced points is a straight line traversed at
+    // varying speed: Q' ∥ Q'' in exact arithmetic, only rounding makes |Q' × Q''| ≈ 1e-15 ≠ 0.
+    const v = [0.3, -1.7, 2.9], p0 = [1.1, 0.4, -2.3];
+    const line = naturalSpline([0, 0.7, 1.9, 2.3, 4.1].map((x) => p0.map((c, j) => c + x * v[j])));
+    for (const u of [0.3, 1.5, 2.2, 3.7]) {
+      const d1 = line.derivative(u, 1), d2 = line.derivative(u, 2), d3 = line.derivative(u, 3);
+      expect(torsion(d1, d2, d3)).toBe(0);
+      expect(curvature(d1, d2)).toBeVec(0);
+    }
+    // A cusp of a 3D cubic, Q = A s³ + B s² + q with s = t − c: Q'(c) = 0 up to rounding (≈ 2e-16 here).
+    // (Every cubic with a cusp lies in the plane of A and B, so τ is 0 wherever it is defined.)
+    const c = 0.37, A = [0.9, -1.3, 2.1], B = [1.7, 0.6, -0.8], q = [0.2, 0.5, -0.1];
+    const Q = (t: number) => A.map((a, j) => a * (t - c) ** 3 + B[j] * (t - c) ** 2 + q[j]);
+    const dQ = (t: number) => A.map((a, j) => 3 * a * (t - c) ** 2 + 2 * B[j] * (t - c));
+    const cusp = hermiteSpline([Q(0), Q(1)], [dQ(0), dQ(1)]);
+    expect(torsion(cusp.derivative(c, 1), cusp.derivative(c, 2), cusp.derivative(c, 3))).toBe(0);
+    expect(curvature(cusp.derivative(c, 1), cusp.derivative(c, 2))).toBe(0);
+    // Q'' = 0 with Q' ≠ 0 (an inflection of a straight run) and a stationary point with Q'' ≠ 0.
+    expect(torsion([1, 2, 3], [0, 0, 0], [1, -1, 2])).toBe(0);
+    expect(torsion([0, 0, 0], [1, 2, 0], [0, 0, 5])).toBe(0);
   });
 
   it('straight lines and stationary points are defined: 0, never NaN', () => {
