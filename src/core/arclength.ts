@@ -52,6 +52,14 @@ const REL_TOL = 1e-13;
 const MAX_DEPTH = 48;
 
 /**
+ * Internal test hook (src/core/index.ts does not re-export it): the number of solver steps the latest
+ * uAt call took (0 when it needed none). A wrong Newton step falls back to bisection and still returns
+ * the right u, only several times slower, and timing a unit test is too noisy to notice; counting steps
+ * lets a test assert Newton's fast convergence instead. One integer store per call, no API change.
+ */
+export const uAtSolverSteps = { last: 0 };
+
+/**
  * Arc length by adaptive Gauss–Legendre quadrature of the speed |Q'(t)| on every segment: each
  * interval is bisected until the 10-point rule on the whole and on the two halves agree to
  * ~1e-13 of the curve's length per unit t, and the halves are kept as leaves with their cumulative
@@ -152,6 +160,7 @@ export function arcLength(spline: Spline): ArcLength {
 
   const uAt = (distance: number): number => {
     assertFinite('distance', distance);
+    uAtSolverSteps.last = 0;
     let d = distance;
     if (closed && length > 0 && (d < 0 || d > length)) {
       d %= length;
@@ -168,6 +177,7 @@ export function arcLength(spline: Spline): ArcLength {
     let a = a0, b = b0;
     let t = a0 + ((b0 - a0) * target) / len[k];
     for (let iter = 0; iter < 60; iter++) {
+      uAtSolverSteps.last = iter + 1;
       const f = gauss(s, a0, t) - target;
       if (f === 0) break;
       if (f < 0) a = t;
