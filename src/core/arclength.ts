@@ -183,7 +183,14 @@ export function arcLength(spline: Spline): ArcLength {
       if (f < 0) a = t;
       else b = t;
       const v = speed(s, t);
-      let next = v > 0 ? t - f / v : 0.5 * (a + b);
+      const step = v > 0 ? f / v : NaN;
+      // Converged: checked before the bracket test, because t − step then rounds to t itself, the end
+      // of [a, b] just moved to t, and taking that for a step out of the bracket restarted bisection.
+      if (Math.abs(step) <= 1e-15) {
+        t -= step;
+        break;
+      }
+      let next = t - step;
       if (!(next > a && next < b)) next = 0.5 * (a + b);
       if (Math.abs(next - t) <= 1e-15 || b - a <= 1e-15) {
         t = next;

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { arcLength, bezierSpline, catmullRom, hermiteSpline, naturalSpline } from '../../../src/core';
+import { uAtSolverSteps } from '../../../src/core/arclength';
 import { prop, randomPoints } from './helpers';
 
 // Closed-form arc lengths of polynomial curves:
@@ -129,5 +130,43 @@ describe('distanceAt and uAt', () => {
     const pause = arcLength(hermiteSpline([[0, 0], [0, 0], [1, 0]], [[0, 0], [0, 0], [0, 0]]));
     expect(pause.length).toBeVec(1);
     expect(pause.uAt(0.5)).toBeVec(1.5); // smoothstep 3t² − 2t³ = ½ at t = ½, in segment 1
+  });
+});
+
+describe('uAt converges like Newton (solver steps counted through the internal uAtSolverSteps hook)', () => {
+  // Newton doubles the correct digits per step, so from the first guess (proportional to the distance
+  // inside one leaf of the table) it reaches its 1e-15 stopping step in a handful of steps. A wrong step
+  // (a flipped sign, say) is caught by the bracket and falls back to bisection, which still returns the
+  // right u but needs log₂(leaf width / 1e-15) ≈ 40 steps: only the step count can tell, and wall time
+  // is far too noisy for a unit test.
+  function maxSteps(a: ReturnType<typeof arcLength>, queries = 200): number {
+    let most = 0;
+    for (let k = 1; k < queries; k++) {
+      a.uAt((k / queries) * a.length);
+      most = Math.max(most, uAtSolverSteps.last);
+    }
+    return most;
+  }
+
+  it('at most 6 steps per call on smooth curves', () => {
+    expect(maxSteps(arcLength(catmullRom(randomPoints(3, 9, 3), { alpha: 0.5 })))).toBeLessThanOrEqual(6);
+    expect(maxSteps(arcLength(catmullRom(randomPoints(4, 7, 2))))).toBeLessThanOrEqual(6);
+    expect(maxSteps(arcLength(parabola()))).toBeLessThanOrEqual(6);
+  });
+
+  it('at most 12 where the curve stops: x = (2t − 1)³, with u = (∛(s − 1) + 1)/2 in closed form', () => {
+    // Speed 6(2t − 1)² vanishes to second order at t = ½, where Newton's step is far too long.
+    const a = arcLength(hermiteSpline([[-1, 0], [1, 0]], [[6, 0], [6, 0]]));
+    expect(a.length).toBeVec(2, 1e-12);
+    for (const s of [0.1, 0.5, 1.5, 1.9]) expect(a.uAt(s)).toBeVec((Math.cbrt(s - 1) + 1) / 2, 1e-12);
+    expect(maxSteps(a)).toBeLessThanOrEqual(12);
+  });
+
+  it('uAt at the ends and on a still curve takes no solver step', () => {
+    const a = arcLength(parabola());
+    a.uAt(0);
+    expect(uAtSolverSteps.last).toBe(0);
+    a.uAt(a.length);
+    expect(uAtSolverSteps.last).toBe(0);
   });
 });
