@@ -1,9 +1,8 @@
-import fc from 'fast-check';
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { arcLength, bezierSpline, catmullRom, hermiteSpline, naturalSpline } from '../../../src/core';
 import { uAtSolverSteps } from '../../../src/core/arclength';
-import { prop, randomPoints } from './helpers';
+import { prop, randomPoints, unit } from './helpers';
 
 // Closed-form arc lengths of polynomial curves:
 //   parabola (t, t²):        s(t) = t√(1 + 4t²)/2 + asinh(2t)/4
@@ -83,7 +82,7 @@ describe('distanceAt and uAt', () => {
   const spline = catmullRom(randomPoints(3, 9, 3), { alpha: 0.5 });
   const a = arcLength(spline);
 
-  prop([fc.double({ min: 0, max: 1, noNaN: true })])('uAt inverts distanceAt', (f) => {
+  prop([unit])('uAt inverts distanceAt', (f) => {
     const s = f * a.length;
     expect(a.distanceAt(a.uAt(s))).toBeVec(s, 1e-12);
     const u = f * spline.segmentCount;

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { CubicBezierCurve3, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { BEZIER, bernstein, bezierPoint, cubicPoint, deCasteljau, splitBezier } from '../../../src/core';
-import { points, prop, randomPoints, unit } from './helpers';
+import { points, prop, randomPoints, uniform, unit } from './helpers';
 
 // Binomial coefficients from Pascal's triangle (independent of the library's multiplicative formula).
 function pascal(n: number): number[] {
@@ -85,7 +85,7 @@ describe('deCasteljau levels', () => {
 });
 
 describe('splitBezier', () => {
-  prop([points(3, 4), fc.double({ min: 0.05, max: 0.95, noNaN: true }), unit])('the halves reproduce the curve on [0, t] and [t, 1]', (P, t, s) => {
+  prop([points(3, 4), uniform(0.05, 0.95), unit])('the halves reproduce the curve on [0, t] and [t, 1]', (P, t, s) => {
     const [left, right] = splitBezier(P, t);
     expect(left.length).toBe(4);
     expect(right.length).toBe(4);

@@ -3,7 +3,7 @@ import { CatmullRomCurve3, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { catmullRom, continuity } from '../../../src/core';
 import type { Spline } from '../../../src/core';
-import { add, minPairDistance, mix, norm, points, prop, randomPoints, scale, sub, unit } from './helpers';
+import { add, minPairDistance, mix, norm, points, prop, randomPoints, scale, sub, unit, wildCoord } from './helpers';
 
 // Barry & Goldman's pyramid (SIGGRAPH 1988) written out independently: knots t₀ = 0,
 // tᵢ₊₁ = tᵢ + |Pᵢ₊₁ − Pᵢ|^alpha, evaluated at t = t₁ + s(t₂ − t₁).
@@ -225,7 +225,7 @@ describe('degenerate Catmull-Rom input is defined', () => {
     );
   }
 
-  prop([fc.constantFrom(0, 0.5, 1), points(2, 2, 6)])('never produces NaN, whatever the points', (alpha, P) => {
+  prop([fc.constantFrom(0, 0.5, 1), fc.oneof(points(2, 2, 6), points(2, 2, 6, wildCoord))])('never produces NaN, whatever the points', (alpha, P) => {
     const c = catmullRom(P, { alpha });
     const out = new Float64Array(2 * 33);
     c.sampleInto(out, 33);

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { BEZIER, CATMULL_ROM, HERMITE, cubicDerivative, cubicPoint, hermite, hermiteSpline, lerp, naturalCubic, powerCoefficients } from '../../../src/core';
-import { coord, point, points, prop, unit } from './helpers';
+import { coord, point, points, prop, uniform, unit } from './helpers';
 
 describe('lerp', () => {
   prop([point(3), point(3), unit])('is (1 − t)p0 + t p1', (p0, p1, t) => {
@@ -60,7 +60,7 @@ describe('cubicPoint / cubicDerivative / powerCoefficients', () => {
     }
   });
 
-  prop([points(2, 4), fc.double({ min: 0.01, max: 0.99, noNaN: true })])('the first derivative matches a central difference', (G, t) => {
+  prop([points(2, 4), uniform(0.01, 0.99)])('the first derivative matches a central difference', (G, t) => {
     const h = 1e-6;
     const plus = cubicPoint(BEZIER, G, t + h), minus = cubicPoint(BEZIER, G, t - h);
     expect(cubicDerivative(BEZIER, G, t, 1)).toBeVec(plus.map((x, j) => (x - minus[j]) / (2 * h)), 1e-6);
@@ -113,7 +113,7 @@ describe('hermite', () => {
     expect(cubicDerivative(HERMITE, [p0, p1, v0, v1], 1, 1)).toBeVec(v1, 1e-12);
   });
 
-  prop([point(2), point(2), point(2), point(2), fc.double({ min: 0.01, max: 0.99, noNaN: true })])(
+  prop([point(2), point(2), point(2), point(2), uniform(0.01, 0.99)])(
     "the Hermite spline's Q'(t) (what the widget draws) matches a central difference of hermite()",
     (p0, p1, v0, v1, t) => {
       const h = 1e-6;
@@ -140,7 +140,7 @@ describe('naturalCubic', () => {
   // 4 distinct parameter values, at least 0.2 apart, in any order.
   const gap = fc.double({ min: 0.2, max: 2, noNaN: true });
   const distinctTs = fc
-    .tuple(fc.double({ min: -3, max: 3, noNaN: true }), gap, gap, gap, fc.constantFrom([0, 1, 2, 3], [3, 1, 0, 2], [2, 0, 3, 1]))
+    .tuple(uniform(-3, 3), gap, gap, gap, fc.constantFrom([0, 1, 2, 3], [3, 1, 0, 2], [2, 0, 3, 1]))
     .map(([t0, g1, g2, g3, order]) => {
       const sorted = [t0, t0 + g1, t0 + g1 + g2, t0 + g1 + g2 + g3];
       return order.map((k) => sorted[k]);
@@ -151,7 +151,7 @@ describe('naturalCubic', () => {
     ts.forEach((t, k) => expect(curve.point(t)).toBeVec(P[k], 1e-8));
   });
 
-  prop([points(2, 4), distinctTs, fc.double({ min: 0, max: 1, noNaN: true })])('equals the Lagrange interpolation polynomial', (P, ts, s) => {
+  prop([points(2, 4), distinctTs, unit])('equals the Lagrange interpolation polynomial', (P, ts, s) => {
     const curve = naturalCubic(P, ts);
     const lo = Math.min(...ts), hi = Math.max(...ts);
     const t = lo + s * (hi - lo);

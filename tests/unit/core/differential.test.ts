@@ -1,13 +1,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { curvature, hermiteSpline, naturalSpline, torsion } from '../../../src/core';
-import { prop } from './helpers';
+import { prop, uniform } from './helpers';
 
 describe('curvature and torsion', () => {
   const r = fc.double({ min: 0.1, max: 10, noNaN: true });
-  const angle = fc.double({ min: 0, max: 2 * Math.PI, noNaN: true });
+  const angle = uniform(0, 2 * Math.PI);
 
-  prop([r, fc.double({ min: -5, max: 5, noNaN: true }), angle])('helix (r cos t, r sin t, c t): κ = r/(r² + c²), τ = c/(r² + c²)', (radius, c, t) => {
+  prop([r, uniform(-5, 5), angle])('helix (r cos t, r sin t, c t): κ = r/(r² + c²), τ = c/(r² + c²)', (radius, c, t) => {
     const d1 = [-radius * Math.sin(t), radius * Math.cos(t), c];
     const d2 = [-radius * Math.cos(t), -radius * Math.sin(t), 0];
     const d3 = [radius * Math.sin(t), -radius * Math.cos(t), 0];
@@ -52,7 +52,7 @@ describe('curvature and torsion', () => {
     },
   );
 
-  prop([fc.double({ min: 1e-7, max: 1e-4, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })])(
+  prop([fc.double({ min: 1e-7, max: 1e-4, noNaN: true }), uniform(-1, 1)])(
     'a nearly straight but twisted cubic (t, εt², εt³): κ = O(ε) yet τ = 3/(9ε²t⁴ + 9t² + 1)',
     (e, t) => {
       const d1 = [1, 2 * e * t, 3 * e * t * t], d2 = [0, 2 * e, 6 * e * t], d3 = [0, 0, 6 * e];

@@ -6,17 +6,34 @@ export { prop } from '../property';
 
 /** Shared test helpers (not a test file). Independent reference formulas live in the tests themselves. */
 
-/** A coordinate in the lecture's view range. */
-export const coord = fc.double({ min: -10, max: 10, noNaN: true, noDefaultInfinity: true });
+const GRID = 2 ** 30;
 
-/** A point of the given dimension. */
-export const point = (dim: number) => fc.array(coord, { minLength: dim, maxLength: dim });
+/**
+ * A number uniform in value on [min, max], both ends included (fast-check's integer bias hits them
+ * now and then). Not fc.double: that draws uniformly among bit patterns, so in a range containing 0
+ * nearly every draw is tiny or subnormal — only 0.65% of fc.double's draws in [0, 1] fall inside
+ * (0.01, 0.99) — and a property about t would be checked at t ≈ 0 or 1 only.
+ */
+export const uniform = (min: number, max: number) => fc.integer({ min: 0, max: GRID }).map((k) => min + ((max - min) * k) / GRID);
+
+/** A coordinate in the lecture's view range, uniform in value. */
+export const coord = uniform(-10, 10);
+
+/**
+ * A coordinate in [−10, 10] drawn by fc.double, i.e. clustered at 0 (tiny, subnormal, ±0): for
+ * robustness properties ("never NaN, whatever the points"), where near-coincident points are the point.
+ */
+export const wildCoord = fc.double({ min: -10, max: 10, noNaN: true, noDefaultInfinity: true });
+
+/** A point of the given dimension (coordinates from `coord`, or the given arbitrary). */
+export const point = (dim: number, c: fc.Arbitrary<number> = coord) => fc.array(c, { minLength: dim, maxLength: dim });
 
 /** A list of `min`…`max` points of one dimension. */
-export const points = (dim: number, min: number, max = min) => fc.array(point(dim), { minLength: min, maxLength: max });
+export const points = (dim: number, min: number, max = min, c: fc.Arbitrary<number> = coord) =>
+  fc.array(point(dim, c), { minLength: min, maxLength: max });
 
-/** A parameter in [0, 1]. */
-export const unit = fc.double({ min: 0, max: 1, noNaN: true });
+/** A parameter in [0, 1], uniform in value. */
+export const unit = uniform(0, 1);
 
 /** Smallest distance between consecutive points (to keep non-uniform parametrisations well conditioned). */
 export function minGap(ps: number[][]): number {

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { prop } from '../property';
 import { catmullRom, hermiteSpline, nearestParameter, seededRandom } from '../../../src/core';
-import { norm, randomPoints, scale, sub } from './helpers';
+import { norm, randomPoints, scale, sub, uniform, unit } from './helpers';
 
 const dot = (a: number[], b: number[]) => a.reduce((s, x, j) => s + x * b[j], 0);
 
@@ -15,7 +15,7 @@ describe('nearestParameter', () => {
     expect(nearestParameter(line, [9, -1])).toBe(1);
   });
 
-  prop([fc.double({ min: 0, max: 1, noNaN: true })])('recovers t from Q(t) on a curved Hermite segment', (t) => {
+  prop([unit])('recovers t from Q(t) on a curved Hermite segment', (t) => {
     const s = hermiteSpline([[-4, -1.5], [3, 1]], [[4.5, 10.5], [7.5, -6]]);
     const q = s.point(t);
     const u = nearestParameter(s, q);
@@ -24,7 +24,7 @@ describe('nearestParameter', () => {
 
   // Golden section on the squared distance resolves u only to ~√ε (the minimum is flat); the Newton
   // polish must bring it to machine precision. Points off the curve, nearest point interior.
-  prop([fc.double({ min: 0.05, max: 0.95, noNaN: true }), fc.double({ min: 0.01, max: 2, noNaN: true })])(
+  prop([uniform(0.05, 0.95), fc.double({ min: 0.01, max: 2, noNaN: true })])(
     'off the parabola (t, t²), on the outward normal at t₀: the nearest parameter is t₀ to 1e-12',
     (t0, d) => {
       // Q(t) = (t, t²) exactly (HERMITE · [p0; p1; v0; v1] has integer entries). The region y ≥ x² is

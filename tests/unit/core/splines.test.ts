@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bSpline, bezierPoint, bezierSpline, catmullRom, continuity, hermite, hermiteSpline, naturalSpline } from '../../../src/core';
-import { point, points, prop, randomPoints, sub, unit } from './helpers';
+import { point, points, prop, randomPoints, sub, uniform, unit } from './helpers';
 
 describe('naturalSpline', () => {
   it('reproduces the published natural spline of eˣ at 0, 1, 2, 3 (Burden & Faires, Numerical Analysis, §3.5)', () => {
@@ -84,7 +84,7 @@ describe('bSpline', () => {
     for (let j = 0; j < closed.segmentCount; j++) expect(continuity(closed, j, 1e-9).c2).toBe(true);
   });
 
-  prop([points(2, 4), unit, fc.double({ min: 0, max: 2 * Math.PI, noNaN: true })])(
+  prop([points(2, 4), unit, uniform(0, 2 * Math.PI)])(
     'a segment lies in the convex hull of its 4 points (support function test in any direction)',
     (P, t, angle) => {
       const d = [Math.cos(angle), Math.sin(angle)];
