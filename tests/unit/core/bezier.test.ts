@@ -18,6 +18,21 @@ function bernsteinForm(P: number[][], t: number): number[] {
   return P[0].map((_, j) => P.reduce((s, p, i) => s + C[i] * t ** i * (1 - t) ** (n - i) * p[j], 0));
 }
 
+// Bernstein polynomials in log space, an independent route to the same numbers:
+// log Bᵢ,ₙ(t) = Σₖ₌₁ⁱ log((n − i + k)/k) + i log t + (n − i) log(1 − t), for 0 < t < 1.
+function bernsteinLog(n: number, i: number, t: number): number {
+  let logC = 0;
+  for (let k = 1; k <= i; k++) logC += Math.log(n - i + k) - Math.log(k);
+  return Math.exp(logC + i * Math.log(t) + (n - i) * Math.log1p(-t));
+}
+
+// C(n, i) exactly, in BigInt arithmetic (each partial product C(n − i + k, k) is an integer).
+function binomialExact(n: number, i: number): number {
+  let c = 1n;
+  for (let k = 1; k <= i; k++) c = (c * BigInt(n - i + k)) / BigInt(k);
+  return Number(c);
+}
+
 describe('bernstein', () => {
   it('has the closed forms of the cubic form slide', () => {
     const t = 0.3;
@@ -40,6 +55,13 @@ describe('bernstein', () => {
     expect(bernstein(3, -1, 0.5)).toBe(0);
     expect(bernstein(3, 4, 0.5)).toBe(0);
     expect(bernstein(0, 0, 0.7)).toBe(1);
+  });
+
+  it('at t = ½ equals C(n, i)/2ⁿ with C(n, i) exact (BigInt), to 2e-13, up to n = 1000', () => {
+    // Powers of ½ are exact, so only the binomial's rounding shows: ≤ 2·min(i, n − i) roundings.
+    for (const n of [20, 200, 1000]) {
+      for (let i = 0; i <= n; i++) expect((bernstein(n, i, 0.5) * 2 ** n) / binomialExact(n, i)).toBeVec(1, 2e-13);
+    }
   });
 });
 
@@ -93,12 +115,19 @@ describe('splitBezier', () => {
     expect(bezierPoint(right, s)).toBeVec(bernsteinForm(P, t + s * (1 - t)), 1e-11);
   });
 
-  prop([points(2, 7), unit])('works for any degree and shares the split point', (P, t) => {
-    const [left, right] = splitBezier(P, t);
-    expect(left[left.length - 1]).toBeVec(right[0]);
-    expect(left[0]).toBeVec(P[0]);
-    expect(right[right.length - 1]).toBeVec(P[6]);
-  });
+  prop([fc.constantFrom(1, 2, 3, 7, 10).chain((n) => points(2, n + 1)), unit, unit])(
+    'any degree (1, 2, 3, 7, 10): same degree, the halves trace Q on [0, t] and [t, 1] and share the split point',
+    (P, t, s) => {
+      const [left, right] = splitBezier(P, t);
+      expect(left.length).toBe(P.length);
+      expect(right.length).toBe(P.length);
+      expect(left[0]).toBeVec(P[0]);
+      expect(right[right.length - 1]).toBeVec(P[P.length - 1]);
+      expect(left[left.length - 1]).toBeVec(right[0]);
+      expect(bezierPoint(left, s)).toBeVec(bernsteinForm(P, s * t), 1e-11);
+      expect(bezierPoint(right, s)).toBeVec(bernsteinForm(P, t + s * (1 - t)), 1e-11);
+    },
+  );
 });
 
 describe('bezierPoint out and degenerate input', () => {
@@ -116,10 +145,14 @@ describe('bezierPoint out and degenerate input', () => {
     expect(bezierPoint([[0, 0], [1, 2], [3, 2], [4, 0]], 2)).toBeVec([4, 0]);
   });
 
-  it('a degree-200 curve stays finite', () => {
+  it('a degree-200 curve equals the Bernstein sum Σ Bᵢ,₂₀₀(t) Pᵢ (log-space Bᵢ) to 1e-11', () => {
+    // De Casteljau's rounding error is ≲ n·ε·Σ Bᵢ|Pᵢ| ≈ 200 · 1.1e-16 · 10 ≈ 2e-13; the reference's ≈ 1e-13.
     const P = randomPoints(3, 201, 2);
-    const q = bezierPoint(P, 0.37);
-    expect(q.every(Number.isFinite)).toBe(true);
-    expect(bernstein(200, 100, 0.5)).toBeGreaterThan(0);
+    expect(bezierPoint(P, 0)).toEqual(P[0]);
+    expect(bezierPoint(P, 1)).toEqual(P[200]);
+    for (const t of [0.01, 0.2, 0.37, 0.5, 0.77, 0.93, 0.999]) {
+      const sum = [0, 1].map((j) => P.reduce((s, p, i) => s + bernsteinLog(200, i, t) * p[j], 0));
+      expect(bezierPoint(P, t)).toBeVec(sum, 1e-11);
+    }
   });
 });
