@@ -25,7 +25,11 @@ export function bernstein(n: number, i: number, t: number): number {
   assertFinite('t', t);
   if (i < 0 || i > n) return 0;
   const s = clamp01(t);
-  return binomial(n, i) * Math.pow(s, i) * Math.pow(1 - s, n - i);
+  const c = binomial(n, i), a = Math.pow(s, i), b = Math.pow(1 - s, n - i);
+  // tⁱ or (1 − t)ⁿ⁻ⁱ alone can underflow (or go subnormal) while C(n, i) ≤ 1e299 brings the product
+  // back into range, e.g. B₁₉₁,₁₀₀₀(0.02) ≈ 5e-122: then the logarithms give it to ~1e-12.
+  if ((a < 1e-290 || b < 1e-290) && s > 0 && s < 1) return Math.exp(Math.log(c) + i * Math.log(s) + (n - i) * Math.log1p(-s));
+  return c * a * b;
 }
 
 /**

@@ -63,6 +63,18 @@ describe('bernstein', () => {
       for (let i = 0; i <= n; i++) expect((bernstein(n, i, 0.5) * 2 ** n) / binomialExact(n, i)).toBeVec(1, 2e-13);
     }
   });
+
+  it('matches the log-space computation to 1e-11 (relative) at degrees 200 and 1000, down to 1e-300', () => {
+    // Including values where tⁱ or (1 − t)ⁿ⁻ⁱ alone underflows although Bᵢ,ₙ(t) does not (C(n, i) ≤ 1e299).
+    for (const n of [200, 1000]) {
+      for (const t of [0.02, 0.37, 0.5, 0.81, 0.999]) {
+        for (let i = 0; i <= n; i++) {
+          const reference = bernsteinLog(n, i, t);
+          if (reference >= 1e-300) expect(bernstein(n, i, t) / reference).toBeVec(1, 1e-11);
+        }
+      }
+    }
+  });
 });
 
 describe('De Casteljau, Bernstein and matrix form agree', () => {
