@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { bSpline, bezierSpline, catmullRom, continuity, hermiteSpline } from '../../../src/core';
+import { PiecewiseCubic } from '../../../src/core/spline';
 import { randomPoints } from './helpers';
+
+/** Two 2D segments given by their power coefficients [a, b, c, d] (they need not meet). */
+function twoSegments(first: number[][], second: number[][]): PiecewiseCubic {
+  return new PiecewiseCubic(2, 2, false, Float64Array.from([...first.flat(), ...second.flat()]));
+}
 
 describe('continuity', () => {
   it('reports C¹ (not C²) for a uniform Catmull-Rom joint', () => {
@@ -56,6 +62,50 @@ describe('continuity', () => {
     expect(r.jumps.tangentAngle).toBeNull();
     const flat = catmullRom([[1, 1], [1, 1], [1, 1]]);
     expect(continuity(flat, 1)).toMatchObject({ c0: true, c1: true, c2: true, g1: false });
+  });
+
+  // The documented rule: a jump is zero when ≤ tolerance · max(1, |left|, |right|) — relative, so the
+  // same joint gives the same answer whether the curve sits at the origin or 10 units away. Each case
+  // below sits between the absolute and the relative threshold, and has a twin just beyond the relative one.
+  it('position and velocity jumps are judged relative to the size of the values', () => {
+    const tol = 1e-6;
+    // Q₋(1) = (8, 6) (|Q| = 10); Q₊(0) = (8 + δ, 6): zero jump for δ ≤ 10·tol.
+    const near = twoSegments([[0, 0], [0, 0], [1, 0], [7, 6]], [[0, 0], [0, 0], [1, 0], [8 + 5e-6, 6]]);
+    expect(continuity(near, 1, tol)).toMatchObject({ c0: true, c1: true, g1: true });
+    expect(continuity(near, 1, tol).jumps.position).toBeVec(5e-6, 1e-12);
+    const far = twoSegments([[0, 0], [0, 0], [1, 0], [7, 6]], [[0, 0], [0, 0], [1, 0], [8 + 2e-5, 6]]);
+    expect(continuity(far, 1, tol).c0).toBe(false);
+    // Bezier handles 3 long on the left, 3 + δ on the right: velocities 9 and 9 + 3δ, zero jump for 3δ ≤ 9·tol.
+    const handles = (d: number) => bezierSpline([[-9, 0], [-6, 0], [-3, 0], [0, 0], [3 + d, 0], [6, 0], [9, 0]]);
+    expect(continuity(handles(1e-6), 1, tol)).toMatchObject({ c0: true, c1: true, g1: true });
+    expect(continuity(handles(1e-6), 1, tol).jumps.velocity).toBeVec(3e-6, 1e-12);
+    expect(continuity(handles(1e-5), 1, tol)).toMatchObject({ c0: true, c1: false, g1: true });
+  });
+
+  it('G¹ judges the sideways part sin θ · min(|Q′₋|, |Q′₊|) of the shorter tangent, relative to the velocities', () => {
+    const tol = 1e-6;
+    // Left tangent 3·(3, 0) = (9, 0); right tangent 3·0.1·(cos θ, sin θ), of length 0.3.
+    const kink = (theta: number) =>
+      bezierSpline([[-9, 0], [-6, 0], [-3, 0], [0, 0], [0.1 * Math.cos(theta), 0.1 * Math.sin(theta)], [2, 3], [4, 1]]);
+    // θ = 1e-5: sideways 0.3·1e-5 = 3e-6 ≤ tol · max(1, 9, 0.3) = 9e-6 → G¹ (though 9·sin θ = 9e-5 is not).
+    const slight = continuity(kink(1e-5), 1, tol);
+    expect(slight).toMatchObject({ c0: true, c1: false, g1: true });
+    expect(slight.jumps.tangentAngle).toBeVec(1e-5, 1e-12);
+    // θ = 1e-4: sideways 3e-5 > 9e-6 → not G¹.
+    expect(continuity(kink(1e-4), 1, tol)).toMatchObject({ c0: true, g1: false });
+  });
+
+  it('a velocity within tolerance · max(1, |Q|) of zero has no direction', () => {
+    // At Q = (8, 6) (|Q| = 10) a velocity of 5e-9 is below 1e-9 · 10: no tangent angle, not G¹, but C¹.
+    const slow = hermiteSpline([[0, 0], [8, 6], [9, 9]], [[1, 0], [5e-9, 0], [1, 0]]);
+    const r = continuity(slow, 1);
+    expect(r.c1).toBe(true);
+    expect(r.jumps.tangentAngle).toBeNull();
+    expect(r.g1).toBe(false);
+    // Near the origin the floor is 1e-9 itself: a velocity of 1e-12 (rounding noise in the left one) has no direction either.
+    const noise = continuity(hermiteSpline([[0, 0], [1, 1], [2, 0]], [[1, 0], [1e-12, 0], [1, 0]]), 1);
+    expect(noise.jumps.tangentAngle).toBeNull();
+    expect(noise.g1).toBe(false);
   });
 
   it('closed splines have a joint 0 at the seam; joint indices are validated', () => {
