@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bSpline, bezierPoint, bezierSpline, catmullRom, continuity, hermite, hermiteSpline, naturalSpline } from '../../../src/core';
-import { point, points, prop, randomPoints, sub, uniform, unit } from './helpers';
+import { norm, point, points, prop, randomPoints, sub, uniform, unit } from './helpers';
 
 describe('naturalSpline', () => {
   it('reproduces the published natural spline of eˣ at 0, 1, 2, 3 (Burden & Faires, Numerical Analysis, §3.5)', () => {
@@ -154,6 +154,17 @@ describe('Spline parameter handling and sampling', () => {
     expect(s.point(5 + 1.25)).toBeVec(s.point(1.25));
     expect(s.point(-3.75)).toBeVec(s.point(1.25));
     expect(s.point(5)).toBeVec(s.point(0));
+  });
+
+  it('closed splines wrap a tiny negative u to the start of segment 0 (the right-hand side of the seam)', () => {
+    // −1e-17 % 5 + 5 rounds to 5 itself; wrapped into [0, 5) it must become 0, not the end of the
+    // last segment. A centripetal loop is only G¹ at the seam, so the two sides' derivatives differ.
+    const loop = catmullRom(P, { alpha: 0.5, closed: true });
+    const right = loop.derivative(0, 1), left = loop.derivative(5 - 1e-12, 1);
+    expect(norm(sub(right, left))).toBeGreaterThan(0.1);
+    expect(loop.derivative(-1e-17, 1)).toBeVec(right);
+    expect(loop.derivative(-1e-17, 2)).toBeVec(loop.derivative(0, 2));
+    expect(loop.point(-1e-17)).toBeVec(P[0]);
   });
 
   it('point and derivative write into out (and return it)', () => {
