@@ -172,8 +172,9 @@ describe('naturalCubic', () => {
     expect(curve.point(2)).toBeVec([1], 1e-12); // clamped to max ts
   });
 
-  it('rejects repeated parameter values', () => {
+  it('rejects repeated parameter values, also ones equal to within EPSILON', () => {
     expect(() => naturalCubic([[0], [1], [2], [3]], [0, 1, 1, 2])).toThrow(/^ts/);
+    expect(() => naturalCubic([[0], [1], [2], [3]], [0, 1, 1 + 1e-12, 2])).toThrow(/^ts must be 4 distinct values/);
   });
 
   prop([coord])('all points equal gives the constant curve', (x) => {
