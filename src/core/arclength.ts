@@ -55,7 +55,7 @@ const MAX_DEPTH = 48;
  * Internal test hook (src/core/index.ts does not re-export it): the number of solver steps the latest
  * uAt call took (0 when it needed none). A wrong Newton step falls back to bisection and still returns
  * the right u, only several times slower, and timing a unit test is too noisy to notice; counting steps
- * lets a test assert Newton's fast convergence instead. One integer store per call, no API change.
+ * lets a test assert Newton's fast convergence instead. One integer store per step, no API change.
  */
 export const uAtSolverSteps = { last: 0 };
 
