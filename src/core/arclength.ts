@@ -52,6 +52,14 @@ const REL_TOL = 1e-13;
 const MAX_DEPTH = 48;
 
 /**
+ * Internal test hook (src/core/index.ts does not re-export it): the number of solver steps the latest
+ * uAt call took (0 when it needed none). A wrong Newton step falls back to bisection and still returns
+ * the right u, only several times slower, and timing a unit test is too noisy to notice; counting steps
+ * lets a test assert Newton's fast convergence instead. One integer store per step, no API change.
+ */
+export const uAtSolverSteps = { last: 0 };
+
+/**
  * Arc length by adaptive Gauss–Legendre quadrature of the speed |Q'(t)| on every segment: each
  * interval is bisected until the 10-point rule on the whole and on the two halves agree to
  * ~1e-13 of the curve's length per unit t, and the halves are kept as leaves with their cumulative
@@ -152,6 +160,7 @@ export function arcLength(spline: Spline): ArcLength {
 
   const uAt = (distance: number): number => {
     assertFinite('distance', distance);
+    uAtSolverSteps.last = 0;
     let d = distance;
     if (closed && length > 0 && (d < 0 || d > length)) {
       d %= length;
@@ -168,12 +177,20 @@ export function arcLength(spline: Spline): ArcLength {
     let a = a0, b = b0;
     let t = a0 + ((b0 - a0) * target) / len[k];
     for (let iter = 0; iter < 60; iter++) {
+      uAtSolverSteps.last = iter + 1;
       const f = gauss(s, a0, t) - target;
       if (f === 0) break;
       if (f < 0) a = t;
       else b = t;
       const v = speed(s, t);
-      let next = v > 0 ? t - f / v : 0.5 * (a + b);
+      const step = v > 0 ? f / v : NaN;
+      // Converged: checked before the bracket test, because t − step then rounds to t itself, the end
+      // of [a, b] just moved to t, and taking that for a step out of the bracket restarted bisection.
+      if (Math.abs(step) <= 1e-15) {
+        t -= step;
+        break;
+      }
+      let next = t - step;
       if (!(next > a && next < b)) next = 0.5 * (a + b);
       if (Math.abs(next - t) <= 1e-15 || b - a <= 1e-15) {
         t = next;
