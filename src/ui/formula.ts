@@ -8,13 +8,23 @@ import { renderTex } from './tex';
  *
  * The cell names are declared (`cells`), so `set` is checked by the compiler, and the constructor checks
  * that the typeset TeX has exactly those cells (a typo in either place fails at once, not silently).
- * Each cell is fixed to the width of its widest expected text and contained (`contain: strict` via
- * `.ib-cell`), so a changing number re-lays out only itself, never the formula around it.
+ *
+ * The live numbers are not part of KaTeX's inline layout: once the formula is laid out (and again when
+ * its fonts arrive or its size changes), each cell's place in the formula is filled with an invisible
+ * placeholder as wide as its widest expected number (its first text with every digit a 0, one digit more
+ * and a sign), and the number itself is an absolutely positioned, fully contained box over it, on the same
+ * baseline. Changing a number then re-lays out and repaints only that small box — changing text inside
+ * KaTeX's nested inline boxes re-laid out the whole document (measured: ~3.5 ms per move of a Hermite
+ * drag) — and a matrix's columns no longer jitter as signs and digits change.
  */
 export class Formula<Cell extends string = string> {
   readonly element: HTMLElement;
+  /** The placeholders in the typeset formula, by cell name. */
+  private readonly slots = new Map<string, HTMLElement>();
+  /** The visible numbers, by cell name (absolutely positioned over their slots). */
   private readonly cells = new Map<string, HTMLElement>();
   private readonly last = new Map<string, string>();
+  private readonly widest: string | null;
 
   constructor(
     scope: Scope,
@@ -29,15 +39,41 @@ export class Formula<Cell extends string = string> {
       this.element.setAttribute('aria-label', options.label);
     }
     renderTex(this.element, tex, options.display ?? true);
-    for (const el of this.element.querySelectorAll<HTMLElement>('[data-cell]')) this.cells.set(el.dataset.cell ?? '', el);
+    for (const el of this.element.querySelectorAll<HTMLElement>('[data-cell]')) this.slots.set(el.dataset.cell ?? '', el);
     const declared = new Set<string>(cells);
-    const missing = cells.filter((c) => !this.cells.has(c));
-    const extra = [...this.cells.keys()].filter((c) => !declared.has(c));
+    const missing = cells.filter((c) => !this.slots.has(c));
+    const extra = [...this.slots.keys()].filter((c) => !declared.has(c));
     if (missing.length || extra.length) {
       throw new RangeError(`Formula cells do not match the TeX: ${missing.length ? `declared but not typeset: ${missing.join(', ')}` : ''}${missing.length && extra.length ? '; ' : ''}${extra.length ? `typeset but not declared: ${extra.join(', ')}` : ''}`);
     }
-    for (const el of this.cells.values()) el.classList.add('ib-cell');
-    if (options.widest) this.fixWidths(options.widest);
+    const layer = document.createElement('div');
+    layer.className = 'ib-formula-cells';
+    layer.setAttribute('aria-hidden', 'true');
+    // The numbers' size is that of KaTeX's own digits in each slot (read once, before they are replaced).
+    host.appendChild(this.element);
+    for (const [name, slot] of this.slots) {
+      slot.classList.add('ib-cell-slot');
+      slot.style.fontSize = getComputedStyle(slot.querySelector('.mord') ?? slot).fontSize;
+      const cell = document.createElement('span');
+      cell.className = 'ib-cell';
+      cell.dataset.cell = name;
+      cell.textContent = slot.textContent;
+      cell.hidden = true; // until placed; the slot shows the first number meanwhile
+      delete slot.dataset.cell;
+      this.cells.set(name, cell);
+      layer.appendChild(cell);
+    }
+    this.element.appendChild(layer);
+    this.widest = options.widest ?? null;
+    // Place the numbers once laid out, again when web fonts change the glyphs and when the formula resizes.
+    const place = () => {
+      if (!scope.isDisposed) this.place();
+    };
+    requestAnimationFrame(place);
+    document.fonts?.ready.then(place, () => undefined);
+    const ro = new ResizeObserver(place);
+    ro.observe(this.element);
+    scope.onDispose(() => ro.disconnect());
   }
 
   /** Names of the live cells found in the typeset formula. */
@@ -45,14 +81,39 @@ export class Formula<Cell extends string = string> {
     return [...this.cells.keys()];
   }
 
-  /**
-   * Give every cell the width of `widest` (e.g. "−00.00") in its own font, so numbers changing length
-   * never shift the formula; measured once, here.
-   */
-  private fixWidths(widest: string): void {
-    for (const el of this.cells.values()) {
-      const text = el.textContent ?? '';
-      el.style.minWidth = `${Math.max(widest.length, text.length)}ch`;
+  /** Size every slot for its widest number and put each number's box over its slot, on its baseline. */
+  private place(): void {
+    if (!this.element.isConnected) return;
+    const probe = document.createElement('span');
+    probe.className = 'ib-cell-probe';
+    // Slots first (they change the formula's layout), then read every box once.
+    for (const [name, slot] of this.slots) {
+      slot.textContent = this.widest ?? widestLike(this.cells.get(name)!.textContent ?? '');
+      slot.classList.add('ib-cell-slot-placed');
+    }
+    const origin = this.element.getBoundingClientRect();
+    const baselines = new Map<string, number>();
+    for (const [name, slot] of this.slots) {
+      slot.appendChild(probe);
+      const box = slot.getBoundingClientRect();
+      baselines.set(name, probe.getBoundingClientRect().top - origin.top);
+      probe.remove();
+      const cell = this.cells.get(name)!;
+      const style = cell.style;
+      style.left = `${(box.left - origin.left + this.element.scrollLeft).toFixed(2)}px`;
+      style.width = `${box.width.toFixed(2)}px`;
+      style.top = `${(box.top - origin.top).toFixed(2)}px`;
+      style.height = style.lineHeight = `${box.height.toFixed(2)}px`;
+      style.fontSize = slot.style.fontSize;
+      cell.hidden = box.width <= 0;
+    }
+    // Then move each number so that its baseline lies on its slot's (fonts differ in ascent and descent).
+    for (const [name, cell] of this.cells) {
+      if (cell.hidden) continue;
+      cell.appendChild(probe);
+      const off = baselines.get(name)! - (probe.getBoundingClientRect().top - origin.top);
+      probe.remove();
+      cell.style.top = `${(parseFloat(cell.style.top) + off).toFixed(2)}px`;
     }
   }
 
@@ -67,10 +128,19 @@ export class Formula<Cell extends string = string> {
     if (this.last.get(name) === text) return;
     this.last.set(name, text);
     el.textContent = text;
+    // Before the first placement the slot itself shows the number.
+    const slot = this.slots.get(name)!;
+    if (!slot.classList.contains('ib-cell-slot-placed')) slot.textContent = text;
   }
 
   /** The text a cell shows now. */
   get(name: Cell): string {
     return this.cells.get(name)?.textContent ?? '';
   }
+}
+
+/** The widest text a cell showing `text` will need: each digit a 0, one digit more, and a minus sign. */
+function widestLike(text: string): string {
+  const body = text.replace(/^[\u2212\u2007+\-\s]+/, '').replace(/\d/g, '0');
+  return `\u2212${/\d/.test(body) ? '0' : ''}${body}`;
 }

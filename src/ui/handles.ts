@@ -195,12 +195,21 @@ export class Handle {
       this.placedY = y;
       this.proxy.style.transform = `translate(${x}px, ${y}px)`;
     }
-    // The description is for assistive technology; rebuild its text only when the point moved.
-    if (this.world.x !== this.described.x || this.world.y !== this.described.y || this.world.z !== this.described.z) {
-      this.described.copy(this.world);
-      const coords = this.dim > 2 ? [p[0], p[1], p[2]] : [p[0], p[1]];
-      this.description.textContent = `${this.label} at (${coords.map((v) => formatNumber(v, 2, '')).join(', ')}). Arrow keys move it; Shift moves further, Alt finer${this.dim > 2 ? '; Ctrl or ⌘ with ↑ ↓ moves it in depth' : ''}${this.spec.onDelete ? '; Delete removes it' : ''}.`;
-    }
+    // Keyboard moves of the focused point update its description as they happen.
+    if (this.focus && this.dragId === null) this.describe();
+  }
+
+  /**
+   * The description is for assistive technology, read when the handle gets focus: it is rebuilt then, after
+   * a keyboard move and at the end of a drag — not per frame of a drag (a text change there costs a layout).
+   */
+  private describe(): void {
+    const p = this.spec.get();
+    const z = this.dim > 2 ? p[2] : 0;
+    if (p[0] === this.described.x && p[1] === this.described.y && z === this.described.z) return;
+    this.described.set(p[0], p[1], z);
+    const coords = this.dim > 2 ? [p[0], p[1], p[2]] : [p[0], p[1]];
+    this.description.textContent = `${this.label} at (${coords.map((v) => formatNumber(v, 2, '')).join(', ')}). Arrow keys move it; Shift moves further, Alt finer${this.dim > 2 ? '; Ctrl or ⌘ with ↑ ↓ moves it in depth' : ''}${this.spec.onDelete ? '; Delete removes it' : ''}.`;
   }
 
   /** The widget's constraint, then "stay inside the visible view" for 2D views. */
@@ -262,13 +271,17 @@ export class Handle {
     if (this.proxy.hasPointerCapture(e.pointerId)) this.proxy.releasePointerCapture(e.pointerId);
     this.proxy.classList.remove('ib-dragging');
     this.refreshDisc();
+    this.describe();
     gestureEnded();
     this.spec.onDragChange?.(false);
   };
 
   private readonly onEnter = () => this.setFlags(true, this.focus);
   private readonly onLeave = () => this.setFlags(false, this.focus);
-  private readonly onFocus = () => this.setFlags(this.hover, true);
+  private readonly onFocus = () => {
+    this.describe();
+    this.setFlags(this.hover, true);
+  };
   private readonly onBlur = () => this.setFlags(this.hover, false);
 
   private setFlags(hover: boolean, focus: boolean): void {

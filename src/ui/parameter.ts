@@ -1,5 +1,6 @@
 import type { Scope } from '../render/scope';
 import type { KeyStep } from './handles';
+import type { Lang } from './i18n';
 import type { ActionHandlers } from './shortcuts';
 import { Animator, Slider, playButton } from './slider';
 
@@ -28,6 +29,8 @@ export interface ParameterOptions {
   get(): number;
   set(value: number): void;
   readonly testMode: boolean;
+  /** The interface language (the play button's text). */
+  readonly lang: Lang;
 }
 
 /**
@@ -63,7 +66,7 @@ export class ParameterControl {
       },
       options.testMode,
     );
-    this.playButton = playButton(scope, host, this.animator, options.playLabel);
+    this.playButton = playButton(scope, host, this.animator, options.playLabel, options.lang);
     this.slider = new Slider(scope, host, {
       tex: options.tex,
       label: options.label,

@@ -1,4 +1,5 @@
 import type { Scope } from '../render/scope';
+import { defineStrings, fill, pick, type Lang } from './i18n';
 import { registerPlayable } from './playback';
 import { renderTex } from './tex';
 
@@ -115,13 +116,19 @@ export class Animator {
   }
 }
 
-/** A play/pause button bound to an Animator. */
-export function playButton(scope: Scope, host: HTMLElement, animator: Animator, what: string): HTMLButtonElement {
+const PLAY = defineStrings({
+  en: { play: '▶ Play', pause: '❚❚ Pause', playLabel: 'Play {what}', pauseLabel: 'Pause {what}' },
+  pl: { play: '▶ Odtwórz', pause: '❚❚ Pauza', playLabel: 'Odtwórz: {what}', pauseLabel: 'Wstrzymaj: {what}' },
+});
+
+/** A play/pause button bound to an Animator; `what` names what plays ("t along the curve"). */
+export function playButton(scope: Scope, host: HTMLElement, animator: Animator, what: string, lang: Lang): HTMLButtonElement {
+  const s = pick(lang, PLAY);
   const button = scope.element(host, 'button', 'ib-button ib-play');
   button.type = 'button';
   const sync = (playing: boolean) => {
-    button.textContent = playing ? '❚❚ Pause' : '▶ Play';
-    button.setAttribute('aria-label', `${playing ? 'Pause' : 'Play'} ${what}`);
+    button.textContent = playing ? s.pause : s.play;
+    button.setAttribute('aria-label', fill(playing ? s.pauseLabel : s.playLabel, { what }));
     button.setAttribute('aria-pressed', String(playing));
   };
   sync(animator.playing);

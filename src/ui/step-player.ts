@@ -32,8 +32,8 @@ export interface StepPlayerOptions {
 }
 
 const STRINGS = defineStrings({
-  en: { reset: '⏮ Start', prev: '◀ Previous', next: 'Next ▶', play: '▶ Play steps', pause: '❚❚ Pause', step: 'Step {i} of {n}', resetLabel: 'Go to the first step', prevLabel: 'Previous step (P)', nextLabel: 'Next step (N)' },
-  pl: { reset: '⏮ Początek', prev: '◀ Wstecz', next: 'Dalej ▶', play: '▶ Odtwórz kroki', pause: '❚❚ Pauza', step: 'Krok {i} z {n}', resetLabel: 'Przejdź do pierwszego kroku', prevLabel: 'Poprzedni krok (P)', nextLabel: 'Następny krok (N)' },
+  en: { reset: '⇤ Start', prev: '◀ Previous', next: 'Next ▶', play: '▶ Play steps', pause: '❚❚ Pause', step: 'Step {i} of {n}', resetLabel: 'Go to the first step', prevLabel: 'Previous step (P)', nextLabel: 'Next step (N)' },
+  pl: { reset: '⇤ Początek', prev: '◀ Wstecz', next: 'Dalej ▶', play: '▶ Odtwórz kroki', pause: '❚❚ Pauza', step: 'Krok {i} z {n}', resetLabel: 'Przejdź do pierwszego kroku', prevLabel: 'Poprzedni krok (P)', nextLabel: 'Następny krok (N)' },
 });
 
 /** Smoothstep: starts and ends at rest, so a transition does not jolt. */

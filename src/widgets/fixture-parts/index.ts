@@ -86,6 +86,7 @@ export default defineWidget({
       get: () => store.state.t,
       set: (t) => store.set({ t }),
       testMode: ctx.testMode,
+      lang: ctx.lang,
     });
     const update = (s: PartsState) => {
       const n = s.points.length;

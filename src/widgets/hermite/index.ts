@@ -90,6 +90,7 @@ export default defineWidget({
       get: () => store.state.t,
       set: (t) => store.set({ t }),
       testMode: ctx.testMode,
+      lang: ctx.lang,
     });
     const bezierToggle = checkbox(scope, areas.controls, s.bezier, store.state.bezier, (v) => store.set({ bezier: v }));
     const initial = ctx.initial;
