@@ -1,5 +1,5 @@
 import type { ReadonlyVec } from './types';
-import { assertFinite, assertInteger, assertPoints, clamp01, zeros } from './validate';
+import { assertBuffer, assertFinite, assertInteger, assertPoints, clamp01, zeros } from './validate';
 
 /**
  * Bezier curves of any degree n = points.length − 1, t ∈ [0, 1] (clamped):
@@ -87,4 +87,71 @@ export function splitBezier(points: readonly ReadonlyVec[], t: number): [number[
   const right: number[][] = [];
   for (let r = n - 1; r >= 0; r--) right.push(levels[r][levels[r].length - 1].slice());
   return [left, right];
+}
+
+/**
+ * Where level `level` of De Casteljau's construction of `count` control points starts in the packed
+ * layout of `deCasteljauInto`, counted in points (multiply by the dimension for the array index):
+ * level r holds count − r points and follows levels 0 … r − 1, so it starts at r·count − r(r − 1)/2.
+ * `deCasteljauLevelStart(count, count)` is the number of points of the whole construction.
+ */
+export function deCasteljauLevelStart(count: number, level: number): number {
+  assertInteger('count', count, 1);
+  assertInteger('level', level, 0, count);
+  return level * count - (level * (level - 1)) / 2;
+}
+
+/**
+ * Every level of De Casteljau's construction at t ∈ [0, 1] (clamped), packed into `out` without
+ * allocating (the per-frame variant of `deCasteljau`): level 0 (a copy of the n + 1 control points),
+ * then level 1 (n points), …, then level n (the single point Q(t)); point i of level r sits at
+ * out[(deCasteljauLevelStart(n + 1, r) + i)·dim + j]. out needs (n + 1)(n + 2)/2 · dim numbers.
+ *
+ * Aliasing: the control points may be views into `out` (anywhere, even where later levels go): they are
+ * read completely, into a scratch buffer, before anything is written. Returns out.
+ */
+export function deCasteljauInto(out: Float64Array, points: readonly ReadonlyVec[], t: number): Float64Array {
+  const dim = assertPoints('points', points, 1);
+  assertFinite('t', t);
+  const n = points.length;
+  const total = deCasteljauLevelStart(n, n) * dim;
+  assertBuffer('out', out, total);
+  const s = clamp01(t);
+  if (scratch.length < n * dim) scratch = new Float64Array(2 * n * dim);
+  const w = scratch;
+  for (let i = 0; i < n; i++) for (let j = 0; j < dim; j++) w[i * dim + j] = points[i][j];
+  for (let k = 0; k < n * dim; k++) out[k] = w[k];
+  // Level r starts where level r − 1 ends; each point lerps two neighbours of the level above.
+  let above = 0;
+  let at = n * dim;
+  for (let r = 1; r < n; r++) {
+    const count = (n - r) * dim;
+    for (let k = 0; k < count; k++) out[at + k] = (1 - s) * out[above + k] + s * out[above + k + dim];
+    above = at;
+    at += count;
+  }
+  return out;
+}
+
+/**
+ * The velocity Q′(t) of the Bezier curve of degree n = points.length − 1 at t ∈ [0, 1] (clamped):
+ * Q′(t) = n Σᵢ Bᵢ,ₙ₋₁(t) (Pᵢ₊₁ − Pᵢ), the derivative of the Bernstein form (B′ᵢ,ₙ = n(Bᵢ₋₁,ₙ₋₁ − Bᵢ,ₙ₋₁)).
+ * So Q′(0) = n(P1 − P0) and Q′(1) = n(Pn − Pn−1): the lecture's α is the degree, 3 for the cubic.
+ * Zero for a single point. out may alias a point; allocates nothing once warm (given out).
+ */
+export function bezierDerivative(points: readonly ReadonlyVec[], t: number, out?: number[]): number[] {
+  const dim = assertPoints('points', points, 1);
+  assertFinite('t', t);
+  const s = clamp01(t);
+  const n = points.length - 1;
+  if (scratch.length < (n + 1) * dim) scratch = new Float64Array(2 * (n + 1) * dim);
+  const w = scratch;
+  // The hodograph's control points n(Pᵢ₊₁ − Pᵢ), then De Casteljau on them in place.
+  for (let i = 0; i < n; i++) for (let j = 0; j < dim; j++) w[i * dim + j] = n * (points[i + 1][j] - points[i][j]);
+  for (let r = n - 1; r > 0; r--) {
+    for (let k = 0; k < r * dim; k++) w[k] = (1 - s) * w[k] + s * w[k + dim];
+  }
+  const o = out ?? zeros(dim);
+  for (let j = 0; j < dim; j++) o[j] = n > 0 ? w[j] : 0;
+  return o;
 }

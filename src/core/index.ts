@@ -11,10 +11,11 @@ export type { DerivativeOrder, Matrix4, ReadonlyVec, SampleBuffer, Vec } from '.
 export { HERMITE, BEZIER, CATMULL_ROM, B_SPLINE, basisWeights, basisWeightsDerivative } from './basis';
 export { lerp, cubicPoint, cubicDerivative, powerCoefficients, hermite, naturalCubic } from './cubic';
 export type { NaturalCubic } from './cubic';
-export { bernstein, deCasteljau, bezierPoint, splitBezier } from './bezier';
+export { bernstein, deCasteljau, deCasteljauInto, deCasteljauLevelStart, bezierPoint, bezierDerivative, splitBezier } from './bezier';
 export type { Spline } from './spline';
 export { hermiteSpline, bezierSpline, bSpline, catmullRom, naturalSpline } from './splines';
 export type { BSplineOptions, CatmullRomEnds, CatmullRomOptions, NaturalSpline } from './splines';
+export { bSplineBasis } from './bspline-basis';
 export { continuity } from './continuity';
 export type { ContinuityReport } from './continuity';
 export { arcLength } from './arclength';

@@ -4,7 +4,7 @@ import { PiecewiseCubic, writeHermiteComponent, writeMatrixSegment } from './spl
 import type { Spline } from './spline';
 import type { ReadonlyVec } from './types';
 import { distance } from './vec';
-import { assertFinite, assertPoints, assertVector } from './validate';
+import { assertFinite, assertOptions, assertPoints, assertVector, readBoolean } from './validate';
 
 /**
  * The spline constructors. Each converts its control data once into per-segment power coefficients
@@ -251,16 +251,4 @@ class NaturalCubicSpline extends PiecewiseCubic implements NaturalSpline {
     }
     return lo + (knot - tau[lo]) / this.spans[lo];
   }
-}
-
-function assertOptions(options: unknown): void {
-  if (options === null || typeof options !== 'object') {
-    throw new RangeError(`options must be an object, got ${options === null ? 'null' : typeof options}`);
-  }
-}
-
-function readBoolean(name: string, value: unknown): boolean {
-  if (value === undefined) return false;
-  if (typeof value !== 'boolean') throw new RangeError(`${name} must be a boolean, got ${typeof value}`);
-  return value;
 }

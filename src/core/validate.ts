@@ -110,3 +110,17 @@ export function clamp01(t: number): number {
 export function zeros(dimension: number): number[] {
   return new Array<number>(dimension).fill(0);
 }
+
+/** Throws unless options is an object (the options bag of a constructor). */
+export function assertOptions(options: unknown): void {
+  if (options === null || typeof options !== 'object') {
+    throw new RangeError(`options must be an object, got ${options === null ? 'null' : typeof options}`);
+  }
+}
+
+/** An optional boolean option: false when absent; throws on anything but a boolean. */
+export function readBoolean(name: string, value: unknown): boolean {
+  if (value === undefined) return false;
+  if (typeof value !== 'boolean') throw new RangeError(`${name} must be a boolean, got ${typeof value}`);
+  return value;
+}
