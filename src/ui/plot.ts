@@ -30,6 +30,8 @@ export interface PlotOptions {
   readonly legend?: boolean;
   /** Digits of the legend's live values (default 3). */
   readonly digits?: number;
+  /** Draw the cursor line and its dots (default true); false for a plot not linked to a parameter. */
+  readonly cursor?: boolean;
 }
 
 const MARGIN = { left: 38, right: 12, top: 10, bottom: 26 };
@@ -100,8 +102,11 @@ export class Plot {
     }
     this.cursor = el('line', { class: 'ib-plot-cursor' });
     this.svg.appendChild(this.cursor);
+    const cursor = options.cursor ?? true;
+    if (!cursor) this.cursor.style.display = 'none';
     for (const s of options.series) {
       const dot = el('circle', { r: 4.5, fill: s.color, stroke: '#fff', 'stroke-width': 1.5 });
+      if (!cursor) dot.style.display = 'none';
       this.dots.push(dot);
       this.svg.appendChild(dot);
     }
@@ -291,7 +296,7 @@ export class Plot {
   }
 
   private drawCursor(): void {
-    if (this.width === 0) return;
+    if (this.width === 0 || this.options.cursor === false) return;
     // Identical values are not written again: even an unchanged SVG attribute invalidates paint.
     const px = this.sx(this.cursorX).toFixed(1);
     if (px !== this.cursorPx) {

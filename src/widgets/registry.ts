@@ -2,6 +2,7 @@ import type { Lang, StringTable } from '../ui/i18n';
 import type { ChapterId } from './chapters';
 import { STRINGS as FIXTURE_3D } from './fixture-3d/strings';
 import { STRINGS as FIXTURE_PARTS } from './fixture-parts/strings';
+import { STRINGS as BEZIER } from './bezier/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
@@ -42,6 +43,7 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
 /** Every widget, in lecture order. Each loader is its own code chunk. */
 const ALL: readonly WidgetEntry[] = [
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
+  { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'fixture-3d', chapter: 'surfaces', strings: FIXTURE_3D, load: lazy(() => import('./fixture-3d/index')), testOnly: true },
   { id: 'fixture-parts', chapter: 'bezier', strings: FIXTURE_PARTS, load: lazy(() => import('./fixture-parts/index')), testOnly: true },
 ];

@@ -1,0 +1,475 @@
+import { BEZIER, bernstein, bezierDerivative, bezierPoint, convexHull, deCasteljauInto, deCasteljauLevelStart } from '../../core';
+import type { Scope } from '../../render/scope';
+import { ConvexFill } from '../../render/fill';
+import { Dots } from '../../render/dots';
+import { Grid2D } from '../../render/grid';
+import { Arrow, Disc } from '../../render/marks';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { button, checkbox, setRichText } from '../../ui/controls';
+import { Formula } from '../../ui/formula';
+import { HandleLayer } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { ParameterControl } from '../../ui/parameter';
+import { Plot } from '../../ui/plot';
+import { PointList } from '../../ui/point-list';
+import { StepPlayer } from '../../ui/step-player';
+import { Store } from '../../ui/store';
+import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
+import { bool, int, num, points2, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+const MAX_POINTS = 11;
+/** Control points P0…Pn (degree n = count − 1, 1…10), the scrubbed t, the De Casteljau level shown, toggles. */
+const schema = {
+  points: points2(
+    [
+      [-4.5, -2],
+      [-2.5, 2.6],
+      [2.8, 3],
+      [4.5, -1.6],
+    ],
+    { minCount: 2, maxCount: MAX_POINTS, min: -50, max: 50 },
+  ),
+  t: num(0.4, { min: 0, max: 1 }),
+  /** Levels of the construction revealed (0 = the control polygon … n = down to Q(t)). */
+  step: int(3, 0, MAX_POINTS - 1),
+  hermite: bool(false),
+  split: bool(false),
+  hull: bool(false),
+};
+
+type BezierState = StateOf<typeof schema>;
+
+const SAMPLES = 257;
+const HALF_SAMPLES = 129;
+/** Room for every level of the largest construction, packed (deCasteljauInto's layout). */
+const LEVEL_ROOM = (MAX_POINTS * (MAX_POINTS + 1)) / 2;
+const MATRIX_CELLS = ['t3', 't2', 't1', 'qx', 'qy', 'g00', 'g01', 'g10', 'g11', 'g20', 'g21', 'g30', 'g31'] as const;
+
+export default defineWidget({
+  id: 'bezier',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    // A step beyond the degree (from the URL) shows the whole construction, and says so.
+    const initial: BezierState = { ...ctx.initial, step: Math.min(ctx.initial.step, ctx.initial.points.length - 1) };
+    if (initial.step !== ctx.initial.step) ctx.notify([fill(s.stepClamped, { step: ctx.initial.step, deg: initial.step })]);
+    const store = new Store<BezierState>(initial);
+    const areas = widgetLayout(scope, host, 'bezier', ['controls', 'main', 'side', 'formula', 'caption']);
+
+    // ---- Curve view: hull, polygon, levels, curve, split halves, Q(t), Hermite arrows -------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '2d',
+      label: s.viewLabel,
+      bounds: { xmin: -6.5, xmax: 6.5, ymin: -3.6, ymax: 4.2 },
+      panZoom: true,
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new Grid2D(view, theme);
+    const hullFill = new ConvexFill(view, MAX_POINTS, theme.shade);
+    const hullEdge = new ThickLine(view, MAX_POINTS + 1, { color: theme.symbol.ghost, width: 1.25, opacity: 0.8, renderOrder: -4 });
+    // Level 0 (the control polygon) in the light ghost colour: theme.levels starts at level 1.
+    const polygon = new ThickLine(view, MAX_POINTS, { color: theme.symbol.ghost, width: theme.auxWidth - 0.5, renderOrder: 1 });
+    const curve = new ThickLine(view, SAMPLES, { color: theme.curve, width: theme.curveWidth, renderOrder: 2 });
+    // Level r (1 … n − 1) as a polyline in its own colour; level n is a single point.
+    const levelLines = Array.from({ length: MAX_POINTS - 2 }, (_, r) => new ThickLine(view, MAX_POINTS - 1 - r, { color: theme.levels[r % theme.levels.length], width: theme.auxWidth, renderOrder: 3 }));
+    const levelDots = new Dots(view, LEVEL_ROOM, { radius: theme.handleRadius * 0.55, color: theme.levels[0], renderOrder: 9 });
+    // Not v0's and v1's colours: both toggles may be on at once.
+    const leftColor = theme.symbol.a;
+    const rightColor = theme.symbol.beta;
+    const leftHalf = new ThickLine(view, HALF_SAMPLES, { color: leftColor, width: theme.curveWidth, renderOrder: 4 });
+    const rightHalf = new ThickLine(view, HALF_SAMPLES, { color: rightColor, width: theme.curveWidth, renderOrder: 4 });
+    const leftPolygon = new ThickLine(view, MAX_POINTS, { color: leftColor, width: theme.auxWidth, opacity: 0.9, renderOrder: 4 });
+    const rightPolygon = new ThickLine(view, MAX_POINTS, { color: rightColor, width: theme.auxWidth, opacity: 0.9, renderOrder: 4 });
+    const splitDots = new Dots(view, 2 * MAX_POINTS, { radius: theme.handleRadius * 0.6, color: leftColor, hollow: true, renderOrder: 10 });
+    // v0 and v1 are drawn at 1/n of their length, as the Hermite widget draws them at a third: v0's tip is
+    // then P1, and P(n−1) = Pn − v1/n (full length they leave the view at once: v0 = 3(P1 − P0)).
+    const arrowV0 = new Arrow(view, theme.symbol.v0, theme.auxWidth + 1);
+    const arrowV1 = new Arrow(view, theme.symbol.v1, theme.auxWidth + 1);
+    let labelV0: Label | null = null;
+    let labelV1: Label | null = null;
+    const qDisc = new Disc(view, theme.symbol.q, theme.handleRadius * 0.8);
+    const labelQ = new Label(view, '\\mathbf{Q}(t)', { color: theme.symbol.q, offset: [12, 18] });
+    const pointLabels = Array.from({ length: MAX_POINTS }, (_, i) => new Label(view, `P_{${i}}`, { color: theme.controlPoints[i], offset: [12, -14] }));
+
+    // ---- Buffers (allocated once; per move everything is written in place) -----------------------
+    const levels = new Float64Array(LEVEL_ROOM * 2);
+    /** levels[r] as a view of the packed buffer, rebuilt when the degree changes (not per move). */
+    let levelViews: Float64Array[] = [];
+    const partial = new Float64Array(MAX_POINTS * 2);
+    const samples = new Float64Array(SAMPLES * 2);
+    const leftSamples = new Float64Array(HALF_SAMPLES * 2);
+    const rightSamples = new Float64Array(HALF_SAMPLES * 2);
+    const leftFlat = new Float64Array(MAX_POINTS * 2);
+    const rightFlat = new Float64Array(MAX_POINTS * 2);
+    /** The split polygons as point lists for bezierPoint (length n + 1, rebuilt with the degree). */
+    let leftPoints: number[][] = [];
+    let rightPoints: number[][] = [];
+    const hullFlat = new Float64Array((MAX_POINTS + 1) * 2);
+    let hullCount = 0;
+    const tmp = [0, 0];
+    const q = [0, 0];
+    const v0 = [0, 0];
+    const v1 = [0, 0];
+    const v0Tip = [0, 0];
+    const v1Tip = [0, 0];
+    const weights = new Float64Array(MAX_POINTS);
+    let degree = store.state.points.length - 1;
+    let position = store.state.step;
+
+    // ---- Controls -------------------------------------------------------------------------------
+    const param = new ParameterControl(scope, areas.controls, {
+      tex: 't',
+      label: s.tLabel,
+      playLabel: s.play,
+      min: 0,
+      max: 1,
+      step: 0.001,
+      digits: 3,
+      duration: 4,
+      get: () => store.state.t,
+      set: (t) => store.set({ t }),
+      testMode: ctx.testMode,
+    });
+    const hullToggle = checkbox(scope, areas.controls, s.hull, store.state.hull, (v) => store.set({ hull: v }));
+    const splitToggle = checkbox(scope, areas.controls, s.split, store.state.split, (v) => store.set({ split: v }));
+    const hermiteToggle = checkbox(scope, areas.controls, s.hermite, store.state.hermite, (v) => store.set({ hermite: v }));
+    button(scope, areas.controls, s.reset, () => store.set(initial), s.resetLabel);
+
+    const handles = new HandleLayer(view, theme);
+    let plot: Plot | null = null;
+    const list = new PointList(view, handles, {
+      name: 'P',
+      label: (i) => fill(s.point, { i }),
+      color: (i) => theme.controlPoints[i % theme.controlPoints.length],
+      minCount: 2,
+      maxCount: MAX_POINTS,
+      insert: 'end',
+      get: () => store.state.points,
+      set: (points) => {
+        const st = store.state;
+        const oldDegree = st.points.length - 1;
+        const newDegree = points.length - 1;
+        // A construction shown to the end stays shown to the end when the degree changes.
+        const step = st.step >= oldDegree ? newDegree : Math.min(st.step, newDegree);
+        store.set(step === st.step ? { points } : { points, step });
+      },
+      // The dragged point's Bernstein polynomial stands out: how much P_i weighs along the curve.
+      onDrag: (i) => plot?.emphasize(i),
+      buttonHost: areas.controls,
+      lang: ctx.lang,
+    });
+
+    // ---- Parts that depend on the degree: steps, basis plot, formulas (rebuilt when it changes) ---
+    const stepsHost = scope.element(areas.caption, 'div', 'ib-bezier-steps');
+    const { warning: note } = caption(areas.caption, s.caption);
+    viewTitle(areas.side, s.basisTitle);
+    const plotHost = scope.element(areas.side, 'div', 'ib-bezier-plot');
+    const formulaHost = scope.element(areas.formula, 'div', 'ib-bezier-formula');
+    const hermiteHost = scope.element(areas.formula, 'div', 'ib-bezier-hermite');
+    let degreeScope: Scope = scope.child();
+    let steps!: StepPlayer;
+    let formula!: Formula;
+    let hermiteFormula!: Formula;
+    let cellsQ: string[] = [];
+
+    function buildForDegree(n: number): void {
+      degreeScope.dispose();
+      degreeScope = scope.child();
+      const count = n + 1;
+      levelViews = Array.from({ length: count }, (_, r) => {
+        const start = deCasteljauLevelStart(count, r);
+        return levels.subarray(start * 2, (start + count - r) * 2);
+      });
+      leftPoints = Array.from({ length: count }, () => [0, 0]);
+      rightPoints = Array.from({ length: count }, () => [0, 0]);
+      // Dot k is point i of level r ≥ 1, in the packed order: its colour is its level's.
+      for (let r = 1; r < count; r++) {
+        const start = deCasteljauLevelStart(count, r) - count;
+        for (let i = 0; i < count - r; i++) levelDots.setColor(start + i, theme.levels[(r - 1) % theme.levels.length]);
+      }
+      for (let i = 0; i < 2 * count; i++) splitDots.setColor(i, i < count ? leftColor : rightColor);
+      for (let i = 0; i < MAX_POINTS; i++) pointLabels[i].visible = i < count;
+      labelV0?.dispose();
+      labelV1?.dispose();
+      labelV0 = new Label(view, `\\tfrac{1}{${n}}\\mathbf{v}_0`, { color: theme.symbol.v0, offset: [-14, 16], className: 'ib-label-end' });
+      labelV1 = new Label(view, `\\tfrac{1}{${n}}\\mathbf{v}_1`, { color: theme.symbol.v1, offset: [12, 16] });
+      levelLines.forEach((line, r) => (line.visible = r + 1 < n));
+
+      steps = new StepPlayer(degreeScope, stepsHost, {
+        steps: Array.from({ length: count }, (_, r) => ({
+          id: `level-${r}`,
+          caption: r === 0 ? fill(s.step0, { count, deg: n }) : r === n ? fill(s.stepLast, { deg: n }) : fill(s.stepLevel, { level: r, count: count - r, prev: r - 1 }),
+        })),
+        label: s.stepsLabel,
+        get: () => store.state.step,
+        set: (step) => store.set({ step }),
+        onPosition: (p) => {
+          position = p;
+          drawConstruction();
+          view.invalidate();
+        },
+        testMode: ctx.testMode,
+        reducedMotion: ctx.reducedMotion,
+        lang: ctx.lang,
+      });
+
+      plot = new Plot(degreeScope, plotHost, {
+        label: fill(s.basisLabel, { deg: n }),
+        xTex: 't',
+        xDomain: [0, 1],
+        yDomain: [-0.05, 1.05],
+        series: Array.from({ length: count }, (_, i) => ({ tex: `B_{${i},${n}}(t)`, label: `B${i},${n}`, color: theme.controlPoints[i % theme.controlPoints.length] })),
+        onScrub: (t) => param.setValue(t),
+        lineWidth: theme.auxWidth + 0.5,
+      });
+      for (let i = 0; i < count; i++) plot.setSeriesFunction(i, (t) => bernstein(n, i, t));
+
+      // The cubic in the lecture's matrix form; other degrees as the Bernstein sum, with live weights.
+      const Q = '\\mathbf{Q}(t)';
+      if (n === 3) {
+        cellsQ = [...MATRIX_CELLS];
+        formula = new Formula(
+          degreeScope,
+          formulaHost,
+          [
+            '\\begin{aligned}',
+            `${Q} &= \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot M_B \\cdot \\begin{bmatrix} P_0 & P_1 & P_2 & P_3 \\end{bmatrix}^T \\\\[2pt]`,
+            `&= \\begin{bmatrix} ${texCell('t3')} & ${texCell('t2')} & ${texCell('t1')} & 1 \\end{bmatrix} \\cdot ${texMatrix(BEZIER)} \\cdot ${texCellMatrix('g', 4, 2)} = \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix}`,
+            '\\end{aligned}',
+          ].join(' '),
+          cellsQ,
+          { label: s.formulaLabel },
+        );
+      } else {
+        const terms = Array.from({ length: count }, (_, i) => `${texCell(`b${i}`)}\\,P_{${i}}`);
+        // Long sums wrap after six terms.
+        const lines = [terms.slice(0, 6).join(' + '), terms.slice(6).join(' + ')].filter(Boolean);
+        cellsQ = [...Array.from({ length: count }, (_, i) => `b${i}`), 'qx', 'qy'];
+        formula = new Formula(
+          degreeScope,
+          formulaHost,
+          [
+            '\\begin{aligned}',
+            `${Q} &= \\sum_{i=0}^{${n}} B_{i,${n}}(t)\\,P_i \\\\[2pt]`,
+            lines.map((l, k) => `&${k === 0 ? '=' : '\\quad +'} ${l}`).join(' \\\\ '),
+            `= \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix}`,
+            '\\end{aligned}',
+          ].join(' '),
+          cellsQ,
+          { label: s.formulaLabel },
+        );
+      }
+      hermiteFormula = new Formula(
+        degreeScope,
+        hermiteHost,
+        `\\mathbf{v}_0 = \\mathbf{Q}'(0) = ${n}(P_1 - P_0) = \\begin{bmatrix} ${texCell('v0x')} & ${texCell('v0y')} \\end{bmatrix}, \\qquad \\mathbf{v}_1 = \\mathbf{Q}'(1) = ${n}(P_{${n}} - P_{${n - 1}}) = \\begin{bmatrix} ${texCell('v1x')} & ${texCell('v1y')} \\end{bmatrix}`,
+        ['v0x', 'v0y', 'v1x', 'v1y'],
+        { label: s.formulaLabel },
+      );
+      position = steps.displayed;
+    }
+
+    // ---- Drawing ---------------------------------------------------------------------------------
+    /** The construction at the StepPlayer's displayed position: whole levels, and the next one growing. */
+    function drawConstruction(): void {
+      const n = degree;
+      const count = n + 1;
+      const full = Math.min(Math.floor(position + 1e-9), n);
+      const f = Math.min(Math.max(position - full, 0), 1);
+      const t = store.state.t;
+      let dots = 0;
+      for (let r = 1; r <= n; r++) {
+        const level = levelViews[r];
+        const m = count - r;
+        const line = r < n ? levelLines[r - 1] : null;
+        let src: Float64Array | null = null;
+        if (r <= full) src = level;
+        else if (r === full + 1 && f > 0) {
+          // The growing level: each new point slides from P_{i,r−1} towards its place, a fraction f·t along.
+          const above = levelViews[r - 1];
+          for (let k = 0; k < 2 * m; k++) partial[k] = (1 - f * t) * above[k] + f * t * above[k + 2];
+          src = partial;
+        }
+        if (line) {
+          line.visible = src !== null;
+          if (src) line.setPoints(src, m, 2);
+        }
+        if (!src) continue;
+        for (let i = 0; i < m; i++) levelDots.setXYZ(dots + i, src[2 * i], src[2 * i + 1]);
+        dots += m;
+      }
+      levelDots.setCount(dots);
+    }
+
+    function update(st: BezierState, prev?: BezierState): void {
+      const pointsChanged = !prev || prev.points !== st.points;
+      const n = st.points.length - 1;
+      if (!prev || n !== degree) {
+        degree = n;
+        buildForDegree(n);
+      }
+      list.sync();
+      const count = n + 1;
+      if (pointsChanged || prev.t !== st.t) deCasteljauInto(levels, st.points, st.t);
+      if (pointsChanged) {
+        for (let k = 0; k < SAMPLES; k++) {
+          bezierPoint(st.points, k / (SAMPLES - 1), tmp);
+          samples[2 * k] = tmp[0];
+          samples[2 * k + 1] = tmp[1];
+        }
+        curve.setPoints(samples, SAMPLES, 2);
+        polygon.setPoints(levelViews[0], count, 2);
+        for (let i = 0; i < count; i++) pointLabels[i].setPosition(st.points[i]);
+        bezierDerivative(st.points, 0, v0);
+        bezierDerivative(st.points, 1, v1);
+        const a = st.points[0];
+        const b = st.points[n];
+        v0Tip[0] = a[0] + v0[0] / n;
+        v0Tip[1] = a[1] + v0[1] / n;
+        v1Tip[0] = b[0] + v1[0] / n;
+        v1Tip[1] = b[1] + v1[1] / n;
+        arrowV0.set(a, v0Tip);
+        arrowV1.set(b, v1Tip);
+        labelV0?.setPosition(v0Tip);
+        labelV1?.setPosition(v1Tip);
+        hermiteFormula.set('v0x', v0[0]);
+        hermiteFormula.set('v0y', v0[1]);
+        hermiteFormula.set('v1x', v1[0]);
+        hermiteFormula.set('v1y', v1[1]);
+        if (n === 3) {
+          const g = ['g00', 'g01', 'g10', 'g11', 'g20', 'g21', 'g30', 'g31'] as const;
+          for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) formula.set(g[2 * r + c], st.points[r][c]);
+        }
+      }
+      if (st.hull && (pointsChanged || !prev.hull)) {
+        // convexHull allocates a few small arrays (≤ 11 points), only while the hull is shown.
+        const hull = convexHull(st.points);
+        hullCount = hull.length;
+        hull.forEach((p, i) => hullFlat.set(p, 2 * i));
+        if (hullCount > 0) hullFlat.set(hull[0], 2 * hullCount);
+        hullFill.setPolygon(hullFlat, hullCount);
+        hullEdge.setPoints(hullFlat, hullCount > 1 ? hullCount + 1 : 0, 2);
+      }
+      hullFill.visible = st.hull;
+      hullEdge.visible = st.hull;
+
+      // Q(t) is the last level's single point.
+      const last = levelViews[n];
+      q[0] = last[0];
+      q[1] = last[1];
+      qDisc.setPosition(q);
+      labelQ.setPosition(q);
+
+      // Split at t: first points of the levels (left), last points in reverse (right).
+      if (st.split) {
+        for (let r = 0; r <= n; r++) {
+          const lv = levelViews[r];
+          const m = count - r;
+          leftFlat[2 * r] = leftPoints[r][0] = lv[0];
+          leftFlat[2 * r + 1] = leftPoints[r][1] = lv[1];
+          rightFlat[2 * (n - r)] = rightPoints[n - r][0] = lv[2 * (m - 1)];
+          rightFlat[2 * (n - r) + 1] = rightPoints[n - r][1] = lv[2 * (m - 1) + 1];
+        }
+        for (let k = 0; k < HALF_SAMPLES; k++) {
+          const u = k / (HALF_SAMPLES - 1);
+          bezierPoint(leftPoints, u, tmp);
+          leftSamples[2 * k] = tmp[0];
+          leftSamples[2 * k + 1] = tmp[1];
+          bezierPoint(rightPoints, u, tmp);
+          rightSamples[2 * k] = tmp[0];
+          rightSamples[2 * k + 1] = tmp[1];
+        }
+        leftHalf.setPoints(leftSamples, HALF_SAMPLES, 2);
+        rightHalf.setPoints(rightSamples, HALF_SAMPLES, 2);
+        leftPolygon.setPoints(leftFlat, count, 2);
+        rightPolygon.setPoints(rightFlat, count, 2);
+        for (let i = 0; i < count; i++) {
+          splitDots.setXYZ(i, leftFlat[2 * i], leftFlat[2 * i + 1]);
+          splitDots.setXYZ(count + i, rightFlat[2 * i], rightFlat[2 * i + 1]);
+        }
+        splitDots.setCount(2 * count);
+      }
+      for (const part of [leftHalf, rightHalf, leftPolygon, rightPolygon]) part.visible = st.split;
+      splitDots.visible = st.split;
+
+      arrowV0.visible = st.hermite;
+      arrowV1.visible = st.hermite;
+      if (labelV0) labelV0.visible = st.hermite;
+      if (labelV1) labelV1.visible = st.hermite;
+      hermiteHost.hidden = !st.hermite;
+      setRichText(note, (st.hermite ? s.alphaNote + (n !== 3 ? fill(s.alphaNoteOther, { deg: n }) : '') : '') + (st.split ? (st.hermite ? ' ' : '') + s.splitNote : ''));
+
+      // Linked views: t everywhere, the weights in the plot and the formula.
+      for (let i = 0; i < count; i++) weights[i] = bernstein(n, i, st.t);
+      plot?.setCursor(st.t, weights.subarray(0, count));
+      if (n === 3) {
+        formula.set('t3', st.t ** 3, 3);
+        formula.set('t2', st.t ** 2, 3);
+        formula.set('t1', st.t, 3);
+      } else for (let i = 0; i < count; i++) formula.set(`b${i}`, weights[i], 3);
+      formula.set('qx', q[0]);
+      formula.set('qy', q[1]);
+
+      param.sync(st.t);
+      steps.sync(st.step);
+      hullToggle.set(st.hull);
+      splitToggle.set(st.split);
+      hermiteToggle.set(st.hermite);
+      drawConstruction();
+      view.invalidate();
+    }
+    update(store.state);
+    scope.onDispose(
+      store.subscribe((st, prev) => {
+        update(st, prev);
+        ctx.changed();
+      }),
+    );
+
+    /** The packed levels as nested lists (test probe; allocates, never on a hot path). */
+    const unpackLevels = () => levelViews.map((lv) => Array.from({ length: lv.length / 2 }, (_, i) => [lv[2 * i], lv[2 * i + 1]]));
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        ...param.actions,
+        // N / P, the deck's next / prev / goto / reset step the construction; K plays t.
+        next: () => steps.next(),
+        prev: () => steps.prev(),
+        goto: (step: number) => steps.goto(step),
+        reset: () => steps.reset(),
+        resetView: () => view.resetView(),
+        resetState: () => store.set(initial),
+      },
+      probe: () => {
+        const st = store.state;
+        const n = st.points.length - 1;
+        const shown = Math.min(Math.floor(position + 1e-9), n);
+        return {
+          degree: n,
+          position,
+          levels: unpackLevels(),
+          // What the view draws: the deepest whole level and, at the end, its single point.
+          revealedLevels: shown,
+          finalPoint: shown === n ? [levelViews[n][0], levelViews[n][1]] : null,
+          dots: levelDots.drawn,
+          q: [...q],
+          v0: [...v0],
+          v1: [...v1],
+          left: st.split ? leftPoints.map((p) => [...p]) : null,
+          right: st.split ? rightPoints.map((p) => [...p]) : null,
+          hull: st.hull ? Array.from({ length: hullCount }, (_, i) => [hullFlat[2 * i], hullFlat[2 * i + 1]]) : null,
+          samples: Array.from(samples),
+        };
+      },
+    };
+  },
+});

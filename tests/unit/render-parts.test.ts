@@ -1,0 +1,33 @@
+import { describe, expect, it } from 'vitest';
+import { splitAlpha, writeFan } from '../../src/render/fill';
+
+describe('ConvexFill helpers', () => {
+  it('splitAlpha separates the alpha of rgba() and leaves other colours alone', () => {
+    expect(splitAlpha('rgba(37, 99, 235, 0.10)')).toEqual(['rgb(37, 99, 235)', 0.1]);
+    expect(splitAlpha('rgba(0,51,204,0.14)')).toEqual(['rgb(0, 51, 204)', 0.14]);
+    expect(splitAlpha('#1d4ed8')).toEqual(['#1d4ed8', 1]);
+    expect(splitAlpha('rgba(1, 2, 3, 7)')).toEqual(['rgb(1, 2, 3)', 1]);
+  });
+
+  it('writeFan triangulates a convex polygon from vertex 0 and covers its area exactly', () => {
+    // A regular hexagon of circumradius 2: area (3√3/2)·r².
+    const hex = Array.from({ length: 6 }, (_, i) => [2 * Math.cos((i * Math.PI) / 3), 2 * Math.sin((i * Math.PI) / 3)]).flat();
+    const out = new Float32Array(3 * 3 * 4);
+    expect(writeFan(out, hex, 6, 2)).toBe(12);
+    let area = 0;
+    for (let k = 0; k < 4; k++) {
+      const o = 9 * k;
+      expect([out[o], out[o + 1], out[o + 2]]).toBeVec([2, 0, 0], 1e-6);
+      area += ((out[o + 3] - out[o]) * (out[o + 7] - out[o + 1]) - (out[o + 6] - out[o]) * (out[o + 4] - out[o + 1])) / 2;
+    }
+    expect(area).toBeVec((3 * Math.sqrt(3) / 2) * 4, 1e-6);
+  });
+
+  it('writeFan writes nothing for fewer than three vertices and keeps z of 3D input', () => {
+    const out = new Float32Array(9).fill(5);
+    expect(writeFan(out, [0, 0, 1, 1], 2, 2)).toBe(0);
+    expect(Array.from(out)).toEqual([5, 5, 5, 5, 5, 5, 5, 5, 5]);
+    expect(writeFan(out, [0, 0, 1, 1, 0, 2, 0, 1, 3], 3, 3)).toBe(3);
+    expect(Array.from(out)).toEqual([0, 0, 1, 1, 0, 2, 0, 1, 3]);
+  });
+});
