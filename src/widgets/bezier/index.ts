@@ -49,7 +49,8 @@ const SAMPLES = 257;
 const HALF_SAMPLES = 129;
 /** Room for every level of the largest construction, packed (deCasteljauInto's layout). */
 const LEVEL_ROOM = (MAX_POINTS * (MAX_POINTS + 1)) / 2;
-const MATRIX_CELLS = ['t3', 't2', 't1', 'qx', 'qy', 'g00', 'g01', 'g10', 'g11', 'g20', 'g21', 'g30', 'g31'] as const;
+const G_CELLS = ['g00', 'g01', 'g10', 'g11', 'g20', 'g21', 'g30', 'g31'] as const;
+const MATRIX_CELLS = ['t3', 't2', 't1', 'qx', 'qy', ...G_CELLS] as const;
 
 export default defineWidget({
   id: 'bezier',
@@ -121,6 +122,9 @@ export default defineWidget({
     const v0Tip = [0, 0];
     const v1Tip = [0, 0];
     const weights = new Float64Array(MAX_POINTS);
+    /** weights[0 … n] and the Bernstein-sum cell names, made with the degree (not per move). */
+    let weightsView = weights.subarray(0, 4);
+    let weightCells: string[] = [];
     let degree = store.state.points.length - 1;
     let position = store.state.step;
 
@@ -178,7 +182,6 @@ export default defineWidget({
     let steps!: StepPlayer;
     let formula!: Formula;
     let hermiteFormula!: Formula;
-    let cellsQ: string[] = [];
 
     function buildForDegree(n: number): void {
       degreeScope.dispose();
@@ -189,6 +192,8 @@ export default defineWidget({
         return levels.subarray(start * 2, (start + count - r) * 2);
       });
       leftPoints = Array.from({ length: count }, () => [0, 0]);
+      weightsView = weights.subarray(0, count);
+      weightCells = Array.from({ length: count }, (_, i) => `b${i}`);
       rightPoints = Array.from({ length: count }, () => [0, 0]);
       // Dot k is point i of level r ≥ 1, in the packed order: its colour is its level's.
       for (let r = 1; r < count; r++) {
@@ -235,7 +240,6 @@ export default defineWidget({
       // The cubic in the lecture's matrix form; other degrees as the Bernstein sum, with live weights.
       const Q = '\\mathbf{Q}(t)';
       if (n === 3) {
-        cellsQ = [...MATRIX_CELLS];
         formula = new Formula(
           degreeScope,
           formulaHost,
@@ -245,14 +249,13 @@ export default defineWidget({
             `&= \\begin{bmatrix} ${texCell('t3')} & ${texCell('t2')} & ${texCell('t1')} & 1 \\end{bmatrix} \\cdot ${texMatrix(BEZIER)} \\cdot ${texCellMatrix('g', 4, 2)} = \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix}`,
             '\\end{aligned}',
           ].join(' '),
-          cellsQ,
+          MATRIX_CELLS,
           { label: s.formulaLabel },
         );
       } else {
         const terms = Array.from({ length: count }, (_, i) => `${texCell(`b${i}`)}\\,P_{${i}}`);
         // Long sums wrap after six terms.
         const lines = [terms.slice(0, 6).join(' + '), terms.slice(6).join(' + ')].filter(Boolean);
-        cellsQ = [...Array.from({ length: count }, (_, i) => `b${i}`), 'qx', 'qy'];
         formula = new Formula(
           degreeScope,
           formulaHost,
@@ -263,7 +266,7 @@ export default defineWidget({
             `= \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix}`,
             '\\end{aligned}',
           ].join(' '),
-          cellsQ,
+          [...weightCells, 'qx', 'qy'],
           { label: s.formulaLabel },
         );
       }
@@ -312,7 +315,8 @@ export default defineWidget({
     function update(st: BezierState, prev?: BezierState): void {
       const pointsChanged = !prev || prev.points !== st.points;
       const n = st.points.length - 1;
-      if (!prev || n !== degree) {
+      const degreeChanged = !prev || n !== degree;
+      if (degreeChanged) {
         degree = n;
         buildForDegree(n);
       }
@@ -344,10 +348,7 @@ export default defineWidget({
         hermiteFormula.set('v0y', v0[1]);
         hermiteFormula.set('v1x', v1[0]);
         hermiteFormula.set('v1y', v1[1]);
-        if (n === 3) {
-          const g = ['g00', 'g01', 'g10', 'g11', 'g20', 'g21', 'g30', 'g31'] as const;
-          for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) formula.set(g[2 * r + c], st.points[r][c]);
-        }
+        if (n === 3) for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) formula.set(G_CELLS[2 * r + c], st.points[r][c]);
       }
       if (st.hull && (pointsChanged || !prev.hull)) {
         // convexHull allocates a few small arrays (≤ 11 points), only while the hull is shown.
@@ -405,16 +406,18 @@ export default defineWidget({
       if (labelV0) labelV0.visible = st.hermite;
       if (labelV1) labelV1.visible = st.hermite;
       hermiteHost.hidden = !st.hermite;
-      setRichText(note, (st.hermite ? s.alphaNote + (n !== 3 ? fill(s.alphaNoteOther, { deg: n }) : '') : '') + (st.split ? (st.hermite ? ' ' : '') + s.splitNote : ''));
+      if (!prev || degreeChanged || prev.hermite !== st.hermite || prev.split !== st.split) {
+        setRichText(note, (st.hermite ? s.alphaNote + (n !== 3 ? fill(s.alphaNoteOther, { deg: n }) : '') : '') + (st.split ? (st.hermite ? ' ' : '') + s.splitNote : ''));
+      }
 
       // Linked views: t everywhere, the weights in the plot and the formula.
       for (let i = 0; i < count; i++) weights[i] = bernstein(n, i, st.t);
-      plot?.setCursor(st.t, weights.subarray(0, count));
+      plot?.setCursor(st.t, weightsView);
       if (n === 3) {
         formula.set('t3', st.t ** 3, 3);
         formula.set('t2', st.t ** 2, 3);
         formula.set('t1', st.t, 3);
-      } else for (let i = 0; i < count; i++) formula.set(`b${i}`, weights[i], 3);
+      } else for (let i = 0; i < count; i++) formula.set(weightCells[i], weights[i], 3);
       formula.set('qx', q[0]);
       formula.set('qy', q[1]);
 

@@ -40,7 +40,7 @@ describe('bSplineBasis (uniform cubic B-spline basis functions)', () => {
   });
 
   it('has the cardinal values 1/6, 2/3, 1/6 at the knots and 1/48, 23/48 at the half knots', () => {
-    // N₅ of 11 points peaks at u = 3 (the knot between segments 2 and 3), support [2, 6].
+    // N₅ of 11 points (segments 2 … 5 use P5) lives on [2, 6] and peaks at its middle knot u = 4.
     expect([2, 3, 4, 5, 6].map((u) => bSplineBasis(11, 5, u))).toBeVec([0, 1 / 6, 2 / 3, 1 / 6, 0], 1e-15);
     expect([2.5, 3.5, 4.5, 5.5].map((u) => bSplineBasis(11, 5, u))).toBeVec([1 / 48, 23 / 48, 23 / 48, 1 / 48], 1e-15);
     // P0 of an open curve only reaches into the first segment.

@@ -1,0 +1,284 @@
+import { bSpline, bSplineBasis, bernstein, bezierPoint, segmentsMovedBy, type ReadonlyVec, type Spline } from '../../core';
+import { Grid2D } from '../../render/grid';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { button, checkbox, setRichText } from '../../ui/controls';
+import { HandleLayer } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { Plot } from '../../ui/plot';
+import { Store } from '../../ui/store';
+import { bool, int, points2, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+const COUNT = 11;
+const DEGREE = COUNT - 1;
+
+/** The 11 shared control points, the selected point (whose influence is shown) and the B-spline's loop. */
+const schema = {
+  points: points2(
+    [
+      [-5, -1.5],
+      [-4, 1.5],
+      [-3, 2.5],
+      [-2, 0],
+      [-1, -2],
+      [0, -0.5],
+      [1, 2],
+      [2, 2.5],
+      [3, 0],
+      [4, -2],
+      [5, -0.5],
+    ],
+    { minCount: COUNT, maxCount: COUNT, min: -50, max: 50 },
+  ),
+  selected: int(5, 0, COUNT - 1),
+  closed: bool(false),
+};
+
+type BSplineState = StateOf<typeof schema>;
+
+const BEZIER_SAMPLES = 321;
+/** Samples per B-spline segment: every knot u = s is a sample, so segments can be told apart exactly. */
+const PER_SEGMENT = 32;
+const MAX_BSPLINE_SAMPLES = COUNT * PER_SEGMENT + 1;
+
+/** The maximal runs of consecutive segments (cyclically when closed) in an ascending list of segments. */
+function runsOf(segments: readonly number[], total: number, closed: boolean): [number, number][] {
+  const runs: [number, number][] = [];
+  for (const s of segments) {
+    const last = runs[runs.length - 1];
+    if (last && last[1] === s) last[1] = s + 1;
+    else runs.push([s, s + 1]);
+  }
+  // A run ending at the last segment continues with one starting at 0 around a loop.
+  if (closed && runs.length > 1 && runs[0][0] === 0 && runs[runs.length - 1][1] === total) {
+    const first = runs.shift()!;
+    runs[runs.length - 1][1] = total + first[1];
+  }
+  return runs;
+}
+
+export default defineWidget({
+  id: 'bspline',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    const store = new Store<BSplineState>(ctx.initial);
+    const areas = widgetLayout(scope, host, 'bspline', ['controls', 'main', 'side', 'caption']);
+    const bezierColor = theme.symbol.q;
+    const bsplineColor = theme.symbol.B;
+
+    // ---- Curve view ------------------------------------------------------------------------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '2d',
+      label: s.viewLabel,
+      bounds: { xmin: -6, xmax: 6, ymin: -3, ymax: 3.4 },
+      panZoom: true,
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new Grid2D(view, theme);
+    const polygon = new ThickLine(view, COUNT + 1, { color: theme.symbol.ghost, width: theme.auxWidth - 0.5, renderOrder: 1 });
+    // What the selected point moves: a wide translucent band under each curve.
+    const haloWidth = theme.curveWidth * 3.2;
+    const bezierHalo = new ThickLine(view, BEZIER_SAMPLES, { color: bezierColor, width: haloWidth, opacity: 0.2, renderOrder: 2 });
+    const bsplineHalo = new ThickLine(view, 4 * PER_SEGMENT + 1, { color: bsplineColor, width: haloWidth, opacity: 0.22, renderOrder: 2 });
+    // While dragging: both curves as they were when the drag began.
+    const bezierGhost = new ThickLine(view, BEZIER_SAMPLES, { color: bezierColor, width: theme.auxWidth, opacity: 0.4, renderOrder: 3 });
+    const bsplineGhost = new ThickLine(view, MAX_BSPLINE_SAMPLES, { color: bsplineColor, width: theme.auxWidth, opacity: 0.4, renderOrder: 3 });
+    const bezierCurve = new ThickLine(view, BEZIER_SAMPLES, { color: bezierColor, width: theme.curveWidth, renderOrder: 4 });
+    const bsplineCurve = new ThickLine(view, MAX_BSPLINE_SAMPLES, { color: bsplineColor, width: theme.curveWidth, renderOrder: 5 });
+    const labels = Array.from({ length: COUNT }, (_, i) => new Label(view, `P_{${i}}`, { color: theme.controlPoints[i], offset: [10, -14] }));
+
+    const bezierSamples = new Float64Array(BEZIER_SAMPLES * 2);
+    const bsplineSamples = new Float64Array(MAX_BSPLINE_SAMPLES * 2);
+    const polygonFlat = new Float64Array((COUNT + 1) * 2);
+    const haloFlat = new Float64Array((4 * PER_SEGMENT + 1) * 2);
+    const tmp = [0, 0];
+    let spline: Spline = bSpline(store.state.points, { closed: store.state.closed });
+    let bsplineCount = 0;
+    /** B-spline segments the selected point moves (structure only: recomputed with selection or loop). */
+    let moved: number[] = [];
+    /** Those segments as one run [a, b) of u (b may pass the end of a loop and wrap around). */
+    let haloFrom = 0;
+    let haloTo = 0;
+    let dragging: number | null = null;
+
+    // ---- Controls --------------------------------------------------------------------------------
+    const key = (label: string, color: string) => {
+      const k = scope.element(areas.controls, 'span', 'ib-bspline-key');
+      const swatch = document.createElement('span');
+      swatch.className = 'ib-bspline-swatch';
+      swatch.style.background = color;
+      k.append(swatch, label);
+    };
+    key(s.bezierKey, bezierColor);
+    key(s.bsplineKey, bsplineColor);
+    const closedToggle = checkbox(scope, areas.controls, s.closed, store.state.closed, (v) => store.set({ closed: v }));
+    button(scope, areas.controls, s.reset, () => store.set(ctx.initial), s.resetLabel);
+
+    const handles = new HandleLayer(view, theme);
+    const select = (i: number) => {
+      if (store.state.selected !== i) store.set({ selected: i });
+    };
+    for (let i = 0; i < COUNT; i++) {
+      const handle = handles.add({
+        name: `P${i}`,
+        label: fill(s.point, { i }),
+        color: theme.controlPoints[i],
+        get: () => store.state.points[i],
+        set: (p) => {
+          const next = store.state.points.map((q) => [...q]);
+          next[i] = p;
+          store.set({ points: next });
+        },
+        onDragChange: (on) => {
+          dragging = on ? i : null;
+          if (on) {
+            // The ghosts keep the shape the drag started from; local control is then visible at a glance.
+            bezierGhost.setPoints(bezierSamples, BEZIER_SAMPLES, 2);
+            bsplineGhost.setPoints(bsplineSamples, bsplineCount, 2);
+            select(i);
+          }
+          bezierGhost.visible = on;
+          bsplineGhost.visible = on;
+          view.invalidate();
+        },
+      });
+      // Tab to a point selects it, so the keyboard shows its influence too.
+      scope.listen(handle.proxy, 'focus', () => select(i));
+    }
+    bezierGhost.visible = false;
+    bsplineGhost.visible = false;
+
+    // ---- Basis plots -----------------------------------------------------------------------------
+    const series = (name: (i: number) => string, plain: (i: number) => string) =>
+      Array.from({ length: COUNT }, (_, i) => ({ tex: name(i), label: plain(i), color: theme.controlPoints[i] }));
+    viewTitle(areas.side, s.bernsteinTitle);
+    const bernsteinPlot = new Plot(scope, areas.side, {
+      label: s.bernsteinLabel,
+      xTex: 't',
+      xDomain: [0, 1],
+      yDomain: [-0.03, 1.03],
+      series: series((i) => `B_{${i},10}(t)`, (i) => `B${i},10`),
+      legend: false,
+      cursor: false,
+      lineWidth: theme.auxWidth,
+    });
+    for (let i = 0; i < COUNT; i++) bernsteinPlot.setSeriesFunction(i, (t) => bernstein(DEGREE, i, t));
+    viewTitle(areas.side, s.basisTitle);
+    const basisPlot = new Plot(scope, areas.side, {
+      label: s.basisLabel,
+      xTex: 'u',
+      xDomain: [0, COUNT - 3],
+      yDomain: [-0.02, 0.7],
+      series: series((i) => `N_{${i}}(u)`, (i) => `N${i}`),
+      legend: false,
+      cursor: false,
+      samples: 353,
+      lineWidth: theme.auxWidth,
+    });
+    const setBasis = (closed: boolean) => {
+      basisPlot.setDomain([0, closed ? COUNT : COUNT - 3], null);
+      for (let i = 0; i < COUNT; i++) basisPlot.setSeriesFunction(i, (u) => bSplineBasis(COUNT, i, u, { closed }));
+    };
+
+    caption(areas.caption, s.caption);
+    const live = scope.element(areas.caption, 'p', 'ib-bspline-live');
+    live.setAttribute('aria-live', 'polite');
+
+    // ---- Linking ---------------------------------------------------------------------------------
+    const build = (closed: boolean) => (p: readonly ReadonlyVec[]) => bSpline(p, { closed });
+
+    function update(st: BSplineState, prev?: BSplineState): void {
+      const pointsChanged = !prev || prev.points !== st.points;
+      const loopChanged = !prev || prev.closed !== st.closed;
+      const segs = st.closed ? COUNT : COUNT - 3;
+      if (pointsChanged) {
+        for (let k = 0; k < BEZIER_SAMPLES; k++) {
+          bezierPoint(st.points, k / (BEZIER_SAMPLES - 1), tmp);
+          bezierSamples[2 * k] = tmp[0];
+          bezierSamples[2 * k + 1] = tmp[1];
+        }
+        bezierCurve.setPoints(bezierSamples, BEZIER_SAMPLES, 2);
+        // Every interior point of a degree-10 Bezier curve moves with any control point: the whole curve.
+        bezierHalo.setPoints(bezierSamples, BEZIER_SAMPLES, 2);
+        for (let i = 0; i < COUNT; i++) {
+          polygonFlat[2 * i] = st.points[i][0];
+          polygonFlat[2 * i + 1] = st.points[i][1];
+          labels[i].setPosition(st.points[i]);
+        }
+      }
+      if (pointsChanged || loopChanged) {
+        spline = bSpline(st.points, { closed: st.closed });
+        bsplineCount = segs * PER_SEGMENT + 1;
+        spline.sampleInto(bsplineSamples, bsplineCount);
+        bsplineCurve.setPoints(bsplineSamples, bsplineCount, 2);
+        polygonFlat[2 * COUNT] = st.points[0][0];
+        polygonFlat[2 * COUNT + 1] = st.points[0][1];
+        polygon.setPoints(polygonFlat, st.closed ? COUNT + 1 : COUNT, 2);
+      }
+      if (loopChanged) {
+        setBasis(st.closed);
+        closedToggle.set(st.closed);
+      }
+      if (loopChanged || !prev || prev.selected !== st.selected) {
+        const i = st.selected;
+        moved = segmentsMovedBy(build(st.closed), st.points, i);
+        // A B-spline point's segments are consecutive (around the loop when closed): one run.
+        const runs = runsOf(moved, segs, st.closed);
+        [haloFrom, haloTo] = runs[0];
+        bernsteinPlot.emphasize(i);
+        basisPlot.emphasize(i);
+        basisPlot.setMarkers([haloFrom, haloTo > segs ? haloTo - segs : haloTo]);
+        const range = runs.map(([a, b]) => (b > segs ? `[${a}, ${segs}] \\cup [0, ${b - segs}]` : `[${a}, ${b}]`)).join(' \\cup ');
+        const values = { i, k: moved.length, segs, range, tRange: i === 0 ? '0 \\le t < 1' : '0 < t \\le 1' };
+        setRichText(live, fill(i === 0 || i === DEGREE ? s.liveEnd : s.live, values));
+      }
+      // The B-spline's moved segments, copied in order (on around the loop when closed) into one band.
+      const last = segs * PER_SEGMENT;
+      let n = 0;
+      for (let k = haloFrom * PER_SEGMENT; k <= haloTo * PER_SEGMENT; k++) {
+        const at = k > last ? k - last : k;
+        haloFlat[2 * n] = bsplineSamples[2 * at];
+        haloFlat[2 * n + 1] = bsplineSamples[2 * at + 1];
+        n++;
+      }
+      bsplineHalo.setPoints(haloFlat, n, 2);
+      view.invalidate();
+    }
+    update(store.state);
+    scope.onDispose(
+      store.subscribe((st, prev) => {
+        update(st, prev);
+        ctx.changed();
+      }),
+    );
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        resetView: () => view.resetView(),
+        resetState: () => store.set(ctx.initial),
+      },
+      probe: () => ({
+        selected: store.state.selected,
+        closed: store.state.closed,
+        moved: [...moved],
+        dragging,
+        bezier: Array.from(bezierSamples),
+        bezierSamples: BEZIER_SAMPLES,
+        bspline: Array.from(bsplineSamples.subarray(0, 2 * bsplineCount)),
+        bsplineSamples: bsplineCount,
+        bsplineSegments: spline.segmentCount,
+        emphasized: [bernsteinPlot.element.querySelectorAll('.ib-plot-emphasis').length, basisPlot.element.querySelectorAll('.ib-plot-emphasis').length],
+      }),
+    };
+  },
+});
