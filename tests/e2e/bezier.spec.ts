@@ -31,6 +31,8 @@ const state = (page: Page) => widgetState<BezierState>(page, 'bezier');
 const probe = (page: Page) => widgetProbe<BezierProbe>(page, 'bezier');
 
 test.describe('bezier widget (embed mode)', () => {
+  // The e2e machine is shared: a generous timeout for the longer interaction sequences (no time is asserted).
+  test.describe.configure({ timeout: 120_000 });
   test('opens clean on the cubic; N reveals one De Casteljau level at a time and ends at Q(t) = bezierPoint', async ({ page }) => {
     const problems = watchConsole(page);
     const frame = await openWidget(page, 'bezier');
@@ -110,7 +112,10 @@ test.describe('bezier widget (embed mode)', () => {
     expect(line.degree).toBe(1);
     const mid = [(s.points[0][0] + s.points[1][0]) / 2, (s.points[0][1] + s.points[1][1]) / 2];
     expect(line.samples[2 * 128]).toBeCloseTo(mid[0], 12);
-    for (let n = 2; n < 11; n++) await add.click();
+    // Ten points through the host (quicker than nine clicks), then the button adds the eleventh and stops.
+    const ten = Array.from({ length: 10 }, (_, i) => [i - 4.5, (i % 2) * 2 - 1]);
+    await page.evaluate((points) => window.__inbetween.host('bezier')!.setState({ points }), ten);
+    await add.click();
     s = await state(page);
     expect(s.points.length).toBe(11);
     await expect(add).toBeDisabled();
@@ -153,6 +158,10 @@ test.describe('bezier widget (embed mode)', () => {
     await expect(frame.locator('[data-cell="v0x"]')).toHaveText((3 * (P[1][0] - P[0][0])).toFixed(2).replace('-', '−'));
     await expect(frame.locator('.ib-area-caption')).toContainText('is 3 for the cubic, the degree');
     await expect(page).toHaveScreenshot('bezier-toggles.png');
+    // Unmounting frees every GPU geometry it made (the instanced dots and the hull fill included).
+    await page.evaluate(() => window.__inbetween.host('bezier')!.unmount());
+    await settle(page);
+    expect(await page.evaluate(() => window.__inbetween.memory())).toEqual({ geometries: 0, textures: 0 });
   });
 
   test('the copied link restores points, t, step and toggles; a step past the degree is refused with a notice', async ({ page, context }) => {

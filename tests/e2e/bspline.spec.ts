@@ -25,6 +25,8 @@ const state = (page: Page) => widgetState<BSplineState>(page, 'bspline');
 const probe = (page: Page) => widgetProbe<BSplineProbe>(page, 'bspline');
 
 test.describe('bspline widget (embed mode)', () => {
+  // The e2e machine is shared: a generous timeout for the longer interaction sequences (no time is asserted).
+  test.describe.configure({ timeout: 120_000 });
   test('opens clean with P5 selected: 4 of 8 B-spline segments highlighted, its basis functions emphasised', async ({ page }) => {
     const problems = watchConsole(page);
     const frame = await openWidget(page, 'bspline');
@@ -136,6 +138,9 @@ test.describe('bspline widget (embed mode)', () => {
       expect(pt[1]).toBeCloseTo(saved.points[i][1], 3);
     });
     expect((await probe(page)).moved).toEqual([6, 7, 8, 9]);
+    await page.evaluate(() => window.__inbetween.host('bspline')!.unmount());
+    await settle(page);
+    expect(await page.evaluate(() => window.__inbetween.memory())).toEqual({ geometries: 0, textures: 0 });
   });
 });
 

@@ -90,8 +90,8 @@ export default defineWidget({
     const leftPolygon = new ThickLine(view, MAX_POINTS, { color: leftColor, width: theme.auxWidth, opacity: 0.9, renderOrder: 4 });
     const rightPolygon = new ThickLine(view, MAX_POINTS, { color: rightColor, width: theme.auxWidth, opacity: 0.9, renderOrder: 4 });
     const splitDots = new Dots(view, 2 * MAX_POINTS, { radius: theme.handleRadius * 0.6, color: leftColor, hollow: true, renderOrder: 10 });
-    // v0 and v1 are drawn at 1/n of their length, as the Hermite widget draws them at a third: v0's tip is
-    // then P1, and P(n−1) = Pn − v1/n (full length they leave the view at once: v0 = 3(P1 − P0)).
+    // v0 and v1 are drawn at 1/n of their length, as the Hermite widget draws them at a third, along the
+    // first and last legs: P0 → P1 and P(n−1) → Pn (full length they leave the view at once: v0 = 3(P1 − P0)).
     const arrowV0 = new Arrow(view, theme.symbol.v0, theme.auxWidth + 1);
     const arrowV1 = new Arrow(view, theme.symbol.v1, theme.auxWidth + 1);
     let labelV0: Label | null = null;
@@ -120,7 +120,8 @@ export default defineWidget({
     const v0 = [0, 0];
     const v1 = [0, 0];
     const v0Tip = [0, 0];
-    const v1Tip = [0, 0];
+    const v1Tail = [0, 0];
+    const v1Mid = [0, 0];
     const weights = new Float64Array(MAX_POINTS);
     /** weights[0 … n] and the Bernstein-sum cell names, made with the degree (not per move). */
     let weightsView = weights.subarray(0, 4);
@@ -205,7 +206,7 @@ export default defineWidget({
       labelV0?.dispose();
       labelV1?.dispose();
       labelV0 = new Label(view, `\\tfrac{1}{${n}}\\mathbf{v}_0`, { color: theme.symbol.v0, offset: [-14, 16], className: 'ib-label-end' });
-      labelV1 = new Label(view, `\\tfrac{1}{${n}}\\mathbf{v}_1`, { color: theme.symbol.v1, offset: [12, 16] });
+      labelV1 = new Label(view, `\\tfrac{1}{${n}}\\mathbf{v}_1`, { color: theme.symbol.v1, offset: [12, 0] });
       levelLines.forEach((line, r) => (line.visible = r + 1 < n));
 
       steps = new StepPlayer(degreeScope, stepsHost, {
@@ -338,12 +339,15 @@ export default defineWidget({
         const b = st.points[n];
         v0Tip[0] = a[0] + v0[0] / n;
         v0Tip[1] = a[1] + v0[1] / n;
-        v1Tip[0] = b[0] + v1[0] / n;
-        v1Tip[1] = b[1] + v1[1] / n;
+        // v1 arrives at Pn: drawn from Pn − v1/n (= P(n−1)) to Pn, along the last leg as on the slide.
+        v1Tail[0] = b[0] - v1[0] / n;
+        v1Tail[1] = b[1] - v1[1] / n;
         arrowV0.set(a, v0Tip);
-        arrowV1.set(b, v1Tip);
+        arrowV1.set(v1Tail, b);
         labelV0?.setPosition(v0Tip);
-        labelV1?.setPosition(v1Tip);
+        v1Mid[0] = (v1Tail[0] + b[0]) / 2;
+        v1Mid[1] = (v1Tail[1] + b[1]) / 2;
+        labelV1?.setPosition(v1Mid);
         hermiteFormula.set('v0x', v0[0]);
         hermiteFormula.set('v0y', v0[1]);
         hermiteFormula.set('v1x', v1[0]);
