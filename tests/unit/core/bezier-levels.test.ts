@@ -2,14 +2,7 @@ import fc from 'fast-check';
 import { CubicBezierCurve, Vector2 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { BEZIER, bezierDerivative, cubicDerivative, deCasteljau, deCasteljauInto, deCasteljauLevelStart, splitBezier } from '../../../src/core';
-import { points, prop, randomPoints, unit } from './helpers';
-
-// Pascal's triangle (independent of the library's binomial).
-function pascal(n: number): number[] {
-  let row = [1];
-  for (let k = 0; k < n; k++) row = [1, ...row.slice(1).map((x, i) => x + row[i]), 1];
-  return row;
-}
+import { pascal, points, prop, randomPoints, unit } from './helpers';
 
 // d/dt of Σ C(n, i) tⁱ (1 − t)ⁿ⁻ⁱ Pᵢ, differentiated term by term (the product rule, written out here).
 function bernsteinDerivative(P: number[][], t: number): number[] {

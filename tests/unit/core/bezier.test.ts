@@ -2,14 +2,7 @@ import fc from 'fast-check';
 import { CubicBezierCurve3, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { BEZIER, bernstein, bezierPoint, cubicPoint, deCasteljau, splitBezier } from '../../../src/core';
-import { points, prop, randomPoints, uniform, unit } from './helpers';
-
-// Binomial coefficients from Pascal's triangle (independent of the library's multiplicative formula).
-function pascal(n: number): number[] {
-  let row = [1];
-  for (let k = 0; k < n; k++) row = [1, ...row.slice(1).map((x, i) => x + row[i]), 1];
-  return row;
-}
+import { pascal, points, prop, randomPoints, uniform, unit } from './helpers';
 
 // Bernstein-form evaluation written out in the test: Σ C(n, i) tⁱ (1 − t)ⁿ⁻ⁱ Pᵢ.
 function bernsteinForm(P: number[][], t: number): number[] {

@@ -77,3 +77,10 @@ export function randomPoints(seed: number, n: number, dim: number): number[][] {
   const r = seededRandom(seed);
   return Array.from({ length: n }, () => Array.from({ length: dim }, () => 20 * r() - 10));
 }
+
+/** Row n of Pascal's triangle, C(n, 0 … n), by additions (independent of the library's multiplicative binomial). */
+export function pascal(n: number): number[] {
+  let row = [1];
+  for (let k = 0; k < n; k++) row = [1, ...row.slice(1).map((x, i) => x + row[i]), 1];
+  return row;
+}
