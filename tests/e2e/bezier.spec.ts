@@ -78,6 +78,8 @@ test.describe('bezier widget (embed mode)', () => {
     await expect(frame.locator('[data-cell="qx"]')).toHaveText(q[0].toFixed(2).replace('-', '−'));
     await page.keyboard.press('n');
     expect((await state(page)).step).toBe(3);
+    // Present mode reads the same levels as build steps.
+    expect(await page.evaluate(() => (window.__inbetween.host('bezier') as unknown as { steps(): unknown }).steps())).toEqual({ current: 3, count: 4 });
     // ';' steps t, and the whole construction follows.
     await page.keyboard.press(';');
     const s1 = await state(page);
@@ -207,8 +209,10 @@ test.describe('bezier widget on the lecture page', () => {
   test('sits in the Bezier chapter', async ({ page }) => {
     const problems = watchConsole(page);
     await page.goto('./?test=1');
-    const chapter = page.locator('section.ib-chapter#bezier');
-    await expect(chapter.locator('h2')).toHaveText('Bezier curves');
+    const chapter = page.locator('section.ib-widget-section#bezier');
+    await expect(chapter.locator('> h3')).toHaveText('Bezier curves and De Casteljau');
+    await expect(page.locator('section.ib-chapter#ch-bezier > h2')).toHaveText('Bezier curves');
+    await expect(page.locator('section.ib-chapter#ch-bezier section.ib-widget-section#bezier')).toHaveCount(1);
     await chapter.scrollIntoViewIfNeeded();
     await waitForWidget(page, 'bezier');
     await expect(chapter.locator('[data-widget="bezier"] .ib-formula').first()).toContainText('M');

@@ -453,6 +453,8 @@ export default defineWidget({
         prev: () => steps.prev(),
         goto: (step: number) => steps.goto(step),
         reset: () => steps.reset(),
+        // Present mode shows the levels as build steps (the player is rebuilt with the degree).
+        steps: () => steps.actions.steps(),
         resetView: () => view.resetView(),
         resetState: () => store.set(initial),
       },
