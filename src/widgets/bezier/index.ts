@@ -142,6 +142,7 @@ export default defineWidget({
       get: () => store.state.t,
       set: (t) => store.set({ t }),
       testMode: ctx.testMode,
+      lang: ctx.lang,
     });
     const hullToggle = checkbox(scope, areas.controls, s.hull, store.state.hull, (v) => store.set({ hull: v }));
     const splitToggle = checkbox(scope, areas.controls, s.split, store.state.split, (v) => store.set({ split: v }));
