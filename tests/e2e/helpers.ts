@@ -9,7 +9,7 @@ interface InbetweenHook {
   /** Run a widget action (next, prev, reset, play, …); false when it has none. */
   action(id: string, name: string): boolean;
   goto(id: string, target: number): boolean;
-  host(id: string): { unmount(): void; mountFromUrl(): void; setState(p: Record<string, unknown>): void } | null;
+  host(id: string): { unmount(): void; mountFromUrl(): void; setState(p: Record<string, unknown>): void; steps(): { current: number; count: number } | null } | null;
   memory(): { geometries: number; textures: number };
   frames(): number;
   renderNow(): void;
