@@ -2,6 +2,9 @@
  * The address bar as the app's state store: global parameters (embed, theme, test) and, per widget,
  * its fields — unprefixed in embed mode, `<id>.<field>` on the lecture page.
  */
+/** Parameters of the page itself, never a widget's (embed mode keeps them when it rewrites the address). */
+export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print']);
+
 export function readParam(key: string): string | null {
   return new URLSearchParams(window.location.search).get(key);
 }
@@ -10,15 +13,19 @@ export function readParam(key: string): string | null {
 export function writeWidgetParams(prefix: string, pairs: ReadonlyArray<readonly [string, string]>): void {
   const url = new URL(window.location.href);
   const params = url.searchParams;
-  const keep = new Set(['embed', 'theme', 'test']);
   for (const key of [...params.keys()]) {
-    if (prefix ? key.startsWith(prefix) : !keep.has(key)) params.delete(key);
+    if (prefix ? key.startsWith(prefix) : !PAGE_PARAMS.has(key)) params.delete(key);
   }
   for (const [k, v] of pairs) params.set(prefix + k, v);
   const next = `${url.pathname}?${params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';')}${url.hash}`;
   if (next !== `${window.location.pathname}${window.location.search}${window.location.hash}`) {
     window.history.replaceState(window.history.state, '', next);
   }
+}
+
+/** The names of the address's parameters. */
+export function paramNames(): string[] {
+  return [...new URLSearchParams(window.location.search).keys()];
 }
 
 /** The standalone (iframe) link of a widget configuration, keeping the theme. */

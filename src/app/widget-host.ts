@@ -8,7 +8,7 @@ import type { ActionName } from '../ui/shortcuts';
 import { seededRandom } from '../core';
 import { parsePatch, parseState, serializeState, type Schema } from '../widgets/schema';
 import { APP_STRINGS } from './strings';
-import { embedUrl, readParam, writeWidgetParams } from './url';
+import { embedUrl, PAGE_PARAMS, paramNames, readParam, writeWidgetParams } from './url';
 import { fill, pick } from '../ui/i18n';
 import { afterGesture, inGesture } from '../ui/interaction';
 
@@ -369,7 +369,15 @@ export class WidgetHost {
     this.mountWith(this.stateFromUrl(this.module).state);
   }
 
+  /** The state from the address, with a sentence for every value refused and every parameter ignored. */
   private stateFromUrl(module: WidgetModule) {
-    return parseState(module.schema, (k) => readParam(this.prefix + k));
+    const result = parseState(module.schema, (k) => readParam(this.prefix + k));
+    const prefix = this.prefix;
+    const known = (name: string) => Object.prototype.hasOwnProperty.call(module.schema, name);
+    for (const key of paramNames()) {
+      const field = prefix ? (key.startsWith(prefix) ? key.slice(prefix.length) : null) : PAGE_PARAMS.has(key) ? null : key;
+      if (field !== null && !known(field)) result.problems.push(fill(this.s.unknownParam, { name: key.slice(0, 40) }));
+    }
+    return result;
   }
 }
