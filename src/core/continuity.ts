@@ -78,3 +78,14 @@ export function continuity(spline: Spline, joint: number, tolerance: number = EP
     Math.sin(tangentAngle) * Math.min(lv, rv) <= tolerance * scale(v0, v1);
   return { c0: c0ok, c1: c1ok, c2: c2ok, g1, jumps: { position, velocity, acceleration, tangentAngle } };
 }
+
+/** The strongest continuity a joint has, in the lecture's order C² ⊃ C¹ ⊃ (G¹) ⊃ C⁰. */
+export type ContinuityClass = 'C2' | 'C1' | 'G1' | 'C0' | 'none';
+
+/**
+ * The class of a continuity report: C² if position, velocity and acceleration meet; else C¹; else G¹ (same
+ * tangent direction, different length); else C⁰; else 'none' (the pieces do not even meet).
+ */
+export function continuityClass(report: ContinuityReport): ContinuityClass {
+  return report.c2 ? 'C2' : report.c1 ? 'C1' : report.g1 ? 'G1' : report.c0 ? 'C0' : 'none';
+}

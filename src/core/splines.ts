@@ -98,33 +98,13 @@ export interface CatmullRomOptions {
  * the middle spacing, as three.js does (with its own threshold 1e-4), so no NaN can arise.
  */
 export function catmullRom(points: readonly ReadonlyVec[], options: CatmullRomOptions = {}): Spline {
-  assertOptions(options);
-  const closed = readBoolean('options.closed', options.closed);
+  const { closed, ends } = readCatmullRomOptions(options);
   const alpha = options.alpha ?? 0;
   assertFinite('options.alpha', alpha);
   if (alpha < 0 || alpha > 1) throw new RangeError(`options.alpha must be in [0, 1], got ${alpha}`);
-  const ends = options.ends ?? 'reflect';
-  if (ends !== 'reflect' && ends !== 'duplicate' && ends !== 'none') {
-    throw new RangeError(`options.ends must be 'duplicate', 'reflect' or 'none', got ${String(ends)}`);
-  }
-  const n = points.length;
-  const dim = assertPoints('points', points, !closed && ends === 'none' ? 4 : 2);
-
-  // The neighbour sequence: segment s uses ext[s … s + 3] and runs from ext[s + 1] to ext[s + 2].
-  let ext: ReadonlyVec[];
-  if (closed) {
-    ext = [points[n - 1], ...points, points[0], points[1 % n]];
-  } else if (ends === 'none') {
-    ext = [...points];
-  } else {
-    const first = new Array<number>(dim);
-    const last = new Array<number>(dim);
-    for (let j = 0; j < dim; j++) {
-      first[j] = ends === 'reflect' ? 2 * points[0][j] - points[1][j] : points[0][j];
-      last[j] = ends === 'reflect' ? 2 * points[n - 1][j] - points[n - 2][j] : points[n - 1][j];
-    }
-    ext = [first, ...points, last];
-  }
+  assertPoints('points', points, !closed && ends === 'none' ? 4 : 2);
+  const { sequence: ext } = neighbourSequence(points, closed, ends);
+  const dim = points[0].length;
   const segs = ext.length - 3;
   const coefficients = new Float64Array(4 * segs * dim);
   for (let s = 0; s < segs; s++) {
@@ -148,6 +128,74 @@ export function catmullRom(points: readonly ReadonlyVec[], options: CatmullRomOp
     }
   }
   return new PiecewiseCubic(dim, segs, closed, coefficients);
+}
+
+function readCatmullRomOptions(options: CatmullRomOptions): { closed: boolean; ends: CatmullRomEnds } {
+  assertOptions(options);
+  const closed = readBoolean('options.closed', options.closed);
+  const ends = options.ends ?? 'reflect';
+  if (ends !== 'reflect' && ends !== 'duplicate' && ends !== 'none') {
+    throw new RangeError(`options.ends must be 'duplicate', 'reflect' or 'none', got ${String(ends)}`);
+  }
+  return { closed, ends };
+}
+
+/** The neighbour sequence of a Catmull-Rom curve; see catmullRomSequence. Inputs already checked. */
+function neighbourSequence(points: readonly ReadonlyVec[], closed: boolean, ends: CatmullRomEnds): CatmullRomSequence {
+  const n = points.length;
+  const dim = points[0].length;
+  if (closed) return { sequence: [points[n - 1], ...points, points[0], points[1 % n]], offset: 1 };
+  if (ends === 'none') return { sequence: [...points], offset: 0 };
+  const first = new Array<number>(dim);
+  const last = new Array<number>(dim);
+  for (let j = 0; j < dim; j++) {
+    first[j] = ends === 'reflect' ? 2 * points[0][j] - points[1][j] : points[0][j];
+    last[j] = ends === 'reflect' ? 2 * points[n - 1][j] - points[n - 2][j] : points[n - 1][j];
+  }
+  return { sequence: [first, ...points, last], offset: 1 };
+}
+
+/** The points a Catmull-Rom curve actually blends, with the virtual or wrapped neighbours at the ends. */
+export interface CatmullRomSequence {
+  /**
+   * Segment s blends sequence[s … s + 3] (the slide's Pᵢ₋₁, Pᵢ, Pᵢ₊₁, Pᵢ₊₂) and runs from sequence[s + 1] to
+   * sequence[s + 2]. Entries are the input arrays themselves, except the virtual end points (new arrays).
+   */
+  readonly sequence: readonly ReadonlyVec[];
+  /** sequence[offset + i] is points[i]: 1 with virtual or wrapped ends, 0 for ends 'none'. */
+  readonly offset: 0 | 1;
+}
+
+/**
+ * The neighbour sequence catmullRom builds its segments from (same options, same checks): closed loops
+ * wrap (Pₙ₋₁ before P₀, P₀ and P₁ after Pₙ₋₁); 'reflect' adds P₋₁ = 2P₀ − P₁ and Pₙ = 2Pₙ₋₁ − Pₙ₋₂;
+ * 'duplicate' repeats P₀ and Pₙ₋₁; 'none' adds nothing. Widgets draw the virtual points from it and
+ * label the four points of the segment under Q(t).
+ */
+export function catmullRomSequence(points: readonly ReadonlyVec[], options: Omit<CatmullRomOptions, 'alpha'> = {}): CatmullRomSequence {
+  const { closed, ends } = readCatmullRomOptions(options);
+  assertPoints('points', points, !closed && ends === 'none' ? 4 : 2);
+  return neighbourSequence(points, closed, ends);
+}
+
+/**
+ * The lecture's tangent rule p′ᵢ = (pᵢ₊₁ − pᵢ₋₁)/2 at every point, with the neighbours of
+ * catmullRomSequence (so hermiteSpline(points, catmullRomTangents(points)) is the uniform catmullRom
+ * with 'reflect' ends). With ends 'none' the first and last point have no neighbour on one side: null.
+ */
+export function catmullRomTangents(points: readonly ReadonlyVec[], options?: { closed?: boolean; ends?: 'reflect' | 'duplicate' }): number[][];
+export function catmullRomTangents(points: readonly ReadonlyVec[], options?: Omit<CatmullRomOptions, 'alpha'>): (number[] | null)[];
+export function catmullRomTangents(points: readonly ReadonlyVec[], options: Omit<CatmullRomOptions, 'alpha'> = {}): (number[] | null)[] {
+  const { sequence, offset } = catmullRomSequence(points, options);
+  const dim = points[0].length;
+  return points.map((_, i) => {
+    const k = i + offset;
+    if (k < 1 || k + 1 >= sequence.length) return null;
+    const prev = sequence[k - 1], next = sequence[k + 1];
+    const v = new Array<number>(dim);
+    for (let j = 0; j < dim; j++) v[j] = (next[j] - prev[j]) / 2;
+    return v;
+  });
 }
 
 /** A natural spline also knows its knots (e.g. keyframe times). */
