@@ -45,6 +45,10 @@ export class ParameterControl {
   readonly playButton: HTMLButtonElement;
   readonly actions: Required<Pick<ActionHandlers, 'play' | 'tBack' | 'tForward' | 'next' | 'prev' | 'goto' | 'reset'>>;
   private readonly initial: number;
+  /** The range; fixed unless the widget calls setRange (a spline's u ∈ [0, segmentCount] as points come and go). */
+  private min: number;
+  private max: number;
+  private duration: number;
 
   constructor(
     scope: Scope,
@@ -52,15 +56,18 @@ export class ParameterControl {
     private readonly options: ParameterOptions,
   ) {
     const span = options.max - options.min;
+    this.min = options.min;
+    this.max = options.max;
+    this.duration = options.duration ?? 3;
     this.initial = options.get();
     this.animator = new Animator(
       scope,
       (dt) => {
-        const v = options.get() + (dt / (options.duration ?? 3)) * span;
-        if (v <= options.max) this.setRaw(v);
-        else if (options.loop ?? true) this.setRaw(options.min);
+        const v = options.get() + (dt / this.duration) * (this.max - this.min);
+        if (v <= this.max) this.setRaw(v);
+        else if (options.loop ?? true) this.setRaw(this.min);
         else {
-          this.setRaw(options.max);
+          this.setRaw(this.max);
           this.animator.pause();
         }
       },
@@ -93,9 +100,23 @@ export class ParameterControl {
     };
   }
 
+  /**
+   * A new range (and optionally the seconds one pass takes): for a parameter whose extent depends on the
+   * state, e.g. u ∈ [0, segmentCount] of a spline whose points are added and removed. The widget clamps its
+   * own value; the ',' ';' and deck steps stay what the options gave (pass keyStep and deckStep then).
+   */
+  setRange(min: number, max: number, duration?: number): void {
+    if (duration !== undefined) this.duration = duration;
+    if (min === this.min && max === this.max) return;
+    this.min = min;
+    this.max = max;
+    this.slider.setRange(min, max);
+  }
+
   /** Clamp to [min, max] and round to the slider's step. */
   round(v: number): number {
-    const { min, max, step } = this.options;
+    const { min, max } = this;
+    const { step } = this.options;
     const r = Math.round((v - min) / step) * step + min;
     // Rounding again to the step's decimals removes the binary residue of the multiplication.
     const decimals = Math.max(0, Math.ceil(-Math.log10(step)) + 1);
@@ -114,12 +135,12 @@ export class ParameterControl {
 
   /** Animation frames move the value without the slider's rounding, so slow playback stays smooth. */
   private setRaw(v: number): void {
-    this.options.set(Math.min(this.options.max, Math.max(this.options.min, v)));
+    this.options.set(Math.min(this.max, Math.max(this.min, v)));
   }
 
   /** For a HandleSpec's `nudge`: → and ↑ step forward, ← and ↓ back, by the modifier's step. */
   readonly nudge = (dx: number, dy: number, step: KeyStep): void => {
-    const span = this.options.max - this.options.min;
+    const span = this.max - this.min;
     const steps = this.options.nudgeSteps ?? { normal: 0.01 * span, coarse: 0.1 * span, fine: 0.001 * span };
     this.setValue(this.options.get() + Math.sign(dx + dy) * steps[step]);
   };

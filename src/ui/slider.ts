@@ -47,6 +47,12 @@ export class Slider {
     this.element.append(name, this.input, this.output);
   }
 
+  /** Change the range (the value is re-shown: the browser clamps the thumb into the new range). */
+  setRange(min: number, max: number): void {
+    this.input.min = String(min);
+    this.input.max = String(max);
+  }
+
   set(value: number): void {
     const text = value.toFixed(this.digits);
     if (this.output.textContent === text) return;
