@@ -1,0 +1,521 @@
+import {
+  HERMITE,
+  catmullRom,
+  catmullRomSequence,
+  nearestParameter,
+  selfIntersections,
+  type CatmullRomEnds,
+  type ReadonlyVec,
+  type SelfIntersection,
+  type Spline,
+} from '../../core';
+import { Grid2D } from '../../render/grid';
+import { Arrow, Disc } from '../../render/marks';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { button, checkbox, choice, setRichText } from '../../ui/controls';
+import { Formula } from '../../ui/formula';
+import { HandleLayer, type Handle, type HandleSpec } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { caption, viewHost, widgetLayout } from '../../ui/layout';
+import { ParameterControl } from '../../ui/parameter';
+import { PointList } from '../../ui/point-list';
+import { Store } from '../../ui/store';
+import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
+import { bool, choice as choiceField, int, num, points2, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+const MIN_POINTS = 4; // a segment blends Pᵢ₋₁ … Pᵢ₊₂, and the slide's end rule needs 4 points for one segment
+const MAX_POINTS = 12;
+const PARAMS = ['uniform', 'centripetal', 'chordal'] as const;
+type Param = (typeof PARAMS)[number];
+const ALPHA: Record<Param, number> = { uniform: 0, centripetal: 0.5, chordal: 1 };
+const ENDS = ['none', 'duplicate', 'reflect'] as const;
+
+/**
+ * The slide's picture: an open spline through six points whose first and last are not reached (the
+ * slide's end rule), u on the second segment, the tangent construction at P2.
+ */
+const DEFAULT_POINTS = [
+  [-7, -2],
+  [-4.5, 1.5],
+  [-1.5, -1.2],
+  [1.5, 2],
+  [4.5, -1.5],
+  [7, 1],
+];
+
+/**
+ * "Why centripetal?": a hairpin. The curve comes from the far right to P1, takes one short step on to P2 and
+ * goes back to the far right. The uniform tangents at P1 and P2, halves of the long chords P0P2 and P1P3,
+ * are over three times the short chord P1P2, so the uniform segment P1→P2 overshoots and crosses itself;
+ * the centripetal one cannot (Yuksel, Schaefer and Keyser 2011).
+ */
+const PRESET_POINTS = [
+  [6, -2.6],
+  [-4.6, -1.9],
+  [-5.9, -1.9],
+  [6, 2.4],
+  [1.5, -2.5],
+];
+
+const schema = {
+  points: points2(DEFAULT_POINTS, { minCount: MIN_POINTS, maxCount: MAX_POINTS, min: -50, max: 50 }),
+  param: choiceField(PARAMS, 'uniform'),
+  ends: choiceField(ENDS, 'none'),
+  closed: bool(false),
+  /** The other two parametrisations drawn thin, for comparison. */
+  compare: bool(false),
+  /** The spline parameter: segment ⌊u⌋, local t = u − ⌊u⌋ (clamped to the segment count). */
+  u: num(1.35, { min: 0, max: MAX_POINTS }),
+  /** The point whose tangent construction is drawn (the focused or last dragged one). */
+  focus: int(2, 0, MAX_POINTS - 1),
+};
+
+type CatmullState = StateOf<typeof schema>;
+
+const SAMPLES_PER_SEGMENT = 48;
+const MAX_SAMPLES = MAX_POINTS * SAMPLES_PER_SEGMENT + 1;
+const MAX_CROSSINGS = 6;
+const UNIFORM_CELLS = ['i', 't3', 't2', 't1', 'g00', 'g01', 'g10', 'g11', 'g20', 'g21', 'g30', 'g31', 'qx', 'qy'] as const;
+const HERMITE_CELLS = ['hi', 'ht3', 'ht2', 'ht1', 'h00', 'h01', 'h10', 'h11', 'h20', 'h21', 'h30', 'h31', 'hqx', 'hqy'] as const;
+const RULE_CELLS = ['ti', 'tnext', 'tprev', 'tx', 'ty'] as const;
+const CURVE_TANGENT_CELLS = ['qi', 'qdx', 'qdy'] as const;
+
+/** The spline of a state (the one place the options are read). */
+function splineOf(st: Pick<CatmullState, 'points' | 'closed' | 'ends'>, param: Param): Spline {
+  return catmullRom(st.points, { alpha: ALPHA[param], closed: st.closed, ends: st.ends as CatmullRomEnds });
+}
+
+function segmentCountOf(st: Pick<CatmullState, 'points' | 'closed' | 'ends'>): number {
+  const n = st.points.length;
+  return st.closed ? n : st.ends === 'none' ? n - 3 : n - 1;
+}
+
+/** Keep u and the focused point inside what the current points allow. */
+function normalised(st: CatmullState): CatmullState {
+  const segs = segmentCountOf(st);
+  const u = Math.min(Math.max(st.u, 0), segs);
+  const focus = Math.min(st.focus, st.points.length - 1);
+  return u === st.u && focus === st.focus ? st : { ...st, u, focus };
+}
+
+export default defineWidget({
+  id: 'catmull-rom',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    const store = new Store<CatmullState>(normalised(ctx.initial));
+    /** Every change goes through here, so u and focus always fit the points. */
+    const apply = (patch: Partial<CatmullState>) => store.set(normalised({ ...store.state, ...patch }));
+    const areas = widgetLayout(scope, host, 'catmull-rom', ['controls', 'main', 'formula', 'caption']);
+    const paramName: Record<Param, string> = { uniform: s.nameUniform, centripetal: s.nameCentripetal, chordal: s.nameChordal };
+    const paramColor: Record<Param, string> = { uniform: theme.symbol.v1, centripetal: theme.symbol.N, chordal: theme.symbol.a };
+    const swatch = (color: string) => `$\\textcolor{${color}}{\\rule{0.9em}{0.3em}}$`;
+
+    // ---- The spline view -------------------------------------------------------------------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '2d',
+      label: s.viewLabel,
+      bounds: { xmin: -8, xmax: 8, ymin: -3.4, ymax: 3.4 },
+      panZoom: true,
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new Grid2D(view, theme);
+    const polygon = new ThickLine(view, MAX_POINTS + 1, { color: theme.symbol.ghost, width: 1.5, opacity: 0.45 });
+    const polygonFlat = new Float32Array((MAX_POINTS + 1) * 2);
+    const segmentGlow = new ThickLine(view, SAMPLES_PER_SEGMENT + 1, { color: theme.symbol.q, width: theme.curveWidth * 3, opacity: 0.22, renderOrder: 1 });
+    const curve = new ThickLine(view, MAX_SAMPLES, { color: theme.curve, width: theme.curveWidth, renderOrder: 3 });
+    const others = PARAMS.map((p) => new ThickLine(view, MAX_SAMPLES, { color: paramColor[p], width: theme.auxWidth, renderOrder: 2 }));
+    const samples = new Float32Array(MAX_SAMPLES * 2);
+    const otherSamples = new Float32Array(MAX_SAMPLES * 2);
+    const glowSamples = new Float32Array((SAMPLES_PER_SEGMENT + 1) * 2);
+    // The tangent construction: the chord Pᵢ₋₁ → Pᵢ₊₁, its half placed at Pᵢ, and (α > 0) the curve's own tangent.
+    const chordArrow = new Arrow(view, theme.symbol.v0, theme.auxWidth - 0.5, 10);
+    const ruleArrow = new Arrow(view, theme.symbol.v0, theme.auxWidth + 0.5);
+    const curveTangentArrow = new Arrow(view, theme.symbol.v1, theme.auxWidth);
+    const chordLabel = new Label(view, '\\mathbf{p}_{i+1} - \\mathbf{p}_{i-1}', { color: theme.symbol.v0, offset: [8, -14] });
+    const ruleLabel = new Label(view, "\\mathbf{p}'_i", { color: theme.symbol.v0, offset: [10, -12] });
+    const virtualDiscs = [0, 1].map(() => new Disc(view, theme.symbol.ghost, theme.handleRadius * 0.75, { hollow: true }));
+    const virtualLegs = [0, 1].map(() => new ThickLine(view, 2, { color: theme.symbol.ghost, width: 1.5, opacity: 0.7 }));
+    const virtualLabels = [0, 1].map((k) => new Label(view, k === 0 ? 'P_{-1}' : 'P_n', { color: theme.symbol.ghost, offset: [10, 14] }));
+    const crossingDiscs = Array.from({ length: MAX_CROSSINGS }, () => new Disc(view, theme.cursor, theme.handleRadius * 1.5, { hollow: true }));
+    const pointLabels = Array.from({ length: MAX_POINTS }, (_, i) => new Label(view, `P_{${i}}`, { color: theme.text, offset: [12, -14] }));
+    const qLabel = new Label(view, '\\mathbf{Q}(t)', { color: theme.symbol.q, offset: [12, 16] });
+
+    // ---- Controls ----------------------------------------------------------------------------------
+    const paramChoice = choice(scope, areas.controls, s.paramLegend, PARAMS.map((p) => ({ value: p, label: s[p] })), store.state.param as Param, (v) => apply({ param: v }));
+    const endsChoice = choice(
+      scope,
+      areas.controls,
+      s.endsLegend,
+      [
+        { value: 'none', label: s.endsNone },
+        { value: 'duplicate', label: s.endsDuplicate },
+        { value: 'reflect', label: s.endsReflect },
+      ],
+      store.state.ends as CatmullRomEnds,
+      (v) => apply({ ends: v }),
+    );
+    const closedToggle = checkbox(scope, areas.controls, s.closed, store.state.closed, (v) => apply({ closed: v }));
+    const compareToggle = checkbox(scope, areas.controls, s.compare, store.state.compare, (v) => apply({ compare: v }));
+    const param = new ParameterControl(scope, areas.controls, {
+      tex: 'u',
+      label: s.uLabel,
+      playLabel: s.play,
+      min: 0,
+      max: segmentCountOf(store.state),
+      step: 0.001,
+      digits: 3,
+      keyStep: 0.1,
+      deckStep: 0.5,
+      nudgeSteps: { normal: 0.05, coarse: 0.25, fine: 0.005 },
+      duration: 1.5 * segmentCountOf(store.state), // 1.5 s per segment
+      get: () => store.state.u,
+      set: (u) => apply({ u }),
+      testMode: ctx.testMode,
+    });
+    const initial = store.state;
+    button(scope, areas.controls, s.preset, () => apply({ points: PRESET_POINTS.map((p) => [...p]), param: 'uniform', ends: 'none', closed: false, compare: true, u: 1.5, focus: 1 }), s.presetLabel);
+    button(scope, areas.controls, s.reset, () => apply(initial), s.resetLabel);
+
+    // ---- Handles: the points (a list), then Q(t) ------------------------------------------------------
+    const layer = new HandleLayer(view, theme);
+    const focusWatched = new WeakSet<Handle>();
+    const list = new PointList(view, layer, {
+      name: 'P',
+      label: (i) => fill(s.point, { i }),
+      color: (i) => theme.controlPoints[i % theme.controlPoints.length],
+      minCount: MIN_POINTS,
+      maxCount: MAX_POINTS,
+      insert: 'nearest',
+      closed: () => store.state.closed,
+      get: () => store.state.points,
+      set: (points) => apply({ points }),
+      onDrag: (i) => {
+        if (i !== null) apply({ focus: i });
+      },
+      buttonHost: areas.controls,
+      lang: ctx.lang,
+    });
+    let spline: Spline = splineOf(store.state, store.state.param as Param);
+    const q = [0, 0];
+    const qSpec: HandleSpec = {
+      name: 'q',
+      label: s.q,
+      color: theme.symbol.q,
+      layer: 0,
+      get: () => q,
+      set: (p) => apply({ u: nearestParameter(spline, p) }),
+      nudge: param.nudge,
+    };
+    let qHandle = layer.add(qSpec);
+    /** Focus on a point chooses it for the tangent construction; Q(t) stays last in the Tab order. */
+    function syncHandles(): void {
+      list.sync();
+      for (let i = 0; i < list.count; i++) {
+        const h = list.handle(i)!;
+        if (focusWatched.has(h)) continue;
+        focusWatched.add(h);
+        h.proxy.addEventListener('focus', () => apply({ focus: i }));
+      }
+      const last = list.handle(list.count - 1);
+      if (last && qHandle.proxy.compareDocumentPosition(last.proxy) & Node.DOCUMENT_POSITION_FOLLOWING) {
+        layer.remove(qHandle);
+        qHandle = layer.add(qSpec);
+      }
+    }
+
+    // ---- Formulas: the segment under Q(t), and the tangent at the chosen point ------------------------------
+    const status = document.createElement('p');
+    status.className = 'ib-cr-status';
+    areas.formula.appendChild(status);
+    scope.node(status);
+    const gCells = (prefix: string) => texCellMatrix(prefix, 4, 2);
+    const uniformFormula = new Formula(
+      scope,
+      areas.formula,
+      [
+        '\\begin{aligned}',
+        `\\mathbf{Q}(t) &= \\tfrac12 \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot M_{CR} \\cdot \\begin{bmatrix} \\mathbf{p}_{i-1} & \\mathbf{p}_i & \\mathbf{p}_{i+1} & \\mathbf{p}_{i+2} \\end{bmatrix}^T, \\quad i = ${texCell('i')} \\\\[2pt]`,
+        `&= \\tfrac12 \\begin{bmatrix} ${texCell('t3')} & ${texCell('t2')} & ${texCell('t1')} & 1 \\end{bmatrix} \\cdot ${texMatrix(CR_PRINTED)} \\cdot ${gCells('g')} = \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix}`,
+        '\\end{aligned}',
+      ].join(' '),
+      UNIFORM_CELLS,
+      { label: s.formulaUniformLabel },
+    );
+    const hermiteFormula = new Formula(
+      scope,
+      areas.formula,
+      [
+        '\\begin{aligned}',
+        `\\mathbf{Q}(t) &= \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot M_H \\cdot \\begin{bmatrix} \\mathbf{p}_i & \\mathbf{p}_{i+1} & \\mathbf{m}_i & \\mathbf{m}_{i+1} \\end{bmatrix}^T, \\quad i = ${texCell('hi')} \\\\[2pt]`,
+        `&= \\begin{bmatrix} ${texCell('ht3')} & ${texCell('ht2')} & ${texCell('ht1')} & 1 \\end{bmatrix} \\cdot ${texMatrix(HERMITE)} \\cdot ${gCells('h')} = \\begin{bmatrix} ${texCell('hqx')} & ${texCell('hqy')} \\end{bmatrix}`,
+        '\\end{aligned}',
+      ].join(' '),
+      HERMITE_CELLS,
+      { label: s.formulaHermiteLabel },
+    );
+    const note = document.createElement('p');
+    note.className = 'ib-cr-note';
+    areas.formula.appendChild(note);
+    scope.node(note);
+    const tangentFormula = new Formula(
+      scope,
+      areas.formula,
+      `\\textcolor{${theme.symbol.v0}}{\\mathbf{p}'_{${texCell('ti')}}} = \\tfrac12\\,(\\mathbf{p}_{${texCell('tnext')}} - \\mathbf{p}_{${texCell('tprev')}}) = (${texCell('tx')},\\ ${texCell('ty')})`,
+      RULE_CELLS,
+      { label: s.tangentLabel, display: false },
+    );
+    const curveTangentFormula = new Formula(
+      scope,
+      areas.formula,
+      `\\textcolor{${theme.symbol.v1}}{\\mathbf{Q}'(u_{${texCell('qi')}})} = (${texCell('qdx')},\\ ${texCell('qdy')})`,
+      CURVE_TANGENT_CELLS,
+      { label: s.curveTangentLabel, display: false },
+    );
+    const tangentStatus = document.createElement('p');
+    tangentStatus.className = 'ib-cr-status';
+    areas.formula.appendChild(tangentStatus);
+    scope.node(tangentStatus);
+    const { warning } = caption(areas.caption, s.caption);
+
+    // ---- One update from the state to every view ----------------------------------------------------------
+    const dq = [0, 0];
+    const tip = [0, 0];
+    const chordTip = [0, 0];
+    const coefficients: number[][] = [[0, 0], [0, 0], [0, 0], [0, 0]];
+    let crossings: SelfIntersection[] = [];
+    const otherCrossings: Partial<Record<Param, number>> = {};
+    let tangent: number[] | null = null;
+    let curveTangent: number[] | null = null;
+    let segment = 0;
+    let sampleCount = 0;
+    let sequence: readonly ReadonlyVec[] = [];
+    let offset = 0;
+    const tangentTip = [0, 0];
+
+    function update(st: CatmullState, prev?: CatmullState): void {
+      const geometry = !prev || prev.points !== st.points || prev.closed !== st.closed || prev.ends !== st.ends;
+      const shape = geometry || prev.param !== st.param;
+      const n = st.points.length;
+      const segs = segmentCountOf(st);
+      const current = st.param as Param;
+      if (geometry) ({ sequence, offset } = catmullRomSequence(st.points, { closed: st.closed, ends: st.ends as CatmullRomEnds }));
+      if (shape) {
+        spline = splineOf(st, current);
+        sampleCount = segs * SAMPLES_PER_SEGMENT + 1;
+        spline.sampleInto(samples, sampleCount);
+        curve.setPoints(samples, sampleCount, 2);
+        crossings = selfIntersections(spline);
+        for (let k = 0; k < MAX_CROSSINGS; k++) {
+          crossingDiscs[k].visible = k < crossings.length;
+          if (k < crossings.length) crossingDiscs[k].setPosition(crossings[k].point);
+        }
+        setRichText(warning, crossings.length ? fill(s.loops, { list: [...new Set(crossings.map((c) => c.segment + 1))].join(', ') }) : '');
+      }
+      if (shape || prev.compare !== st.compare) {
+        const notes: string[] = [];
+        for (const p of PARAMS) delete otherCrossings[p];
+        PARAMS.forEach((p, k) => {
+          const shown = st.compare && p !== current;
+          others[k].visible = shown;
+          if (!shown) return;
+          const other = splineOf(st, p);
+          other.sampleInto(otherSamples, sampleCount);
+          others[k].setPoints(otherSamples, sampleCount, 2);
+          otherCrossings[p] = selfIntersections(other).length;
+          notes.push(`${swatch(paramColor[p])} ${fill(otherCrossings[p] ? s.compareLoops : s.compareClean, { name: paramName[p] })}`);
+        });
+        // α > 0: say why the formula is in Hermite form; with the comparison, which curves loop.
+        const parts: string[] = [];
+        if (current !== 'uniform') parts.push(fill(s.nonUniformNote, { alpha: current === 'centripetal' ? '\\tfrac12' : '1' }));
+        if (st.compare) parts.push(fill(s.compareLegend, { others: notes.join('; ') }));
+        setRichText(note, parts.join(' '));
+      }
+      if (geometry) {
+        // The control polygon (closed loops close it), the virtual end points.
+        for (let i = 0; i < n; i++) polygonFlat.set(st.points[i], 2 * i);
+        if (st.closed) polygonFlat.set(st.points[0], 2 * n);
+        polygon.setPoints(polygonFlat, st.closed ? n + 1 : n, 2);
+        const virtual = !st.closed && st.ends !== 'none';
+        for (let k = 0; k < 2; k++) {
+          virtualDiscs[k].visible = virtual;
+          virtualLegs[k].visible = virtual;
+          virtualLabels[k].visible = virtual;
+          if (!virtual) continue;
+          const at = k === 0 ? sequence[0] : sequence[sequence.length - 1];
+          virtualDiscs[k].setPosition(at);
+          virtualLegs[k].setSegment(k === 0 ? st.points[0] : st.points[n - 1], at);
+          virtualLabels[k].setPosition(at);
+        }
+        for (let i = 0; i < MAX_POINTS; i++) {
+          pointLabels[i].visible = i < n;
+          if (i < n) pointLabels[i].setPosition(st.points[i]);
+        }
+        syncHandles();
+        param.setRange(0, segs, 1.5 * segs);
+      }
+
+      // The segment under Q(t): its four blended points, in the matrix (uniform) or Hermite (α > 0) form.
+      segment = Math.min(Math.floor(st.u), segs - 1);
+      const t = st.u - segment;
+      spline.point(st.u, q);
+      qLabel.setPosition(q);
+      if (shape || segment !== Math.min(Math.floor(prev.u), segs - 1)) {
+        // From the segment's own power form, so the last sample is its end (a closed loop wraps u there).
+        const [a, b, c, d] = spline.segmentCoefficients(segment, coefficients);
+        for (let k = 0; k <= SAMPLES_PER_SEGMENT; k++) {
+          const tk = k / SAMPLES_PER_SEGMENT;
+          for (let j = 0; j < 2; j++) glowSamples[2 * k + j] = ((a[j] * tk + b[j]) * tk + c[j]) * tk + d[j];
+        }
+        segmentGlow.setPoints(glowSamples, SAMPLES_PER_SEGMENT + 1, 2);
+        const name = (k: number) => pointName(k, offset, n, st.closed, st.ends as CatmullRomEnds, s);
+        const blend = [0, 1, 2, 3].map((k) => name(segment + k)).join(', ');
+        setRichText(status, fill(s.segment, { s: segment + 1, n: segs, from: indexOf(segment + 1, offset, n, st.closed), to: indexOf(segment + 2, offset, n, st.closed), blend }));
+      }
+      const uniform = current === 'uniform';
+      uniformFormula.element.hidden = !uniform;
+      hermiteFormula.element.hidden = uniform;
+      const i = indexOf(segment + 1, offset, n, st.closed);
+      if (uniform) {
+        uniformFormula.setText('i', String(i));
+        uniformFormula.set('t3', t ** 3, 3);
+        uniformFormula.set('t2', t ** 2, 3);
+        uniformFormula.set('t1', t, 3);
+        for (let r = 0; r < 4; r++) for (let j = 0; j < 2; j++) uniformFormula.set(G_CELLS[r][j], sequence[segment + r][j]);
+        uniformFormula.set('qx', q[0]);
+        uniformFormula.set('qy', q[1]);
+      } else {
+        // m_i = Q′(0) = c and m_{i+1} = Q′(1) = 3a + 2b + c of the segment's power form.
+        const [a, b, c] = spline.segmentCoefficients(segment, coefficients);
+        hermiteFormula.setText('hi', String(i));
+        hermiteFormula.set('ht3', t ** 3, 3);
+        hermiteFormula.set('ht2', t ** 2, 3);
+        hermiteFormula.set('ht1', t, 3);
+        for (let j = 0; j < 2; j++) {
+          hermiteFormula.set(H_CELLS[0][j], sequence[segment + 1][j]);
+          hermiteFormula.set(H_CELLS[1][j], sequence[segment + 2][j]);
+          hermiteFormula.set(H_CELLS[2][j], c[j]);
+          hermiteFormula.set(H_CELLS[3][j], 3 * a[j] + 2 * b[j] + c[j]);
+        }
+        hermiteFormula.set('hqx', q[0]);
+        hermiteFormula.set('hqy', q[1]);
+      }
+
+      // The tangent construction at the chosen point Pᵢ: Pᵢ₋₁ → Pᵢ₊₁, and its half at Pᵢ.
+      const f = st.focus;
+      const k = f + offset;
+      const has = k >= 1 && k + 1 < sequence.length;
+      chordArrow.visible = has;
+      ruleArrow.visible = has;
+      chordLabel.visible = has;
+      ruleLabel.visible = has;
+      curveTangentArrow.visible = has && !uniform;
+      tangentFormula.element.hidden = !has;
+      curveTangentFormula.element.hidden = !has || uniform;
+      tangent = null;
+      curveTangent = null;
+      if (has) {
+        const before = sequence[k - 1], after = sequence[k + 1], at = st.points[f];
+        tangent = [(after[0] - before[0]) / 2, (after[1] - before[1]) / 2];
+        chordArrow.set(before, after);
+        chordTip[0] = (before[0] + after[0]) / 2;
+        chordTip[1] = (before[1] + after[1]) / 2;
+        chordLabel.setPosition(chordTip);
+        tip[0] = at[0] + tangent[0];
+        tip[1] = at[1] + tangent[1];
+        ruleArrow.set(at, tip);
+        ruleLabel.setPosition(tip);
+        // Pᵢ sits at u = k − 1 (the start of the segment it begins; the end of the last one).
+        spline.derivative(k - 1, 1, dq);
+        curveTangent = [dq[0], dq[1]];
+        tangentTip[0] = at[0] + dq[0];
+        tangentTip[1] = at[1] + dq[1];
+        curveTangentArrow.set(at, tangentTip);
+        tangentFormula.setText('ti', String(f));
+        tangentFormula.setText('tnext', String(indexOf(k + 1, offset, n, st.closed)));
+        tangentFormula.setText('tprev', String(indexOf(k - 1, offset, n, st.closed)));
+        tangentFormula.set('tx', tangent[0]);
+        tangentFormula.set('ty', tangent[1]);
+        curveTangentFormula.setText('qi', String(f));
+        curveTangentFormula.set('qdx', dq[0]);
+        curveTangentFormula.set('qdy', dq[1]);
+      }
+      setRichText(
+        tangentStatus,
+        !has ? (f === 0 ? s.noTangentStart : fill(s.noTangentEnd, { i: f, j: n - 2 })) : uniform ? '' : fill(s.tangentNote, { ruleSwatch: swatch(theme.symbol.v0), curveSwatch: swatch(theme.symbol.v1), param: paramName[current] }),
+      );
+
+      paramChoice.set(current);
+      endsChoice.set(st.ends as CatmullRomEnds);
+      (endsChoice.element as HTMLFieldSetElement).disabled = st.closed;
+      closedToggle.set(st.closed);
+      compareToggle.set(st.compare);
+      param.sync(st.u);
+      view.invalidate();
+    }
+
+    update(store.state);
+    scope.onDispose(
+      store.subscribe((st, prev) => {
+        update(st, prev);
+        ctx.changed();
+      }),
+    );
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => apply(patch),
+      actions: {
+        ...param.actions,
+        resetView: () => view.resetView(),
+        resetState: () => apply(initial),
+      },
+      probe: () => ({
+        sampleCount,
+        samples: Array.from(samples.subarray(0, 2 * sampleCount)),
+        segmentCount: spline.segmentCount,
+        segment,
+        q: [...q],
+        tangent,
+        curveTangent,
+        crossings: crossings.map((c) => ({ segment: c.segment, point: [...c.point] })),
+        otherCrossings: { ...otherCrossings },
+        handles: list.count,
+      }),
+    };
+  },
+});
+
+/** The slide's matrix without its ½ (the formula prints the ½ in front, as the slide does). */
+const CR_PRINTED = [
+  [-1, 3, -3, 1],
+  [2, -5, 4, -1],
+  [-1, 0, 1, 0],
+  [0, 2, 0, 0],
+];
+const G_CELLS = [['g00', 'g01'], ['g10', 'g11'], ['g20', 'g21'], ['g30', 'g31']] as const;
+const H_CELLS = [['h00', 'h01'], ['h10', 'h11'], ['h20', 'h21'], ['h30', 'h31']] as const;
+
+/** The point index of neighbour-sequence entry k: wrapped on a closed loop, −1 or n for a virtual end point. */
+function indexOf(k: number, offset: number, n: number, closed: boolean): number {
+  const j = k - offset;
+  return closed ? ((j % n) + n) % n : j;
+}
+
+/** TeX-bearing name of sequence entry k for the segment caption: P₃, or the virtual P₋₁ = 2P₀ − P₁. */
+function pointName(k: number, offset: number, n: number, closed: boolean, ends: CatmullRomEnds, s: (typeof STRINGS)['en']): string {
+  const j = indexOf(k, offset, n, closed);
+  if (j >= 0 && j < n) return fill(s.wrapped, { k: j });
+  const first = j < 0;
+  const virtual = j;
+  const a = first ? 0 : n - 1;
+  const b = first ? 1 : n - 2;
+  return fill(ends === 'reflect' ? s.virtualReflect : s.virtualDuplicate, { k: virtual, a, b });
+}
