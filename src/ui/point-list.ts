@@ -27,6 +27,8 @@ export interface PointListOptions {
   readonly hollow?: boolean;
   /** Drag start (the index) and end (null): a widget highlights what the point influences. */
   readonly onDrag?: (index: number | null) => void;
+  /** A point's handle got the keyboard focus (Tab, click, a new point): a widget shows what belongs to it. */
+  readonly onFocus?: (index: number) => void;
   /** Where the "Add point" button goes (omit for none; double-click and the keyboard still work). */
   readonly buttonHost?: HTMLElement;
   readonly lang: Lang;
@@ -135,6 +137,7 @@ export class PointList {
     // The button takes the focus when clicked: remember which point had it.
     handle.proxy.addEventListener('focus', () => {
       this.lastFocused = i;
+      o.onFocus?.(i);
     });
     return handle;
   }

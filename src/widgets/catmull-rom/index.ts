@@ -15,7 +15,7 @@ import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
 import { button, checkbox, choice, setRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
-import { HandleLayer, type Handle, type HandleSpec } from '../../ui/handles';
+import { HandleLayer, type HandleSpec } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
 import { caption, viewHost, widgetLayout } from '../../ui/layout';
@@ -186,7 +186,6 @@ export default defineWidget({
 
     // ---- Handles: the points (a list), then Q(t) ------------------------------------------------------
     const layer = new HandleLayer(view, theme);
-    const focusWatched = new WeakSet<Handle>();
     const list = new PointList(view, layer, {
       name: 'P',
       label: (i) => fill(s.point, { i }),
@@ -200,6 +199,7 @@ export default defineWidget({
       onDrag: (i) => {
         if (i !== null) apply({ focus: i });
       },
+      onFocus: (i) => apply({ focus: i }),
       buttonHost: areas.controls,
       lang: ctx.lang,
     });
@@ -215,15 +215,9 @@ export default defineWidget({
       nudge: param.nudge,
     };
     let qHandle = layer.add(qSpec);
-    /** Focus on a point chooses it for the tangent construction; Q(t) stays last in the Tab order. */
+    /** New points get handles; Q(t) stays last in the Tab order. */
     function syncHandles(): void {
       list.sync();
-      for (let i = 0; i < list.count; i++) {
-        const h = list.handle(i)!;
-        if (focusWatched.has(h)) continue;
-        focusWatched.add(h);
-        h.proxy.addEventListener('focus', () => apply({ focus: i }));
-      }
       const last = list.handle(list.count - 1);
       if (last && qHandle.proxy.compareDocumentPosition(last.proxy) & Node.DOCUMENT_POSITION_FOLLOWING) {
         layer.remove(qHandle);
