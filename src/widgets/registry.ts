@@ -5,6 +5,7 @@ import { STRINGS as FIXTURE_PARTS } from './fixture-parts/strings';
 import { STRINGS as BEZIER } from './bezier/strings';
 import { STRINGS as BSPLINE } from './bspline/strings';
 import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
+import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
@@ -48,6 +49,7 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },
   { id: 'catmull-rom', chapter: 'catmull-rom', strings: CATMULL_ROM, load: lazy(() => import('./catmull-rom/index')) },
+  { id: 'cubic-compare', chapter: 'cubic-curves', strings: CUBIC_COMPARE, load: lazy(() => import('./cubic-compare/index')) },
   { id: 'fixture-3d', chapter: 'surfaces', strings: FIXTURE_3D, load: lazy(() => import('./fixture-3d/index')), testOnly: true },
   { id: 'fixture-parts', chapter: 'bezier', strings: FIXTURE_PARTS, load: lazy(() => import('./fixture-parts/index')), testOnly: true },
 ];
