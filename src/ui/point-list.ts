@@ -4,6 +4,7 @@ import type { Constraint } from './constraints';
 import { appendRichText } from './controls';
 import type { Handle, HandleLayer } from './handles';
 import { defineStrings, fill, pick, type Lang } from './i18n';
+import { Label } from './labels';
 
 export interface PointListOptions {
   /** Handle names are `${name}${i}` (data-handle="P0", "P1", …). */
@@ -29,6 +30,10 @@ export interface PointListOptions {
   readonly onDrag?: (index: number | null) => void;
   /** A point's handle got the keyboard focus (Tab, click, a new point): a widget shows what belongs to it. */
   readonly onFocus?: (index: number) => void;
+  /** A TeX label beside each point, e.g. `(i) => \`P_{${i}}\``, kept at its point by `sync` (omit for none). */
+  readonly tex?: (i: number) => string;
+  /** Colour of those labels (default: the point's colour). */
+  readonly labelColor?: string;
   /** Where the "Add point" button goes (omit for none; double-click and the keyboard still work). */
   readonly buttonHost?: HTMLElement;
   readonly lang: Lang;
@@ -47,6 +52,7 @@ const STRINGS = defineStrings({
  */
 export class PointList {
   private readonly handles: Handle[] = [];
+  private readonly labels: Label[] = [];
   private readonly status: HTMLElement | null;
   private readonly button: HTMLButtonElement | null;
   private readonly s: (typeof STRINGS)['en'];
@@ -102,13 +108,22 @@ export class PointList {
     return i >= 0 ? i : null;
   }
 
-  /** Match the handles to the state's list (call from the store subscriber): add, remove, renumber. */
+  /** Match the handles (and labels) to the state's list (call from the store subscriber when it changed). */
   sync(): void {
     const list = this.options.get();
     const n = list.length;
     while (this.handles.length < n) this.handles.push(this.makeHandle(this.handles.length));
     while (this.handles.length > n) this.layer.remove(this.handles.pop()!);
     for (let i = 0; i < n; i++) this.handles[i].setLabel(this.options.label(i, n));
+    const tex = this.options.tex;
+    if (tex) {
+      while (this.labels.length < n) {
+        const i = this.labels.length;
+        this.labels.push(new Label(this.view, tex(i), { color: this.options.labelColor ?? this.options.color(i), offset: [12, -14] }));
+      }
+      while (this.labels.length > n) this.labels.pop()!.dispose();
+      for (let i = 0; i < n; i++) this.labels[i].setPosition(list[i]);
+    }
     if (this.button) this.button.disabled = n >= this.options.maxCount;
   }
 

@@ -145,7 +145,6 @@ export default defineWidget({
     const virtualLegs = [0, 1].map(() => new ThickLine(view, 2, { color: theme.symbol.ghost, width: 1.5, opacity: 0.7 }));
     const virtualLabels = [0, 1].map((k) => new Label(view, k === 0 ? 'P_{-1}' : 'P_n', { color: theme.symbol.ghost, offset: [10, 14] }));
     const crossingDiscs = Array.from({ length: MAX_CROSSINGS }, () => new Disc(view, theme.cursor, theme.handleRadius * 1.5, { hollow: true }));
-    const pointLabels = Array.from({ length: MAX_POINTS }, (_, i) => new Label(view, `P_{${i}}`, { color: theme.text, offset: [12, -14] }));
     const qLabel = new Label(view, '\\mathbf{Q}(t)', { color: theme.symbol.q, offset: [12, 16] });
 
     // ---- Controls ----------------------------------------------------------------------------------
@@ -194,6 +193,8 @@ export default defineWidget({
       maxCount: MAX_POINTS,
       insert: 'nearest',
       closed: () => store.state.closed,
+      tex: (i) => `P_{${i}}`,
+      labelColor: theme.text,
       get: () => store.state.points,
       set: (points) => apply({ points }),
       onDrag: (i) => {
@@ -347,10 +348,6 @@ export default defineWidget({
           virtualDiscs[k].setPosition(at);
           virtualLegs[k].setSegment(k === 0 ? st.points[0] : st.points[n - 1], at);
           virtualLabels[k].setPosition(at);
-        }
-        for (let i = 0; i < MAX_POINTS; i++) {
-          pointLabels[i].visible = i < n;
-          if (i < n) pointLabels[i].setPosition(st.points[i]);
         }
         syncHandles();
         param.setRange(0, segs, 1.5 * segs);

@@ -23,7 +23,6 @@ import { View } from '../../render/view';
 import { button, checkbox, setRichText, type Checkbox } from '../../ui/controls';
 import { HandleLayer } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
-import { Label } from '../../ui/labels';
 import { caption, viewHost, widgetLayout } from '../../ui/layout';
 import { PointList } from '../../ui/point-list';
 import { Store } from '../../ui/store';
@@ -158,7 +157,6 @@ export default defineWidget({
     const tangentArrows = Array.from({ length: MAX_POINTS }, () => new Arrow(view, color.hermite, theme.auxWidth - 1, 9));
     const tangentTip = [0, 0];
     const chosenRing = new Disc(view, theme.focus, theme.handleRadius * 1.9, { hollow: true });
-    const pointLabels = Array.from({ length: MAX_POINTS }, (_, i) => new Label(view, `P_{${i}}`, { color: theme.text, offset: [12, -14] }));
 
     // ---- Controls: one toggle per curve (with its colour), the hull, reset, add point ---------------------
     const toggles = {} as Record<Curve | 'hull', Checkbox>;
@@ -171,6 +169,8 @@ export default defineWidget({
       name: 'P',
       label: (i) => fill(s.point, { i }),
       color: () => theme.symbol.control,
+      tex: (i) => `P_{${i}}`,
+      labelColor: theme.text,
       minCount: MIN_POINTS,
       maxCount: MAX_POINTS,
       get: () => store.state.points,
@@ -251,9 +251,7 @@ export default defineWidget({
         const tangents = catmullRomTangents(st.points);
         for (let i = 0; i < MAX_POINTS; i++) {
           tangentArrows[i].visible = i < n && st.hermite;
-          pointLabels[i].visible = i < n;
           if (i >= n) continue;
-          pointLabels[i].setPosition(st.points[i]);
           tangentTip[0] = st.points[i][0] + tangents[i][0];
           tangentTip[1] = st.points[i][1] + tangents[i][1];
           tangentArrows[i].set(st.points[i], tangentTip);
