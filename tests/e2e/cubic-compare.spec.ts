@@ -44,8 +44,8 @@ test.describe('cubic-compare widget (embed mode)', () => {
     // Catmull-Rom (slide's ends): P1 … P5, C¹, 4 segments each blending 4 consecutive points: P3 is in all of them.
     // B-spline: through none, C², segment i uses Pᵢ … Pᵢ₊₃: P3 is in all 4.
     expect(await table(page)).toEqual({
-      natural: { through: 'P₀–P₆ (all)', joints: 'C² ×5', hull: 'no', local: '6 of 6' },
-      hermite: { through: 'P₀–P₆ (all)', joints: 'C¹ ×5', hull: 'no', local: '4 of 6' },
+      natural: { through: 'all 7', joints: 'C² ×5', hull: 'no', local: '6 of 6' },
+      hermite: { through: 'all 7', joints: 'C¹ ×5', hull: 'no', local: '4 of 6' },
       bezier: { through: 'P₀, P₃, P₆', joints: 'C⁰', hull: 'yes', local: '2 of 2' },
       catmull: { through: 'P₁–P₅', joints: 'C¹ ×3', hull: 'no', local: '4 of 4' },
       bspline: { through: 'none', joints: 'C² ×3', hull: 'yes', local: '4 of 4' },
@@ -72,7 +72,7 @@ test.describe('cubic-compare widget (embed mode)', () => {
     expect(s.focus).toBe(0);
     let t = await table(page);
     expect([t.natural.local, t.hermite.local, t.bezier.local, t.catmull.local, t.bspline.local]).toEqual(['6 of 6', '2 of 6', '1 of 2', '1 of 4', '1 of 4']);
-    expect(t.natural.through).toBe('P₀–P₆ (all)');
+    expect(t.natural.through).toBe('all 7');
     await expect(frame.locator('.ib-compare-note').first()).toContainText('P0');
 
     // P2 = 2·P3 − P4 makes P2, P3, P4 equally spaced on a line: the Bezier joint at P3 becomes C¹.

@@ -238,7 +238,7 @@ export default defineWidget({
         for (const c of CURVES) {
           const f = measure(c, st.points, hull, st.focus);
           facts[c] = f;
-          table.set(c, 'through', f.through.length === n ? fill(s.all, { list: listText(f.through) }) : f.through.length ? listText(f.through) : s.none);
+          table.set(c, 'through', f.through.length === n ? fill(s.all, { n }) : f.through.length ? listText(f.through) : s.none);
           table.set(c, 'joints', jointsText(f.joints));
           table.set(c, 'hull', f.inside ? s.yes : s.no);
           table.set(c, 'local', fill(s.of, { k: f.moved.length, n: f.segments }));
