@@ -49,7 +49,7 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },
   { id: 'catmull-rom', chapter: 'catmull-rom', strings: CATMULL_ROM, load: lazy(() => import('./catmull-rom/index')) },
-  { id: 'cubic-compare', chapter: 'cubic-curves', strings: CUBIC_COMPARE, load: lazy(() => import('./cubic-compare/index')) },
+  { id: 'cubic-compare', chapter: 'cubic-compare', strings: CUBIC_COMPARE, load: lazy(() => import('./cubic-compare/index')) },
   { id: 'fixture-3d', chapter: 'surfaces', strings: FIXTURE_3D, load: lazy(() => import('./fixture-3d/index')), testOnly: true },
   { id: 'fixture-parts', chapter: 'bezier', strings: FIXTURE_PARTS, load: lazy(() => import('./fixture-parts/index')), testOnly: true },
 ];
