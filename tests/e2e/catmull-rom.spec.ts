@@ -184,13 +184,14 @@ test.describe('catmull-rom on the lecture page', () => {
   test('sits in its chapter, after Hermite', async ({ page }) => {
     const problems = watchConsole(page);
     await page.goto('./?test=1');
-    const chapter = page.locator('section.ib-chapter#catmull-rom');
-    await expect(chapter.locator('h2')).toHaveText('Catmull-Rom splines');
-    await chapter.scrollIntoViewIfNeeded();
+    await expect(page.locator('section.ib-chapter#ch-catmull-rom > h2')).toHaveText('Catmull-Rom splines');
+    const section = page.locator('section.ib-widget-section#catmull-rom');
+    await expect(section.locator('> h3')).toHaveText('Catmull-Rom splines');
+    await section.scrollIntoViewIfNeeded();
     await waitForWidget(page, ID);
     await settle(page);
     const ids = await page.locator('section.ib-chapter').evaluateAll((els) => els.map((e) => e.id));
-    expect(ids.indexOf('catmull-rom')).toBeGreaterThan(ids.indexOf('hermite'));
+    expect(ids.indexOf('ch-catmull-rom')).toBeGreaterThan(ids.indexOf('ch-hermite'));
     expect(problems).toEqual([]);
   });
 });

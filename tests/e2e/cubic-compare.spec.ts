@@ -125,13 +125,14 @@ test.describe('cubic-compare on the lecture page', () => {
   test('has its own chapter right after Catmull-Rom, as the slide “Parametric Cubic Curves” does', async ({ page }) => {
     const problems = watchConsole(page);
     await page.goto('./?test=1');
-    const chapter = page.locator('section.ib-chapter#cubic-compare');
-    await expect(chapter.locator('h2')).toHaveText('Parametric cubic curves: natural, Hermite, Bezier, Catmull-Rom');
-    await chapter.scrollIntoViewIfNeeded();
+    await expect(page.locator('section.ib-chapter#ch-cubic-compare > h2')).toHaveText('Parametric cubic curves: natural, Hermite, Bezier, Catmull-Rom');
+    const section = page.locator('section.ib-widget-section#cubic-compare');
+    await expect(section.locator('> h3')).toHaveText('Parametric cubic curves compared');
+    await section.scrollIntoViewIfNeeded();
     await waitForWidget(page, ID);
     await settle(page);
     const ids = await page.locator('section.ib-chapter').evaluateAll((els) => els.map((e) => e.id));
-    expect(ids.indexOf('cubic-compare')).toBe(ids.indexOf('catmull-rom') + 1);
+    expect(ids.indexOf('ch-cubic-compare')).toBe(ids.indexOf('ch-catmull-rom') + 1);
     expect(problems).toEqual([]);
   });
 });
