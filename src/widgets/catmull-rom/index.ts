@@ -143,7 +143,10 @@ export default defineWidget({
     const ruleLabel = new Label(view, "\\mathbf{p}'_i", { color: theme.symbol.v0, offset: [10, -12] });
     const virtualDiscs = [0, 1].map(() => new Disc(view, theme.symbol.ghost, theme.handleRadius * 0.75, { hollow: true }));
     const virtualLegs = [0, 1].map(() => new ThickLine(view, 2, { color: theme.symbol.ghost, width: 1.5, opacity: 0.7 }));
-    const virtualLabels = [0, 1].map((k) => new Label(view, k === 0 ? 'P_{-1}' : 'P_n', { color: theme.symbol.ghost, offset: [10, 14] }));
+    // The virtual end points (reflect): P₋₁, and Pₙ whose label is made once per n (n changes rarely).
+    const virtualLabel = (tex: string) => new Label(view, tex, { color: theme.symbol.ghost, offset: [10, 14] });
+    const firstVirtualLabel = virtualLabel('P_{-1}');
+    const lastVirtualLabels = new Map<number, Label>();
     const crossingDiscs = Array.from({ length: MAX_CROSSINGS }, () => new Disc(view, theme.cursor, theme.handleRadius * 1.5, { hollow: true }));
     const qLabel = new Label(view, '\\mathbf{Q}(t)', { color: theme.symbol.q, offset: [12, 16] });
 
@@ -338,16 +341,19 @@ export default defineWidget({
         for (let i = 0; i < n; i++) polygonFlat.set(st.points[i], 2 * i);
         if (st.closed) polygonFlat.set(st.points[0], 2 * n);
         polygon.setPoints(polygonFlat, st.closed ? n + 1 : n, 2);
-        const virtual = !st.closed && st.ends !== 'none';
+        // 'duplicate' puts them on P₀ and Pₙ₋₁ themselves: nothing to draw (the segment sentence names them).
+        const virtual = !st.closed && st.ends === 'reflect';
+        if (virtual && !lastVirtualLabels.has(n)) lastVirtualLabels.set(n, virtualLabel(`P_{${n}}`));
+        for (const [count, label] of lastVirtualLabels) label.visible = virtual && count === n;
+        firstVirtualLabel.visible = virtual;
         for (let k = 0; k < 2; k++) {
           virtualDiscs[k].visible = virtual;
           virtualLegs[k].visible = virtual;
-          virtualLabels[k].visible = virtual;
           if (!virtual) continue;
           const at = k === 0 ? sequence[0] : sequence[sequence.length - 1];
           virtualDiscs[k].setPosition(at);
           virtualLegs[k].setSegment(k === 0 ? st.points[0] : st.points[n - 1], at);
-          virtualLabels[k].setPosition(at);
+          (k === 0 ? firstVirtualLabel : lastVirtualLabels.get(n)!).setPosition(at);
         }
         syncHandles();
         param.setRange(0, segs, 1.5 * segs);
