@@ -181,6 +181,7 @@ export default defineWidget({
       get: () => store.state.u,
       set: (u) => apply({ u }),
       testMode: ctx.testMode,
+      lang: ctx.lang,
     });
     const initial = store.state;
     button(scope, areas.controls, s.preset, () => apply({ points: PRESET_POINTS.map((p) => [...p]), param: 'uniform', ends: 'none', closed: false, compare: true, u: 1.5, focus: 1 }), s.presetLabel);

@@ -16,6 +16,7 @@ import {
   type ReadonlyVec,
   type Spline,
 } from '../../core';
+import { ConvexFill } from '../../render/fill';
 import { Grid2D } from '../../render/grid';
 import { Arrow, Disc } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
@@ -143,7 +144,7 @@ export default defineWidget({
     });
     new Grid2D(view, theme);
     const polygon = new ThickLine(view, MAX_POINTS, { color: theme.symbol.control, width: 1.5, opacity: 0.55 });
-    const hullLine = new ThickLine(view, MAX_POINTS + 1, { color: theme.symbol.ghost, width: 1, opacity: 0.9 });
+    const hullFill = new ConvexFill(view, MAX_POINTS, theme.shade);
     const flat = new Float64Array(2 * (MAX_POINTS + 1));
     // Hermite is drawn wide and pale beneath Catmull-Rom: where they coincide both stay visible.
     const lines: Record<Curve, ThickLine> = {
@@ -244,8 +245,7 @@ export default defineWidget({
           table.set(c, 'local', fill(s.of, { k: f.moved.length, n: f.segments }));
         }
         hull.forEach((p, i) => flat.set(p, 2 * i));
-        if (hull.length) flat.set(hull[0], 2 * hull.length);
-        hullLine.setPoints(flat, hull.length + 1, 2);
+        hullFill.setPolygon(flat, hull.length, 2);
         for (let i = 0; i < n; i++) flat.set(st.points[i], 2 * i);
         polygon.setPoints(flat, n, 2);
         const tangents = catmullRomTangents(st.points);
@@ -268,7 +268,7 @@ export default defineWidget({
         toggles[c].set(st[c]);
         if (c === 'hermite') for (let i = 0; i < n; i++) tangentArrows[i].visible = st.hermite;
       }
-      hullLine.visible = st.hull;
+      hullFill.visible = st.hull;
       toggles.hull.set(st.hull);
       view.invalidate();
     }

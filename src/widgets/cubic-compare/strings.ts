@@ -7,7 +7,7 @@ export const STRINGS = defineStrings({
     intro:
       'The parametric cubic curves of the lecture — natural, Hermite, Bezier and Catmull-Rom — and the uniform B-spline, drawn over one control polygon. Each is a piecewise cubic $\\mathbf{Q}(t) = [t^3\\ t^2\\ t\\ 1] \\cdot M \\cdot G$; they differ in which points they pass through, how smooth they are where the pieces connect, whether they stay in the convex hull of the polygon, and how far a moved point reaches.',
     description:
-      'Five piecewise cubic curves over one draggable control polygon, each in its own colour with its own toggle, the Hermite tangents drawn at the points, the convex hull outlined, and a table measured on the current shape: the points each curve passes through, its continuity at the joints, whether it stays inside the convex hull, and how many segments move with the chosen point.',
+      'Five piecewise cubic curves over one draggable control polygon, each in its own colour with its own toggle, the Hermite tangents drawn at the points, the convex hull shaded, and a table measured on the current shape: the points each curve passes through, its continuity at the joints, whether it stays inside the convex hull, and how many segments move with the chosen point.',
     viewTitle: 'One control polygon, five cubics — drag, add (button or double-click) and remove (Delete) points',
     viewLabel: 'Curve comparison view: drag the control points P0, P1, …; Delete removes the focused point',
     point: 'P{i}',
@@ -49,7 +49,7 @@ export const STRINGS = defineStrings({
     intro:
       'Parametryczne krzywe sześcienne z wykładu — naturalna, Hermite’a, Béziera i Catmulla-Roma — oraz równomierny B-splajn, narysowane na jednym wielokącie kontrolnym. Każda jest sklejaną krzywą sześcienną $\\mathbf{Q}(t) = [t^3\\ t^2\\ t\\ 1] \\cdot M \\cdot G$; różnią się tym, przez które punkty przechodzą, jak gładkie są w miejscach sklejenia, czy pozostają w otoczce wypukłej wielokąta i jak daleko sięga zmiana jednego punktu.',
     description:
-      'Pięć sklejanych krzywych sześciennych na jednym przeciąganym wielokącie kontrolnym, każda w swoim kolorze i z własnym przełącznikiem, styczne Hermite’a w punktach, zarys otoczki wypukłej oraz tabela mierzona na bieżącym kształcie: przez które punkty przechodzi każda krzywa, jej ciągłość w miejscach sklejenia, czy mieści się w otoczce wypukłej i ile segmentów porusza wybrany punkt.',
+      'Pięć sklejanych krzywych sześciennych na jednym przeciąganym wielokącie kontrolnym, każda w swoim kolorze i z własnym przełącznikiem, styczne Hermite’a w punktach, zacieniowana otoczka wypukła oraz tabela mierzona na bieżącym kształcie: przez które punkty przechodzi każda krzywa, jej ciągłość w miejscach sklejenia, czy mieści się w otoczce wypukłej i ile segmentów porusza wybrany punkt.',
     viewTitle: 'Jeden wielokąt kontrolny, pięć krzywych — przeciągaj, dodawaj (przycisk lub dwuklik) i usuwaj (Delete) punkty',
     viewLabel: 'Widok porównania krzywych: przeciągaj punkty kontrolne P0, P1, …; Delete usuwa zaznaczony punkt',
     point: 'P{i}',
