@@ -82,8 +82,8 @@ const MAX_SAMPLES = MAX_POINTS * SAMPLES_PER_SEGMENT + 1;
 const MAX_CROSSINGS = 6;
 const UNIFORM_CELLS = ['i', 't3', 't2', 't1', 'g00', 'g01', 'g10', 'g11', 'g20', 'g21', 'g30', 'g31', 'qx', 'qy'] as const;
 const HERMITE_CELLS = ['hi', 'ht3', 'ht2', 'ht1', 'h00', 'h01', 'h10', 'h11', 'h20', 'h21', 'h30', 'h31', 'hqx', 'hqy'] as const;
-const RULE_CELLS = ['ti', 'tnext', 'tprev', 'tx', 'ty'] as const;
-const CURVE_TANGENT_CELLS = ['qi', 'qdx', 'qdy'] as const;
+const RULE_CELLS = ['ti', 'tx', 'ty'] as const;
+const CURVE_TANGENT_CELLS = ['qdx', 'qdy'] as const;
 
 /** The spline of a state (the one place the options are read). */
 function splineOf(st: Pick<CatmullState, 'points' | 'closed' | 'ends'>, param: Param): Spline {
@@ -241,7 +241,7 @@ export default defineWidget({
       areas.formula,
       [
         '\\begin{aligned}',
-        `\\mathbf{Q}(t) &= \\tfrac12 \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot M_{CR} \\cdot \\begin{bmatrix} \\mathbf{p}_{i-1} & \\mathbf{p}_i & \\mathbf{p}_{i+1} & \\mathbf{p}_{i+2} \\end{bmatrix}^T, \\quad i = ${texCell('i')} \\\\[2pt]`,
+        `\\mathbf{Q}(t) &= \\tfrac12 \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot M_{CR} \\cdot \\begin{bmatrix} \\mathbf{p}_{i-1} & \\mathbf{p}_i & \\mathbf{p}_{i+1} & \\mathbf{p}_{i+2} \\end{bmatrix}^T, \\quad i = ${texCell('i', 0, 0)} \\\\[2pt]`,
         `&= \\tfrac12 \\begin{bmatrix} ${texCell('t3')} & ${texCell('t2')} & ${texCell('t1')} & 1 \\end{bmatrix} \\cdot ${texMatrix(CR_PRINTED)} \\cdot ${gCells('g')} = \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix}`,
         '\\end{aligned}',
       ].join(' '),
@@ -253,7 +253,7 @@ export default defineWidget({
       areas.formula,
       [
         '\\begin{aligned}',
-        `\\mathbf{Q}(t) &= \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot M_H \\cdot \\begin{bmatrix} \\mathbf{p}_i & \\mathbf{p}_{i+1} & \\mathbf{m}_i & \\mathbf{m}_{i+1} \\end{bmatrix}^T, \\quad i = ${texCell('hi')} \\\\[2pt]`,
+        `\\mathbf{Q}(t) &= \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} \\cdot M_H \\cdot \\begin{bmatrix} \\mathbf{p}_i & \\mathbf{p}_{i+1} & \\mathbf{m}_i & \\mathbf{m}_{i+1} \\end{bmatrix}^T, \\quad i = ${texCell('hi', 0, 0)} \\\\[2pt]`,
         `&= \\begin{bmatrix} ${texCell('ht3')} & ${texCell('ht2')} & ${texCell('ht1')} & 1 \\end{bmatrix} \\cdot ${texMatrix(HERMITE)} \\cdot ${gCells('h')} = \\begin{bmatrix} ${texCell('hqx')} & ${texCell('hqy')} \\end{bmatrix}`,
         '\\end{aligned}',
       ].join(' '),
@@ -267,14 +267,14 @@ export default defineWidget({
     const tangentFormula = new Formula(
       scope,
       areas.formula,
-      `\\textcolor{${theme.symbol.v0}}{\\mathbf{p}'_{${texCell('ti')}}} = \\tfrac12\\,(\\mathbf{p}_{${texCell('tnext')}} - \\mathbf{p}_{${texCell('tprev')}}) = (${texCell('tx')},\\ ${texCell('ty')})`,
+      `\\textcolor{${theme.symbol.v0}}{\\mathbf{p}'_i} = \\tfrac12\\,(\\mathbf{p}_{i+1} - \\mathbf{p}_{i-1}) = (${texCell('tx')},\\ ${texCell('ty')}), \\quad i = ${texCell('ti', 0, 0)}`,
       RULE_CELLS,
       { label: s.tangentLabel, display: false },
     );
     const curveTangentFormula = new Formula(
       scope,
       areas.formula,
-      `\\textcolor{${theme.symbol.v1}}{\\mathbf{Q}'(u_{${texCell('qi')}})} = (${texCell('qdx')},\\ ${texCell('qdy')})`,
+      `\\textcolor{${theme.symbol.v1}}{\\mathbf{Q}'(u_i)} = (${texCell('qdx')},\\ ${texCell('qdy')})`,
       CURVE_TANGENT_CELLS,
       { label: s.curveTangentLabel, display: false },
     );
@@ -437,11 +437,8 @@ export default defineWidget({
         tangentTip[1] = at[1] + dq[1];
         curveTangentArrow.set(at, tangentTip);
         tangentFormula.setText('ti', String(f));
-        tangentFormula.setText('tnext', String(indexOf(k + 1, offset, n, st.closed)));
-        tangentFormula.setText('tprev', String(indexOf(k - 1, offset, n, st.closed)));
         tangentFormula.set('tx', tangent[0]);
         tangentFormula.set('ty', tangent[1]);
-        curveTangentFormula.setText('qi', String(f));
         curveTangentFormula.set('qdx', dq[0]);
         curveTangentFormula.set('qdy', dq[1]);
       }
