@@ -2,12 +2,13 @@
  * Inbetween's curve core: every parametric curve of the lecture, pure TypeScript (no DOM, no three.js).
  *
  * Conventions: points/vectors are plain number arrays (2D or 3D; any dimension works); matrices are
- * row-major number[][] as printed in the lecture, Q(t) = [t³ t² t 1] · M · G, t ∈ [0, 1] (clamped).
+ * row-major number[][] as printed in the lecture, Q(t) = [t³ t² t 1] · M · G, t ∈ [0, 1] (clamped);
+ * transformation matrices (matrix.ts) act on column vectors, p′ = M·p, so world = parent · local.
  * Point-returning functions take an optional trailing `out`, write into it and return it (allocating
  * only when it is omitted); out may alias an input. Bad input throws a RangeError naming the argument.
  */
 export { EPSILON } from './epsilon';
-export type { DerivativeOrder, Matrix4, ReadonlyVec, SampleBuffer, Vec } from './types';
+export type { DerivativeOrder, Matrix, Matrix4, ReadonlyMatrix, ReadonlyVec, SampleBuffer, Vec } from './types';
 export { HERMITE, BEZIER, CATMULL_ROM, B_SPLINE, basisWeights, basisWeightsDerivative } from './basis';
 export { lerp, cubicPoint, cubicDerivative, powerCoefficients, hermite, naturalCubic } from './cubic';
 export type { NaturalCubic } from './cubic';
@@ -27,3 +28,33 @@ export { convexHull, insideConvex } from './hull';
 export { segmentsMovedBy } from './local-control';
 export { formatNumber, formatTick, niceStep } from './format';
 export { clampToRectInto } from './rect';
+export {
+  identity,
+  identityInto,
+  copyMatrix,
+  copyMatrixInto,
+  translate2,
+  translate2Into,
+  rotate2,
+  rotate2Into,
+  scale2,
+  scale2Into,
+  translate3,
+  translate3Into,
+  rotateX,
+  rotateXInto,
+  rotateY,
+  rotateYInto,
+  rotateZ,
+  rotateZInto,
+  rotateAxis,
+  rotateAxisInto,
+  scale3,
+  scale3Into,
+  multiply,
+  multiplyInto,
+  applyToPoint,
+  applyToPointInto,
+  invert,
+  invertInto,
+} from './matrix';

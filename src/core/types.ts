@@ -18,6 +18,15 @@ export type ReadonlyVec = ArrayLike<number>;
 /** A read-only 4×4 matrix, row-major as printed in the lecture. */
 export type Matrix4 = readonly (readonly number[])[];
 
+/**
+ * A square matrix, row-major (`M[row][column]`), acting on column vectors: p′ = M·p. The homogeneous
+ * transforms are 3×3 (2D) and 4×4 (3D); see src/core/matrix.ts.
+ */
+export type Matrix = number[][];
+
+/** A read-only square matrix, row-major. */
+export type ReadonlyMatrix = readonly (readonly number[])[];
+
 /** The derivative orders a cubic has that are not identically zero. */
 export type DerivativeOrder = 1 | 2 | 3;
 

@@ -91,6 +91,26 @@ export function assertMatrix4(name: string, M: unknown): asserts M is Matrix4 {
   for (let r = 0; r < 4; r++) assertVector(`${name}[${r}]`, M[r], 4);
 }
 
+/**
+ * Throws unless M is a square n×n array of finite numbers (of size `size` if given, else 1…16). Returns n.
+ */
+export function assertMatrix(name: string, M: unknown, size?: number): number {
+  if (!Array.isArray(M) || M.length < 1 || M.length > 16 || (size !== undefined && M.length !== size)) {
+    const want = size === undefined ? 'a square matrix (1 to 16 rows)' : `a ${size}×${size} matrix (${size} rows)`;
+    throw new RangeError(`${name} must be ${want}, got ${describe(M)}`);
+  }
+  const n = M.length;
+  for (let r = 0; r < n; r++) assertVector(`${name}[${r}]`, M[r], n);
+  return n;
+}
+
+/** Throws unless `out` is an n×n array of arrays (an output: its contents are overwritten, so not checked). */
+export function assertOutMatrix(out: unknown, n: number): asserts out is number[][] {
+  if (!Array.isArray(out) || out.length !== n || !out.every((row) => Array.isArray(row) && row.length === n)) {
+    throw new RangeError(`out must be a ${n}×${n} matrix (an array of ${n} rows of ${n} numbers)`);
+  }
+}
+
 /** Throws unless out is a typed array with room for `count` numbers. */
 export function assertBuffer(name: string, out: unknown, count: number): void {
   if (!(out instanceof Float32Array || out instanceof Float64Array)) {
