@@ -60,3 +60,29 @@ export {
 } from './matrix';
 export { ARM_DEFAULTS, ARM_STEP_COUNT, ARM_STEP_IDS, armConstruction, armFactorInto, armPoseInto } from './arm';
 export type { ArmFactor, ArmMoves, ArmParams, ArmPieceShape, ArmStep, ArmStepId } from './arm';
+export {
+  ROBOT_HAMMER_PARTS,
+  ROBOT_HAMMER_POSE,
+  ROBOT_HAMMER_SHAPES,
+  findNode,
+  localMatrixInto,
+  nodesOf,
+  robotHammer,
+  sceneNode,
+  setNodePose,
+  traversal,
+  worldTransforms,
+  worldTransformsInto,
+} from './scene-graph';
+export type {
+  ComposeOrder,
+  NodePose,
+  PartShape,
+  RobotHammerPart,
+  SceneNode,
+  SceneNodeSpec,
+  StackFrame,
+  TraversalEvent,
+  TraversalOptions,
+  Vec3,
+} from './scene-graph';
