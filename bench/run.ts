@@ -4,13 +4,31 @@
  *      target vector (both writing the same Float32Array), plus the heap growth per sampleInto call.
  *   2. Arc length of that curve: our arcLength vs three's getLength() with arcLengthDivisions = 10000,
  *      both errors against an independent Romberg reference.
+ *   3. Transformation matrices: multiplyInto / invertInto 4×4 vs three's Matrix4, the arm's pose and the
+ *      robot hammer's world matrices (per drag / per frame work of those widgets), with heap growth.
  * Times are medians over several timed batches after a warm-up. Ends with one JSON line (name → number).
  */
 import { performance } from 'node:perf_hooks';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
-import { CatmullRomCurve3, Vector3 } from 'three';
-import { arcLength, catmullRom, hermiteSpline, seededRandom } from '../src/core';
+import { CatmullRomCurve3, Matrix4, Vector3 } from 'three';
+import {
+  ARM_DEFAULTS,
+  arcLength,
+  armPoseInto,
+  catmullRom,
+  hermiteSpline,
+  identity,
+  invertInto,
+  multiply,
+  multiplyInto,
+  robotHammer,
+  rotateAxis,
+  scale3,
+  seededRandom,
+  translate3,
+  worldTransformsInto,
+} from '../src/core';
 import type { Spline } from '../src/core';
 import { referenceCatmullRomLength } from './reference';
 
@@ -185,6 +203,74 @@ const dragOnce = () => {
 const tDrag = timeUs(dragOnce);
 rows.push(['hermiteSpline + sampleInto 256', fmt(tDrag), '—', '—', 'per drag event in the Hermite widget']);
 results.hermite_drag_us = tDrag;
+
+// Transformation matrices (row-major number[][]) against three's Matrix4 (column-major Float32Array-like).
+const MA = multiply(translate3(1, 2, 3), rotateAxis([1, 2, 3], 0.7), scale3(2, 1, 0.5));
+const MB = multiply(rotateAxis([0, 1, 0], -0.4), translate3(-1, 0.5, 2));
+const MO = identity(4);
+const TA = new Matrix4().set(...(MA.flat() as Parameters<Matrix4['set']>));
+const TB = new Matrix4().set(...(MB.flat() as Parameters<Matrix4['set']>));
+const TO = new Matrix4();
+const mulOurs = () => {
+  multiplyInto(MO, MA, MB);
+  sink += MO[0][3];
+};
+const mulThree = () => {
+  TO.multiplyMatrices(TA, TB);
+  sink += TO.elements[12];
+};
+const tMulOurs = timeUs(mulOurs), tMulThree = timeUs(mulThree);
+const mulOnly = () => multiplyInto(MO, MA, MB);
+mulOnly();
+const mulHeap = heapBytesPerCall(mulOnly, 100000);
+rows.push(['multiplyInto 4×4', fmt(tMulOurs), fmt(tMulThree), fmt(tMulThree / tMulOurs) + '×', `validated inputs, scratch buffer; heap +${fmt(mulHeap)} B/call`]);
+const invOurs = () => {
+  invertInto(MO, MA);
+  sink += MO[0][3];
+};
+const invThree = () => {
+  TO.copy(TA).invert();
+  sink += TO.elements[12];
+};
+const tInvOurs = timeUs(invOurs), tInvThree = timeUs(invThree);
+const invOnly = () => invertInto(MO, MA);
+invOnly();
+const invHeap = heapBytesPerCall(invOnly, 100000);
+rows.push(['invertInto 4×4', fmt(tInvOurs), fmt(tInvThree), fmt(tInvThree / tInvOurs) + '×', `Gauss–Jordan (any size) vs three's cofactors; heap +${fmt(invHeap)} B/call`]);
+results.multiply4_ours_us = tMulOurs;
+results.multiply4_three_us = tMulThree;
+results.multiply4_heap_bytes_per_call = mulHeap;
+results.invert4_ours_us = tInvOurs;
+results.invert4_three_us = tInvThree;
+results.invert4_heap_bytes_per_call = invHeap;
+
+// The arm widget per drag move (the pose at step 7) and the robot hammer's world matrices per frame.
+const armA = identity(3), armB = identity(3);
+const armParams = { ...ARM_DEFAULTS, S: [-3.5, -1.5] };
+const armOnce = () => {
+  armParams.S[0] = armParams.S[0] > 0 ? -3.5 : armParams.S[0] + 0.01;
+  armPoseInto(armA, armB, armParams, 6);
+  sink += armA[0][2];
+};
+const tArm = timeUs(armOnce);
+const armOnly = () => armPoseInto(armA, armB, armParams, 6);
+armOnly();
+const armHeap = heapBytesPerCall(armOnly, 100000);
+rows.push(['armPoseInto (step 7)', fmt(tArm), '—', '—', `per drag event in the arm widget; heap +${fmt(armHeap)} B/call`]);
+const hammer = robotHammer();
+const worlds = worldTransformsInto(new Map(), hammer);
+const worldOnce = () => {
+  worldTransformsInto(worlds, hammer);
+  sink += worlds.get('hammer')![0][3];
+};
+const tWorld = timeUs(worldOnce);
+const worldOnly = () => worldTransformsInto(worlds, hammer);
+const worldHeap = heapBytesPerCall(worldOnly, 100000);
+rows.push(['worldTransformsInto (hammer)', fmt(tWorld), '—', '—', `4 nodes, reused map; heap +${fmt(worldHeap)} B/call`]);
+results.arm_pose_us = tArm;
+results.arm_pose_heap_bytes_per_call = armHeap;
+results.hammer_worlds_us = tWorld;
+results.hammer_worlds_heap_bytes_per_call = worldHeap;
 
 // A control for the heap measurement: one array per point must show up (~tens of bytes per point).
 const spline = catmullRom(POINTS);

@@ -1,6 +1,6 @@
-import { identityInto, multiplyInto, rotate2Into, translate2Into } from './matrix';
+import { identityInto, multiplyInto } from './matrix';
 import type { Matrix, ReadonlyVec } from './types';
-import { assertFinite, assertVector } from './validate';
+import { assertFinite, assertOutMatrix, assertVector } from './validate';
 
 /**
  * "Making an Articulated Arm" (the lecture's seven steps): two pieces, A (the forearm) and B (the upper
@@ -118,6 +118,8 @@ export function armConstruction(params: ArmParams): ArmStep[] {
 export function armPoseInto(outA: Matrix, outB: Matrix, params: ArmParams, position: number): void {
   checkParams(params);
   assertFinite('position', position);
+  assertOutMatrix(outA, 3);
+  assertOutMatrix(outB, 3);
   const p = Math.min(Math.max(position, 0), STEPS.length - 1);
   identityInto(outA);
   identityInto(outB);
@@ -136,16 +138,26 @@ export function armPoseInto(outA: Matrix, outB: Matrix, params: ArmParams, posit
 export function armFactorInto(out: Matrix, factor: ArmFactor, params: ArmParams, f = 1): Matrix {
   checkParams(params);
   assertFinite('f', f);
+  assertOutMatrix(out, 3);
   return factorInto(out, factor, params, f);
 }
 
+/** T(k·v) or R(k·θ), written entry by entry (no call boxing the fractional arguments: this runs per frame). */
 function factorInto(out: Matrix, factor: ArmFactor, params: ArmParams, f: number): Matrix {
   const k = factor.sign * f;
+  const r0 = out[0], r1 = out[1], r2 = out[2];
   if (factor.kind === 'translate') {
     const v = params[factor.of];
-    return translate2Into(out, k * v[0], k * v[1]);
+    r0[0] = 1; r0[1] = 0; r0[2] = k * v[0];
+    r1[0] = 0; r1[1] = 1; r1[2] = k * v[1];
+  } else {
+    const theta = k * params[factor.of];
+    const c = Math.cos(theta), s = Math.sin(theta);
+    r0[0] = c; r0[1] = -s; r0[2] = 0;
+    r1[0] = s; r1[1] = c; r1[2] = 0;
   }
-  return rotate2Into(out, k * params[factor.of]);
+  r2[0] = 0; r2[1] = 0; r2[2] = 1;
+  return out;
 }
 
 function checkParams(params: ArmParams): void {

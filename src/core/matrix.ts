@@ -36,8 +36,7 @@ export function identityInto(out: Matrix): Matrix {
 
 /** A copy of M. */
 export function copyMatrix(M: ReadonlyMatrix): Matrix {
-  assertMatrix('M', M);
-  return M.map((row) => row.slice());
+  return copyMatrixInto(empty(assertMatrix('M', M)), M);
 }
 
 /** out ← M (same size). */
@@ -200,12 +199,14 @@ export function multiply(...ms: ReadonlyMatrix[]): Matrix {
   return out;
 }
 
-/** out ← A·B. `out` may be A or B (the product goes through a scratch buffer). */
+/** out ← A·B. `out` may be A or B (every entry is read before any is written). */
 export function multiplyInto(out: Matrix, A: ReadonlyMatrix, B: ReadonlyMatrix): Matrix {
   const n = assertMatrix('A', A);
   const m = assertMatrix('B', B);
   if (m !== n) throw new RangeError(`B must be ${n}×${n} like A, got ${m}×${m}`);
   assertOutMatrix(out, n);
+  if (n === 3) return multiply3(out, A, B);
+  if (n === 4) return multiply4(out, A, B);
   const t = scratch(n * n);
   for (let r = 0; r < n; r++) {
     const row = A[r];
@@ -216,6 +217,33 @@ export function multiplyInto(out: Matrix, A: ReadonlyMatrix, B: ReadonlyMatrix):
     }
   }
   for (let r = 0; r < n; r++) for (let c = 0; c < n; c++) out[r][c] = t[r * n + c];
+  return out;
+}
+
+/** The 3×3 product written out (the 2D render loop's case). */
+function multiply3(out: Matrix, A: ReadonlyMatrix, B: ReadonlyMatrix): Matrix {
+  const a0 = A[0], a1 = A[1], a2 = A[2], b0 = B[0], b1 = B[1], b2 = B[2];
+  const a00 = a0[0], a01 = a0[1], a02 = a0[2], a10 = a1[0], a11 = a1[1], a12 = a1[2], a20 = a2[0], a21 = a2[1], a22 = a2[2];
+  const b00 = b0[0], b01 = b0[1], b02 = b0[2], b10 = b1[0], b11 = b1[1], b12 = b1[2], b20 = b2[0], b21 = b2[1], b22 = b2[2];
+  const o0 = out[0], o1 = out[1], o2 = out[2];
+  o0[0] = a00 * b00 + a01 * b10 + a02 * b20; o0[1] = a00 * b01 + a01 * b11 + a02 * b21; o0[2] = a00 * b02 + a01 * b12 + a02 * b22;
+  o1[0] = a10 * b00 + a11 * b10 + a12 * b20; o1[1] = a10 * b01 + a11 * b11 + a12 * b21; o1[2] = a10 * b02 + a11 * b12 + a12 * b22;
+  o2[0] = a20 * b00 + a21 * b10 + a22 * b20; o2[1] = a20 * b01 + a21 * b11 + a22 * b21; o2[2] = a20 * b02 + a21 * b12 + a22 * b22;
+  return out;
+}
+
+/** The 4×4 product written out (the 3D render loop's case). */
+function multiply4(out: Matrix, A: ReadonlyMatrix, B: ReadonlyMatrix): Matrix {
+  const t = scratch(16);
+  for (let r = 0; r < 4; r++) {
+    const a = A[r];
+    const x = a[0], y = a[1], z = a[2], w = a[3];
+    for (let c = 0; c < 4; c++) t[r * 4 + c] = x * B[0][c] + y * B[1][c] + z * B[2][c] + w * B[3][c];
+  }
+  for (let r = 0; r < 4; r++) {
+    const o = out[r];
+    o[0] = t[r * 4]; o[1] = t[r * 4 + 1]; o[2] = t[r * 4 + 2]; o[3] = t[r * 4 + 3];
+  }
   return out;
 }
 
@@ -300,8 +328,20 @@ export function invertInto(out: Matrix, M: ReadonlyMatrix): Matrix {
 
 // ---- Internals ---------------------------------------------------------------------------------------
 
+/**
+ * A fresh n×n zero matrix whose rows are packed arrays of doubles (V8's PACKED_DOUBLE_ELEMENTS): every
+ * matrix the core makes has the same element kind, so the products' property accesses stay monomorphic
+ * (mixing holey, small-integer and double rows made a chain of products ~10× slower).
+ */
 function empty(n: number): Matrix {
-  return Array.from({ length: n }, () => new Array<number>(n).fill(0));
+  const rows: number[][] = [];
+  for (let r = 0; r < n; r++) {
+    const row: number[] = [];
+    for (let c = 0; c < n; c++) row.push(0.5);
+    for (let c = 0; c < n; c++) row[c] = 0;
+    rows.push(row);
+  }
+  return rows;
 }
 
 function set3(out: Matrix, m00: number, m01: number, m02: number, m10: number, m11: number, m12: number): Matrix {

@@ -1,4 +1,4 @@
-import { copyMatrixInto, identity, identityInto, multiplyInto } from './matrix';
+import { copyMatrixInto, identity, multiplyInto } from './matrix';
 import type { Matrix, ReadonlyMatrix, ReadonlyVec } from './types';
 import { assertOutMatrix, assertVector } from './validate';
 
@@ -155,19 +155,19 @@ export function worldTransforms(root: SceneNode, options: TraversalOptions = {})
  * render loop that calls this per frame allocates nothing after the first call.
  */
 export function worldTransformsInto(out: Map<string, Matrix>, root: SceneNode, options: TraversalOptions = {}): Map<string, Matrix> {
-  const order = checkOrder(options.order);
-  const base = options.base ?? IDENTITY;
-  const visit = (node: SceneNode, parent: ReadonlyMatrix) => {
-    let m = out.get(node.name);
-    if (!m) {
-      m = identity(4);
-      out.set(node.name, m);
-    }
-    compose(m, parent, node.local, order);
-    for (const c of node.children) visit(c, m);
-  };
-  visit(root, base);
+  visitWorld(out, root, options.base ?? IDENTITY, checkOrder(options.order));
   return out;
+}
+
+function visitWorld(out: Map<string, Matrix>, node: SceneNode, parent: ReadonlyMatrix, order: ComposeOrder): void {
+  let m = out.get(node.name);
+  if (!m) {
+    m = identity(4);
+    out.set(node.name, m);
+  }
+  compose(m, parent, node.local, order);
+  const children = node.children;
+  for (let i = 0; i < children.length; i++) visitWorld(out, children[i], m, order);
 }
 
 /** One event of the stack-based traversal (the slide's recursive `renderMesh`; the call stack is the stack). */
@@ -229,7 +229,8 @@ function copy4(M: ReadonlyMatrix): Matrix {
   return copyMatrixInto(identity(4), M);
 }
 
-const IDENTITY: ReadonlyMatrix = Object.freeze(identityInto(identity(4)).map((r) => Object.freeze(r)));
+/** The default base (never written; not frozen, since frozen rows would make the products polymorphic). */
+const IDENTITY: ReadonlyMatrix = identity(4);
 
 // ---- The robot hammer --------------------------------------------------------------------------------
 

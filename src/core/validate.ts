@@ -95,6 +95,17 @@ export function assertMatrix4(name: string, M: unknown): asserts M is Matrix4 {
  * Throws unless M is a square n×n array of finite numbers (of size `size` if given, else 1…16). Returns n.
  */
 export function assertMatrix(name: string, M: unknown, size?: number): number {
+  // Fast path without building any message (this runs per matrix product in render loops).
+  if (Array.isArray(M) && M.length >= 1 && M.length <= 16 && (size === undefined || M.length === size)) {
+    const n = M.length;
+    let ok = true;
+    for (let r = 0; r < n && ok; r++) {
+      const row = M[r];
+      if (!Array.isArray(row) || row.length !== n) ok = false;
+      else for (let c = 0; c < n; c++) if (!Number.isFinite(row[c])) { ok = false; break; }
+    }
+    if (ok) return n;
+  }
   if (!Array.isArray(M) || M.length < 1 || M.length > 16 || (size !== undefined && M.length !== size)) {
     const want = size === undefined ? 'a square matrix (1 to 16 rows)' : `a ${size}×${size} matrix (${size} rows)`;
     throw new RangeError(`${name} must be ${want}, got ${describe(M)}`);
@@ -106,9 +117,12 @@ export function assertMatrix(name: string, M: unknown, size?: number): number {
 
 /** Throws unless `out` is an n×n array of arrays (an output: its contents are overwritten, so not checked). */
 export function assertOutMatrix(out: unknown, n: number): asserts out is number[][] {
-  if (!Array.isArray(out) || out.length !== n || !out.every((row) => Array.isArray(row) && row.length === n)) {
-    throw new RangeError(`out must be a ${n}×${n} matrix (an array of ${n} rows of ${n} numbers)`);
+  let ok = Array.isArray(out) && out.length === n;
+  for (let r = 0; ok && r < n; r++) {
+    const row = (out as unknown[])[r];
+    ok = Array.isArray(row) && row.length === n;
   }
+  if (!ok) throw new RangeError(`out must be a ${n}×${n} matrix (an array of ${n} rows of ${n} numbers)`);
 }
 
 /** Throws unless out is a typed array with room for `count` numbers. */
