@@ -197,8 +197,10 @@ export const ARM_DEFAULTS = {
   b: [1.2, 1] as const,
   c: [4.2, 1] as const,
   S: [-3.5, -1.5] as const,
-  alpha: 1.2,
-  beta: 0.45,
+  /** 70°. */
+  alpha: (70 * Math.PI) / 180,
+  /** 25°. */
+  beta: (25 * Math.PI) / 180,
   /** The forearm A. */
   forearm: { xmin: 0.9, xmax: 3.9, ymin: 0.7, ymax: 1.3, radius: 0.3 } as ArmPieceShape,
   /** The upper arm B. */
