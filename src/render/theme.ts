@@ -1,3 +1,5 @@
+import type { RobotHammerPart } from '../core/scene-graph';
+
 /**
  * One theme object for every view: colours (CSS strings, used by WebGL and the DOM alike), line widths
  * in CSS px and handle sizes. The "projector" variant raises contrast and thickness for a lecture hall.
@@ -17,6 +19,8 @@ export interface Theme {
    * transported normal V); the arm's S, α, β, its points a, b, c and pieces A (forearm) and B (upper arm).
    */
   readonly symbol: Readonly<Record<SymbolName, string>>;
+  /** The robot hammer's parts (scene-graph, robot-hammer, transforms, keyframes widgets). */
+  readonly hammerParts: Readonly<Record<RobotHammerPart, string>>;
   /** Control points P0…P10, each its own colour (index i for Pᵢ). */
   readonly controlPoints: readonly string[];
   /** De Casteljau levels 1…10 (index r − 1 for level r), each its own colour. */
@@ -68,6 +72,7 @@ export const DEFAULT_THEME: Theme = {
     forearm: '#f59e0b',
     upperArm: '#38bdf8',
   },
+  hammerParts: { base: '#64748b', lowerArm: '#2563eb', upperArm: '#16a34a', hammer: '#dc2626' },
   controlPoints: ['#1d4ed8', '#0e7490', '#15803d', '#a16207', '#b91c1c', '#a21caf', '#4338ca', '#0f766e', '#c2410c', '#be123c', '#475569'],
   levels: ['#64748b', '#0891b2', '#16a34a', '#ca8a04', '#ea580c', '#dc2626', '#db2777', '#9333ea', '#4f46e5', '#0284c7'],
   diverging: ['#2563eb', '#9ca3af', '#dc2626'],
@@ -107,6 +112,7 @@ export const PROJECTOR_THEME: Theme = {
     forearm: '#d97706',
     upperArm: '#0284c7',
   },
+  hammerParts: { base: '#374151', lowerArm: '#0033cc', upperArm: '#006600', hammer: '#cc0000' },
   controlPoints: ['#0033cc', '#006b7a', '#006600', '#7a5c00', '#cc0000', '#8a008a', '#2e1f99', '#005f56', '#b33600', '#a3002d', '#222222'],
   levels: ['#334155', '#006b8f', '#007a00', '#8a6d00', '#c24100', '#cc0000', '#b3005c', '#7a00b3', '#2e1f99', '#00508f'],
   diverging: ['#0033cc', '#6b7280', '#cc0000'],

@@ -1,0 +1,98 @@
+import { DoubleSide, Group, Mesh, MeshBasicMaterial, Shape, ShapeGeometry } from 'three';
+import type { ReadonlyMatrix } from '../core/types';
+import { affine2ToThreeMatrix4 } from './matrix';
+import { ThickLine } from './thick-line';
+import type { View } from './view';
+
+/** A rounded rectangle in model coordinates. */
+export interface RoundedRect {
+  readonly xmin: number;
+  readonly xmax: number;
+  readonly ymin: number;
+  readonly ymax: number;
+  readonly radius: number;
+}
+
+export interface Piece2DOptions {
+  readonly fill: string;
+  readonly stroke: string;
+  /** Outline width, CSS px. */
+  readonly width: number;
+  readonly opacity?: number;
+  readonly renderOrder?: number;
+}
+
+const CORNER_SEGMENTS = 10;
+
+/**
+ * A rigid 2D piece (the arm's forearm A and upper arm B): a filled rounded rectangle with an outline,
+ * defined once in model coordinates and placed by a 3×3 homogeneous core matrix (`setTransform`, converted
+ * at this boundary). Moving it rewrites one matrix, no vertices.
+ */
+export class Piece2D {
+  readonly group = new Group();
+  private readonly material: MeshBasicMaterial;
+  private readonly outline: ThickLine;
+
+  constructor(
+    private readonly view: View,
+    rect: RoundedRect,
+    options: Piece2DOptions,
+  ) {
+    const r = Math.max(0, Math.min(rect.radius, (rect.xmax - rect.xmin) / 2, (rect.ymax - rect.ymin) / 2));
+    const outlinePts = roundedRectPoints(rect, r);
+    const shape = new Shape();
+    shape.moveTo(outlinePts[0], outlinePts[1]);
+    for (let i = 2; i < outlinePts.length; i += 2) shape.lineTo(outlinePts[i], outlinePts[i + 1]);
+    const geometry = view.scope.gpu(new ShapeGeometry(shape));
+    this.material = view.scope.gpu(new MeshBasicMaterial({ color: options.fill, transparent: true, opacity: options.opacity ?? 1, side: DoubleSide, depthTest: false }));
+    const mesh = new Mesh(geometry, this.material);
+    mesh.renderOrder = options.renderOrder ?? 1;
+    this.outline = new ThickLine(view, outlinePts.length / 2, { color: options.stroke, width: options.width, renderOrder: (options.renderOrder ?? 1) + 0.5 });
+    this.outline.setPoints(outlinePts, outlinePts.length / 2, 2);
+    this.group.matrixAutoUpdate = false;
+    this.group.add(mesh, this.outline.object);
+    view.scene.add(view.scope.object(this.group));
+  }
+
+  /** Place the piece by a 3×3 row-major homogeneous matrix (p′ = M·p). */
+  setTransform(M: ReadonlyMatrix): void {
+    affine2ToThreeMatrix4(this.group.matrix, M);
+    this.group.matrixWorldNeedsUpdate = true;
+    this.view.invalidate();
+  }
+
+  setOpacity(opacity: number): void {
+    if (this.material.opacity === opacity) return;
+    this.material.opacity = opacity;
+    this.view.invalidate();
+  }
+
+  set visible(v: boolean) {
+    this.group.visible = v;
+    this.view.invalidate();
+  }
+}
+
+/** The closed outline of a rounded rectangle, counter-clockwise, as interleaved x, y (first point repeated). */
+export function roundedRectPoints(rect: RoundedRect, r: number): Float32Array {
+  const corners = [
+    [rect.xmax - r, rect.ymin + r, -Math.PI / 2],
+    [rect.xmax - r, rect.ymax - r, 0],
+    [rect.xmin + r, rect.ymax - r, Math.PI / 2],
+    [rect.xmin + r, rect.ymin + r, Math.PI],
+  ];
+  const n = 4 * (CORNER_SEGMENTS + 1) + 1;
+  const out = new Float32Array(2 * n);
+  let k = 0;
+  for (const [cx, cy, start] of corners) {
+    for (let i = 0; i <= CORNER_SEGMENTS; i++) {
+      const a = start + (i / CORNER_SEGMENTS) * (Math.PI / 2);
+      out[k++] = cx + r * Math.cos(a);
+      out[k++] = cy + r * Math.sin(a);
+    }
+  }
+  out[k++] = out[0];
+  out[k++] = out[1];
+  return out;
+}
