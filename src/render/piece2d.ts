@@ -62,6 +62,12 @@ export class Piece2D {
     this.view.invalidate();
   }
 
+  /** The drawn placement as a row-major 3×3 (what the view shows; for probes). */
+  drawnMatrix(): number[][] {
+    const e = this.group.matrix.elements;
+    return [[e[0], e[4], e[12]], [e[1], e[5], e[13]], [0, 0, 1]];
+  }
+
   setOpacity(opacity: number): void {
     if (this.material.opacity === opacity) return;
     this.material.opacity = opacity;

@@ -1,5 +1,6 @@
 import type { Lang, StringTable } from '../ui/i18n';
 import type { ChapterId } from './chapters';
+import { STRINGS as ARM } from './arm/strings';
 import { STRINGS as FIXTURE_3D } from './fixture-3d/strings';
 import { STRINGS as FIXTURE_PARTS } from './fixture-parts/strings';
 import { STRINGS as BEZIER } from './bezier/strings';
@@ -43,6 +44,7 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
 
 /** Every widget, in lecture order. Each loader is its own code chunk. */
 const ALL: readonly WidgetEntry[] = [
+  { id: 'arm', chapter: 'hierarchy', strings: ARM, load: lazy(() => import('./arm/index')) },
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
   { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },
