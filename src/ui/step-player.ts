@@ -62,6 +62,7 @@ export class StepPlayer {
   private isPlaying = false;
   private dwellLeft = 0;
   private disposed = false;
+  private captions: readonly string[];
 
   constructor(
     scope: Scope,
@@ -70,6 +71,7 @@ export class StepPlayer {
   ) {
     if (options.steps.length < 1) throw new RangeError('StepPlayer needs at least one step');
     this.s = pick(options.lang, STRINGS);
+    this.captions = options.steps.map((st) => st.caption);
     const s = this.s;
     this.element = scope.element(host, 'div', 'ib-steps');
     this.element.setAttribute('role', 'group');
@@ -179,6 +181,13 @@ export class StepPlayer {
     this.ensureTicking();
   }
 
+  /** Replace the steps' captions (one per step), e.g. when a toggle changes what they say. */
+  setCaptions(captions: readonly string[]): void {
+    if (captions.length !== this.count) throw new RangeError(`captions must have ${this.count} entries, got ${captions.length}`);
+    this.captions = captions.slice();
+    this.showStep(this.target);
+  }
+
   togglePlay(): void {
     if (this.isPlaying) this.pause();
     else this.play();
@@ -208,7 +217,7 @@ export class StepPlayer {
   private showStep(step: number): void {
     this.range.value = String(step);
     this.counter.textContent = this.s.step.replace('{i}', String(step + 1)).replace('{n}', String(this.count));
-    setRichText(this.captionEl, this.options.steps[step].caption);
+    setRichText(this.captionEl, this.captions[step]);
   }
 
   private ensureTicking(): void {

@@ -6,6 +6,7 @@ import { STRINGS as FIXTURE_PARTS } from './fixture-parts/strings';
 import { STRINGS as BEZIER } from './bezier/strings';
 import { STRINGS as BSPLINE } from './bspline/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
+import { STRINGS as SCENE_GRAPH } from './scene-graph/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
 
@@ -45,6 +46,7 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
 /** Every widget, in lecture order. Each loader is its own code chunk. */
 const ALL: readonly WidgetEntry[] = [
   { id: 'arm', chapter: 'hierarchy', strings: ARM, load: lazy(() => import('./arm/index')) },
+  { id: 'scene-graph', chapter: 'scene-graph', strings: SCENE_GRAPH, load: lazy(() => import('./scene-graph/index')) },
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
   { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },

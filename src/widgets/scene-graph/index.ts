@@ -1,0 +1,340 @@
+import { AxesHelper, type LineBasicMaterial } from 'three';
+import {
+  ROBOT_HAMMER_PARTS,
+  findNode,
+  identity,
+  nodesOf,
+  robotHammer,
+  setNodePose,
+  traversal,
+  worldTransformsInto,
+  type ComposeOrder,
+  type Matrix,
+  type RobotHammerPart,
+  type SceneNode,
+  type TraversalEvent,
+} from '../../core';
+import { GroundGrid } from '../../render/ground';
+import { toThreeMatrix4 } from '../../render/matrix';
+import { PartMeshes, addStudioLights } from '../../render/parts';
+import type { Scope } from '../../render/scope';
+import { View } from '../../render/view';
+import { CodePanel } from '../../ui/code-panel';
+import { button, checkbox, setRichText } from '../../ui/controls';
+import { Formula } from '../../ui/formula';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { Slider } from '../../ui/slider';
+import { StepPlayer } from '../../ui/step-player';
+import { Store } from '../../ui/store';
+import { texCell } from '../../ui/tex';
+import { bool, int, num, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+/**
+ * The robot hammer's scene graph drawn the way the slide's `renderMesh` does it: a traversal stepper over
+ * the core's events (push, draw, pop; src/core/scene-graph.ts), the matrix stack, the code line, the tree,
+ * and the 3D view where each part lights up when it is drawn. The slide's order (local · parent) is a
+ * toggle: its parts are drawn where that order puts them, over faint ghosts of where they belong.
+ */
+
+/** The slide's code, exactly as in the lecture notes (line 9 lacks the index, line 11 has the row-vector order). */
+const SLIDE_CODE = [
+  'void renderMesh(Matrix transform, Mesh mesh)',
+  '{',
+  '    // here call glDrawElements/glDrawArrays and send transform matrix to MVP uniform',
+  '    mesh->draw(transform);',
+  '',
+  '    // now render all the sub-meshes, then will be transformed relative to current mesh',
+  '    for (int i=0; i<mesh->subMeshCount(); i++)',
+  '    {',
+  '        Matrix subMeshTransform = mesh->getSubMeshTransform(i);',
+  '        Mesh subMesh = mesh->getSubMesh();',
+  '',
+  '        renderMesh(subMeshTransform * transform, subMesh);',
+  '    }',
+  '}',
+] as const;
+const FIXED_CODE = SLIDE_CODE.map((line, i) =>
+  i === 9 ? '        Mesh subMesh = mesh->getSubMesh(i);' : i === 11 ? '        renderMesh(transform * subMeshTransform, subMesh);' : line,
+);
+const CHANGED = new Set([9, 11]);
+const LINE = { enter: 0, draw: 3, call: 11, exit: 13 } as const;
+
+/** Start, then the 12 events of the robot hammer's traversal (4 pushes, 4 draws, 4 pops). */
+const EVENTS: readonly TraversalEvent[] = traversal(robotHammer());
+const STEP_COUNT = EVENTS.length + 1;
+
+const schema = {
+  step: int(8, 0, STEP_COUNT - 1),
+  slide: bool(false),
+  baseX: num(1.5, { min: -4, max: 6, digits: 2 }),
+};
+
+type SceneGraphState = StateOf<typeof schema>;
+
+export default defineWidget({
+  id: 'scene-graph',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    const store = new Store<SceneGraphState>(ctx.initial);
+    const initial = ctx.initial;
+    const areas = widgetLayout(scope, host, 'scene-graph', ['controls', 'main', 'side', 'formula', 'caption']);
+    const partName = (n: string) => s[`part.${n as RobotHammerPart}`];
+    const sub = (n: string) => `L_{\\text{${s[`sub.${n as RobotHammerPart}`]}}}`;
+
+    // ---- The graph and its world matrices (both orders, allocation-free per update) -------------
+    const root: SceneNode = robotHammer();
+    const base = findNode(root, 'base')!;
+    const correct = new Map<string, Matrix>();
+    const slideWorlds = new Map<string, Matrix>();
+    const translate = [0, 0, 0];
+
+    // ---- 3D view -------------------------------------------------------------------------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '3d',
+      label: s.viewLabel,
+      position: [6.5, 5.2, 8.6],
+      target: [2, 2.3, 0],
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new GroundGrid(view, theme, 14, 1);
+    addStudioLights(view);
+    const ghosts = new PartMeshes(view, root, { colors: theme.hammerParts, ghost: true });
+    const solids = new PartMeshes(view, root, { colors: theme.hammerParts, highlight: '#facc15' });
+    const axes = view.scope.object(new AxesHelper(1.2));
+    // The frame on top of the stack shows through the parts (it sits inside them).
+    (axes.material as LineBasicMaterial).depthTest = false;
+    axes.matrixAutoUpdate = false;
+    axes.renderOrder = 8;
+    view.scene.add(axes);
+    const partLabel = new Label(view, '', { color: theme.text, offset: [12, -12] });
+    const labelAt = [0, 0, 0];
+
+    // ---- Side: the tree and the code ---------------------------------------------------------------
+    viewTitle(areas.side, s.treeTitle);
+    const tree = scope.element(areas.side, 'ul', 'ib-sg-tree');
+    tree.setAttribute('aria-label', s.treeLabel);
+    const treeRows = new Map<string, { li: HTMLLIElement; status: HTMLElement; local: HTMLElement }>();
+    {
+      let parentList: HTMLElement = tree;
+      for (const node of nodesOf(root)) {
+        const li = document.createElement('li');
+        li.className = 'ib-sg-node';
+        li.dataset.node = node.name;
+        const row = document.createElement('div');
+        row.className = 'ib-sg-row';
+        const swatch = document.createElement('span');
+        swatch.className = 'ib-sg-swatch';
+        swatch.style.background = theme.hammerParts[node.name as RobotHammerPart];
+        const name = document.createElement('span');
+        name.className = 'ib-sg-name';
+        name.textContent = partName(node.name);
+        const local = document.createElement('span');
+        local.className = 'ib-sg-local';
+        const status = document.createElement('span');
+        status.className = 'ib-sg-status';
+        row.append(swatch, name, local, status);
+        li.appendChild(row);
+        parentList.appendChild(li);
+        treeRows.set(node.name, { li, status, local });
+        if (node.children.length) {
+          const ul = document.createElement('ul');
+          li.appendChild(ul);
+          parentList = ul;
+        }
+      }
+    }
+    const code = new CodePanel(scope, areas.side, { title: s.codeTitleFixed, label: s.codeLabel, lines: FIXED_CODE });
+
+    // ---- Formula area: the matrix stack ------------------------------------------------------------
+    viewTitle(areas.formula, s.stackTitle);
+    const stackHost = scope.element(areas.formula, 'div', 'ib-sg-stack');
+    stackHost.setAttribute('aria-label', s.stackLabel);
+    stackHost.setAttribute('role', 'list');
+    let stackScope: Scope | null = null;
+    let stackFormula: Formula | null = null;
+    let stackKey = '';
+    const cellsOf = (i: number) => [0, 1, 2].flatMap((r) => [0, 1, 2, 3].map((c) => `m${i}${r}${c}`));
+    const liveMatrix = (i: number) =>
+      `\\begin{bmatrix} ${[0, 1, 2].map((r) => [0, 1, 2, 3].map((c) => texCell(`m${i}${r}${c}`)).join(' & ')).join(' \\\\ ')} \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}`;
+    /** TeX of the product a frame holds: L_base L_lower … (or reversed in the slide's order). */
+    const productOf = (names: readonly string[], order: ComposeOrder) => (order === 'parent-local' ? names : [...names].reverse()).map(sub).join('\\,');
+
+    function buildStack(names: readonly string[], order: ComposeOrder): void {
+      stackScope?.dispose();
+      stackScope = scope.child();
+      const parts = [`\\begin{array}{c} \\text{${s.world}} \\\\ I \\end{array}`];
+      for (let i = 0; i < names.length; i++) {
+        const label = productOf(names.slice(0, i + 1), order);
+        const isTop = i === names.length - 1;
+        parts.push(`\\begin{array}{c} ${label}${isTop ? `\\ (\\text{${s.top}})` : ''} \\\\ ${liveMatrix(i)} \\end{array}`);
+      }
+      const cells = names.flatMap((_, i) => cellsOf(i));
+      stackFormula = new Formula(stackScope, stackHost, parts.join('\\;\\Big|\\;'), cells, { label: s.stackLabel, widest: '−0.00' });
+    }
+
+    // ---- Controls ----------------------------------------------------------------------------------
+    let position = store.state.step;
+    let ready = false;
+    const captionOf = (i: number): string => {
+      if (i === 0) return s['step.start'];
+      const e = EVENTS[i - 1];
+      const order: ComposeOrder = store.state.slide ? 'local-parent' : 'parent-local';
+      const template = s[`step.${e.kind}`];
+      return fill(template, { part: partName(e.node), product: productOf(e.stack.map((f) => f.node), order) });
+    };
+    const captions = () => Array.from({ length: STEP_COUNT }, (_, i) => captionOf(i));
+    const steps = new StepPlayer(scope, areas.controls, {
+      steps: captions().map((caption, i) => ({ id: i === 0 ? 'start' : `${EVENTS[i - 1].kind}-${EVENTS[i - 1].node}`, caption })),
+      label: s.stepsLabel,
+      get: () => store.state.step,
+      set: (step) => store.set({ step }),
+      onPosition: (pos) => {
+        position = pos;
+        if (ready) draw(store.state);
+      },
+      testMode: ctx.testMode,
+      reducedMotion: ctx.reducedMotion,
+      lang: ctx.lang,
+    });
+    const row = scope.element(areas.controls, 'div', 'ib-sg-controls');
+    const slideToggle = checkbox(scope, row, s.slideOrder, store.state.slide, (v) => store.set({ slide: v }));
+    const baseSlider = new Slider(scope, row, { tex: 'x_{\\text{base}}', label: s.baseX, min: -4, max: 6, step: 0.1, value: store.state.baseX, digits: 1, onInput: (v) => store.set({ baseX: v }) });
+    button(scope, row, s.reset, () => store.set(initial), s.resetLabel);
+    // The caption, or (in the slide's order) what goes wrong: one paragraph, so the layout keeps its size.
+    const captionText = scope.element(areas.caption, 'p');
+
+    // ---- Drawing the current step --------------------------------------------------------------
+    const startMatrix = identity(4);
+    let lit: string | null = null;
+    let drawnNames: string[] = [];
+
+    function draw(st: SceneGraphState): void {
+      const i = Math.min(Math.max(Math.round(position), 0), STEP_COUNT - 1);
+      const event = i > 0 ? EVENTS[i - 1] : null;
+      const order: ComposeOrder = st.slide ? 'local-parent' : 'parent-local';
+      const worlds = st.slide ? slideWorlds : correct;
+      // Parts drawn so far (every draw event up to this step), the current one lit.
+      drawnNames = [];
+      for (let k = 0; k < i; k++) if (EVENTS[k].kind === 'draw') drawnNames.push(EVENTS[k].node);
+      lit = event?.kind === 'draw' ? event.node : null;
+      for (const name of ROBOT_HAMMER_PARTS) {
+        solids.setVisible(name, drawnNames.includes(name));
+        solids.setWorld(name, worlds.get(name)!);
+        ghosts.setWorld(name, correct.get(name)!);
+      }
+      solids.setHighlight(lit);
+      // The frame on top of the stack, as axes.
+      const names = event ? event.stack.map((f) => f.node) : [];
+      const topName = names[names.length - 1];
+      if (topName) toThreeMatrix4(axes.matrix, worlds.get(topName)!);
+      else toThreeMatrix4(axes.matrix, startMatrix);
+      axes.matrixWorldNeedsUpdate = true;
+      const labelled = lit ?? (event?.kind === 'push' ? event.node : null);
+      partLabel.visible = labelled !== null;
+      if (labelled) {
+        const M = worlds.get(labelled)!;
+        labelAt[0] = M[0][3];
+        labelAt[1] = M[1][3];
+        labelAt[2] = M[2][3];
+        partLabel.setPosition(labelAt);
+        partLabel.element.textContent = partName(labelled);
+      }
+      // The stack: rebuilt when its frames change, numbers set in place.
+      const key = `${order}|${names.join(',')}`;
+      if (key !== stackKey) {
+        stackKey = key;
+        buildStack(names, order);
+      }
+      names.forEach((n, k) => {
+        const M = worlds.get(n)!;
+        for (let r = 0; r < 3; r++) for (let c = 0; c < 4; c++) stackFormula!.set(`m${k}${r}${c}`, M[r][c]);
+      });
+      // The tree: current node, nodes on the stack, drawn nodes.
+      for (const [name, r] of treeRows) {
+        const current = event?.node === name;
+        r.li.classList.toggle('ib-sg-current', current);
+        r.li.classList.toggle('ib-sg-onstack', names.includes(name));
+        r.li.classList.toggle('ib-sg-drawn', drawnNames.includes(name));
+        const status = names.includes(name) ? s.onStack : drawnNames.includes(name) ? s.drawn : '';
+        if (r.status.textContent !== status) r.status.textContent = status;
+      }
+      // The code line: entering renderMesh (the root's call or a sub-mesh's), drawing, returning.
+      code.highlight(!event ? -1 : event.kind === 'draw' ? LINE.draw : event.kind === 'pop' ? LINE.exit : event.node === root.name ? LINE.enter : LINE.call);
+      view.invalidate();
+    }
+
+    function localText(node: SceneNode): string {
+      const parts: string[] = [];
+      const t = node.translate;
+      if (t.some((x) => x !== 0)) parts.push(`T(${t.map((x) => Number(x.toFixed(2))).join(', ')})`);
+      node.rotate.forEach((r, j) => {
+        if (r !== 0) parts.push(`R${'xyz'[j]}(${Math.round((r * 180) / Math.PI)}°)`);
+      });
+      return (parts.length ? parts.join('·') : 'I').replace(/-/g, '\u2212');
+    }
+
+    // ---- Linking -------------------------------------------------------------------------------
+    function update(st: SceneGraphState, prev?: SceneGraphState): void {
+      translate[0] = st.baseX;
+      setNodePose(base, { translate });
+      worldTransformsInto(correct, root);
+      worldTransformsInto(slideWorlds, root, { order: 'local-parent' });
+      if (!prev || prev.baseX !== st.baseX) {
+        for (const node of nodesOf(root)) treeRows.get(node.name)!.local.textContent = `L = ${localText(node)}`;
+      }
+      // The push captions name the product in the order chosen.
+      if (prev && prev.slide !== st.slide) steps.setCaptions(captions());
+      steps.sync(st.step);
+      slideToggle.set(st.slide);
+      baseSlider.set(st.baseX);
+      if (!prev || prev.slide !== st.slide) {
+        code.setTitle(st.slide ? s.codeTitleSlide : s.codeTitleFixed);
+        code.setLines(st.slide ? SLIDE_CODE : FIXED_CODE, st.slide ? new Set() : CHANGED, s.changedMark);
+        // The code panel needs its height for the code: its note goes into the caption line.
+        setRichText(captionText, st.slide ? `${s.wrong} ${s.codeNoteSlide}` : `${s.caption} ${s.codeNoteFixed}`);
+        captionText.classList.toggle('ib-warning', st.slide);
+      }
+      draw(st);
+    }
+    ready = true;
+    update(store.state);
+    scope.onDispose(store.subscribe((st, prev) => {
+      update(st, prev);
+      ctx.changed();
+    }));
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        ...steps.actions,
+        resetState: () => store.set(initial),
+      },
+      probe: () => {
+        const i = Math.min(Math.max(Math.round(position), 0), STEP_COUNT - 1);
+        const event = i > 0 ? EVENTS[i - 1] : null;
+        return {
+          step: i,
+          kind: event?.kind ?? 'start',
+          node: event?.node ?? null,
+          depth: event?.depth ?? 0,
+          stack: event ? event.stack.map((f) => f.node) : [],
+          lit,
+          drawn: drawnNames,
+          codeLine: code.highlighted,
+          solid: Object.fromEntries(ROBOT_HAMMER_PARTS.map((n) => [n, solids.drawnMatrix(n)])),
+          ghost: Object.fromEntries(ROBOT_HAMMER_PARTS.map((n) => [n, ghosts.drawnMatrix(n)])),
+          camera: view.camera.position.toArray(),
+        };
+      },
+    };
+  },
+});
