@@ -186,9 +186,9 @@ export default defineWidget({
       labels.S.setPosition(st.S);
       const midA = (D.forearm.ymin + D.forearm.ymax) / 2;
       const midB = (D.upperArm.ymin + D.upperArm.ymax) / 2;
-      // Labels where no point or handle sits: A near its far end, B three quarters along.
+      // Labels where no point or handle sits: A near its far end, B between b and its handle.
       labels.A.setPosition(place(worldPt, A, D.forearm.xmax - 0.3, midA));
-      labels.B.setPosition(place(worldPt, B, D.upperArm.xmin + 0.75 * (D.upperArm.xmax - D.upperArm.xmin), midB));
+      labels.B.setPosition(place(worldPt, B, D.upperArm.xmin + 0.3 * (D.upperArm.xmax - D.upperArm.xmin), midB));
 
       // α: the forearm's turn against the frame it was rotated in (drawn once the rotation has begun).
       const alphaShown = p.alpha * Math.min(Math.max(pos - 1, 0), 1);
