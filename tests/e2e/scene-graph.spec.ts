@@ -105,6 +105,9 @@ test.describe('scene-graph widget (embed mode)', () => {
     await expect(frame.locator('.ib-area-caption')).toContainText('wrong place');
     await expect(page).toHaveScreenshot('scene-graph-slide.png');
 
+    // The push captions follow the order: the hammer's push names L_hammer·L_upper·L_lower·L_base.
+    await page.evaluate(() => window.__inbetween.goto('scene-graph', 7));
+    await expect(frame.locator('.ib-steps-caption annotation').last()).toHaveText(/L_\{\\text\{hammer\}\}\\,L_\{\\text\{upper\}\}/);
     await page.evaluate(() => window.__inbetween.goto('scene-graph', 5));
     await frame.getByRole('button', { name: /copy a link/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
