@@ -173,3 +173,34 @@ test.describe('arm widget (embed mode)', () => {
     expect(problems).toEqual([]);
   });
 });
+
+test.describe('arm widget transitions', () => {
+  test.use({ reducedMotion: 'no-preference' });
+  test('a step animates its own parameter: T(c) slides the elbow along c, R(α) turns A about a', async ({ page }) => {
+    await openWidget(page, 'arm', { step: '2' });
+    const s = await state(page);
+    // Next: step 4, T(c). Mid-way the elbow A·a = f·c for the fraction f of the way.
+    await page.evaluate(() => window.__inbetween.action('arm', 'next'));
+    await expect.poll(async () => (await probe(page)).position).toBeGreaterThan(2.1);
+    // A transition takes 0.9 s of fixed 1/60 s frames: the probe right after the poll is still mid-way.
+    let p = await probe(page);
+    expect(p.position).toBeLessThan(3);
+    const f = p.elbow[0] / s.c[0];
+    expect(f).toBeGreaterThan(0);
+    expect(f).toBeLessThan(1);
+    expect(p.elbow[1]).toBeCloseTo(f * s.c[1], 9);
+    await expect.poll(async () => (await probe(page)).position, { timeout: 30_000 }).toBe(3);
+    // From step 2 to step 3: during R(α) the elbow a stays at the origin while A turns.
+    await openWidget(page, 'arm', { step: '1' });
+    await page.evaluate(() => window.__inbetween.action('arm', 'next'));
+    await expect.poll(async () => (await probe(page)).position).toBeGreaterThan(1.05);
+    p = await probe(page);
+    expect(Math.hypot(p.elbow[0], p.elbow[1])).toBeLessThan(1e-9);
+    expect(p.position).toBeLessThan(2);
+    // Rigid mid-turn (blending matrix entries would shrink A: |first column| < 1).
+    expect(Math.hypot(p.forearm[0][0], p.forearm[1][0])).toBeCloseTo(1, 9);
+    const turned = Math.atan2(p.forearm[1][0], p.forearm[0][0]);
+    expect(turned).toBeGreaterThan(0);
+    expect(turned).toBeLessThan((s.alpha * Math.PI) / 180);
+  });
+});
