@@ -44,11 +44,11 @@ export const STRINGS = defineStrings({
     slideOrder: 'The slide’s order: $\\texttt{subMeshTransform * transform}$ ($L \\cdot M$)',
     baseX: 'Translate the base by (x, 0, 0), x in world units',
     wrong:
-      'The slide’s order puts the parts in the wrong place: each part is placed by $L \\cdot M_{\\text{parent}}$, so its parent’s transform acts first, in the part’s own frame (solid: as drawn; faint: where $M_{\\text{parent}} \\cdot L$ puts it).',
+      'The slide’s order puts the parts in the wrong place: each part is placed by $L \\cdot P$ ($P$: its parent’s matrix), so the parent’s transform acts first, in the part’s own frame (solid: as drawn; faint: where $P \\cdot L$ puts it).',
     reset: 'Reset',
     resetLabel: 'Reset the traversal and the robot hammer',
     caption:
-      'Matrices act on column vectors, $p\' = M\\,p$: a part’s world matrix is its parent’s times its local one, $M = M_{\\text{parent}} \\cdot L$. The slide’s $\\texttt{subMeshTransform * transform}$ is the order for row vectors ($p\' = p\\,M$).',
+      'Matrices act on column vectors, $p\' = M\\,p$: a part’s world matrix is its parent’s $P$ times its local one, $M = P \\cdot L$. The slide’s $\\texttt{subMeshTransform * transform}$ is the order for row vectors ($p\' = p\\,M$).',
   },
   pl: {
     title: 'Graf sceny: rysowanie ze stosem macierzy',
@@ -89,10 +89,10 @@ export const STRINGS = defineStrings({
     slideOrder: 'Kolejność ze slajdu: $\\texttt{subMeshTransform * transform}$ ($L \\cdot M$)',
     baseX: 'Przesuń podstawę o (x, 0, 0), x w jednostkach świata',
     wrong:
-      'Kolejność ze slajdu stawia części w złych miejscach: każda część jest ustawiana przez $L \\cdot M_{\\text{rodzic}}$, więc przekształcenie rodzica działa pierwsze, w układzie samej części (pełne: jak narysowane; blade: gdzie stawia je $M_{\\text{rodzic}} \\cdot L$).',
+      'Kolejność ze slajdu stawia części w złych miejscach: każda część jest ustawiana przez $L \\cdot P$ ($P$: macierz jej rodzica), więc przekształcenie rodzica działa pierwsze, w układzie samej części (pełne: jak narysowane; blade: gdzie stawia je $P \\cdot L$).',
     reset: 'Resetuj',
     resetLabel: 'Przywróć początek przejścia i robota',
     caption:
-      'Macierze działają na wektory kolumnowe, $p\' = M\\,p$: macierz świata części to macierz rodzica razy jej lokalna, $M = M_{\\text{rodzic}} \\cdot L$. Zapis ze slajdu $\\texttt{subMeshTransform * transform}$ to kolejność dla wektorów wierszowych ($p\' = p\\,M$).',
+      'Macierze działają na wektory kolumnowe, $p\' = M\\,p$: macierz świata części to macierz rodzica $P$ razy jej lokalna, $M = P \\cdot L$. Zapis ze slajdu $\\texttt{subMeshTransform * transform}$ to kolejność dla wektorów wierszowych ($p\' = p\\,M$).',
   },
 });
