@@ -169,7 +169,10 @@ test.describe('arm widget (embed mode)', () => {
     expect(s.edit).toBe(false);
     expect(s.step).toBe(6);
     expectMatrix((await probe(page)).forearm, closedForm(s));
+    // Unmounting frees every geometry (pieces, ghosts, arcs, discs, grid).
+    await page.evaluate(() => window.__inbetween.host('arm')!.unmount());
     await settle(page);
+    expect(await page.evaluate(() => window.__inbetween.memory())).toEqual({ geometries: 0, textures: 0 });
     expect(problems).toEqual([]);
   });
 });

@@ -141,5 +141,9 @@ test.describe('scene-graph widget (embed mode)', () => {
     expectPoint(origin(p.solid.lowerArm), [4, 0.5, 0]);
     expectPoint(origin(p.solid.hammer), hammerJoint(4));
     await expect(frame.locator('.ib-sg-node[data-node="base"] > .ib-sg-row .ib-sg-local')).toHaveText('L = T(4, 0, 0)');
+    // Unmounting frees every geometry (parts, ghosts, edges, grid, axes).
+    await page.evaluate(() => window.__inbetween.host('scene-graph')!.unmount());
+    await settle(page);
+    expect(await page.evaluate(() => window.__inbetween.memory())).toEqual({ geometries: 0, textures: 0 });
   });
 });
