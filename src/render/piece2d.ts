@@ -14,7 +14,8 @@ export interface RoundedRect {
 }
 
 export interface Piece2DOptions {
-  readonly fill: string;
+  /** Fill colour, or null for an outline only (one draw call fewer). */
+  readonly fill: string | null;
   readonly stroke: string;
   /** Outline width, CSS px. */
   readonly width: number;
@@ -45,9 +46,10 @@ export class Piece2D {
     shape.moveTo(outlinePts[0], outlinePts[1]);
     for (let i = 2; i < outlinePts.length; i += 2) shape.lineTo(outlinePts[i], outlinePts[i + 1]);
     const geometry = view.scope.gpu(new ShapeGeometry(shape));
-    this.material = view.scope.gpu(new MeshBasicMaterial({ color: options.fill, transparent: true, opacity: options.opacity ?? 1, side: DoubleSide, depthTest: false }));
+    this.material = view.scope.gpu(new MeshBasicMaterial({ color: options.fill ?? '#000000', transparent: true, opacity: options.opacity ?? 1, side: DoubleSide, depthTest: false }));
     const mesh = new Mesh(geometry, this.material);
     mesh.renderOrder = options.renderOrder ?? 1;
+    mesh.visible = options.fill !== null;
     this.outline = new ThickLine(view, outlinePts.length / 2, { color: options.stroke, width: options.width, renderOrder: (options.renderOrder ?? 1) + 0.5 });
     this.outline.setPoints(outlinePts, outlinePts.length / 2, 2);
     this.group.matrixAutoUpdate = false;

@@ -83,7 +83,8 @@ export default defineWidget({
       background: theme.background,
     });
     new Grid2D(view, theme);
-    const ghostStyle = { fill: theme.symbol.ghost, stroke: theme.symbol.ghost, width: 1.5, opacity: 0.08, renderOrder: 0 };
+    // The pose before the step: an outline only (a drag redraws every object of the view).
+    const ghostStyle = { fill: null, stroke: theme.symbol.ghost, width: 1.5, renderOrder: 0 };
     const ghostB = new Piece2D(view, D.upperArm, ghostStyle);
     const ghostA = new Piece2D(view, D.forearm, ghostStyle);
     const pieceB = new Piece2D(view, D.upperArm, { fill: theme.symbol.upperArm, stroke: theme.symbol.upperArm, width: theme.auxWidth, opacity: 0.5, renderOrder: 1 });
@@ -179,7 +180,7 @@ export default defineWidget({
       dots.a.setPosition(aW);
       dots.b.setPosition(bW);
       dots.c.setPosition(cW);
-      for (const d of Object.values(dots)) d.visible = !st.edit;
+      dots.a.visible = dots.b.visible = dots.c.visible = !st.edit;
       labels.a.setPosition(aW);
       labels.b.setPosition(bW);
       labels.c.setPosition(cW);
