@@ -2,7 +2,7 @@ import type { Stage } from '../render/stage';
 import { appendRichText } from '../ui/controls';
 import { pick, type Lang } from '../ui/i18n';
 import { CHAPTERS, chapterText } from '../widgets/chapters';
-import { titleOf, widgets } from '../widgets/registry';
+import { titleOf, widgets, type WidgetEntry } from '../widgets/registry';
 import { APP_STRINGS } from './strings';
 import type { HostOptions } from './widget-host';
 import { WidgetHost } from './widget-host';
@@ -14,7 +14,15 @@ import { WidgetHost } from './widget-host';
  * Widgets mount as they come near the viewport (one shared WebGL context draws them all) and the stage
  * draws only the views on screen.
  */
-export function startLecturePage(root: HTMLElement, toc: HTMLElement | null, stage: Stage, options: (stage: Stage) => HostOptions, lang: Lang): WidgetHost[] {
+export function startLecturePage(
+  root: HTMLElement,
+  toc: HTMLElement | null,
+  stage: Stage,
+  options: (stage: Stage) => HostOptions,
+  lang: Lang,
+  /** Test mode only: fixtures placed first in their chapters (`?inject=<id>,…`), e.g. a widget that fails. */
+  extra: readonly WidgetEntry[] = [],
+): WidgetHost[] {
   const s = pick(lang, APP_STRINGS);
   const hosts: WidgetHost[] = [];
   root.replaceChildren();
@@ -29,8 +37,9 @@ export function startLecturePage(root: HTMLElement, toc: HTMLElement | null, sta
     { rootMargin: '600px 0px' },
   );
   const tocLinks = new Map<Element, HTMLAnchorElement>();
+  const all = [...extra, ...widgets(false)];
   for (const chapter of CHAPTERS) {
-    const inChapter = widgets(false).filter((w) => w.chapter === chapter.id);
+    const inChapter = all.filter((w) => w.chapter === chapter.id);
     if (inChapter.length === 0 && chapter.id !== 'summary') continue;
     const text = chapterText(chapter, lang);
     const section = document.createElement('section');

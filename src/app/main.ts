@@ -1,4 +1,5 @@
 import './style.css';
+import { nonFiniteAttributes } from '../render/finite-check';
 import { sharedStage, type Stage } from '../render/stage';
 import { themeByName, type Theme } from '../render/theme';
 import { appendRichText } from '../ui/controls';
@@ -6,6 +7,7 @@ import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
 import { titleOf, widgetById, widgets } from '../widgets/registry';
 import { connectDeck } from './deck-bridge';
+import { attributeInputErrors } from './error-boundary';
 import { startLecturePage } from './lecture-page';
 import { startPresentation } from './present';
 import { APP_STRINGS } from './strings';
@@ -76,7 +78,8 @@ function startEmbed(stage: Stage, id: string): void {
 
 function startLecture(stage: Stage): void {
   const root = document.getElementById('app')!;
-  hosts.push(...startLecturePage(root, document.getElementById('toc'), stage, (st) => hostOptions(st, false), lang));
+  const injected = testMode ? (readParam('inject') ?? '').split(',').flatMap((id) => widgetById(id, true) ?? []) : [];
+  hosts.push(...startLecturePage(root, document.getElementById('toc'), stage, (st) => hostOptions(st, false), lang, injected));
   activeHost = hosts[0] ?? null;
 }
 
@@ -124,6 +127,7 @@ function localizeHeader(): void {
 
 function start(): void {
   applyThemeClass();
+  attributeInputErrors(document);
   const stage = sharedStage();
   const help = createHelpOverlay(document, lang);
   localizeHeader();
@@ -166,6 +170,15 @@ function start(): void {
       memory: () => ({ ...(stage.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
       frames: () => stage.frames,
       renderNow: () => stage.renderNow(),
+      /** Vertex buffers holding NaN or Infinity, in every view ("object.attribute[index]"). */
+      nonFinite: () => {
+        const found: string[] = [];
+        stage.eachView((v) => found.push(...nonFiniteAttributes(v.scene)));
+        return found;
+      },
+      failed: (id: string) => hostById(id)?.failed ?? null,
+      schema: (id: string) => hostById(id)?.schema ?? null,
+      widgetIds: () => widgets(false).map((w) => w.id),
     };
   }
 }

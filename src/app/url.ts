@@ -3,7 +3,7 @@
  * its fields — unprefixed in embed mode, `<id>.<field>` on the lecture page.
  */
 /** Parameters of the page itself, never a widget's (embed mode keeps them when it rewrites the address). */
-export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print']);
+export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print', 'inject']);
 
 export function readParam(key: string): string | null {
   return new URLSearchParams(window.location.search).get(key);

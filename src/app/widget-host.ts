@@ -1,5 +1,5 @@
 import { Scope } from '../render/scope';
-import type { Stage } from '../render/stage';
+import { WIDGET_ERROR_EVENT, type Stage } from '../render/stage';
 import type { Theme } from '../render/theme';
 import { titleOf, type WidgetEntry } from '../widgets/registry';
 import type { WidgetInstance, WidgetModule } from '../widgets/types';
@@ -27,6 +27,10 @@ function fullscreenIcon(): SVGSVGElement {
   path.setAttribute('stroke-width', '2');
   svg.appendChild(path);
   return svg;
+}
+
+function errorMessage(err: unknown): string {
+  return (err instanceof Error ? err.message : String(err)).slice(0, 300);
 }
 
 /** The address bar follows the state once it has been still this long. */
@@ -66,6 +70,8 @@ export class WidgetHost {
   private readonly problems: { url: string[]; widget: string[] } = { url: [], widget: [] };
   private readonly s: (typeof APP_STRINGS)['en'];
   private options: HostOptions;
+  /** The state a failed widget restarts from (null while it runs). */
+  private failedState: Record<string, unknown> | null = null;
 
   constructor(
     readonly entry: WidgetEntry,
@@ -122,11 +128,19 @@ export class WidgetHost {
     frame.append(this.notice, this.body, bar);
     parent.appendChild(frame);
     this.frame = frame;
+    // The widget's boundary: a view whose drawing threw, or an event handler inside the frame that threw
+    // (src/app/main.ts attributes those), stops this widget only.
+    frame.addEventListener(WIDGET_ERROR_EVENT, (e) => this.fail((e as CustomEvent).detail));
   }
 
   /** Parameter prefix: none in embed mode (one widget per page), `<id>.` on the lecture page. */
   private get prefix(): string {
     return (this.options.namespaced ?? !this.options.embed) ? `${this.entry.id}.` : '';
+  }
+
+  /** The widget's state schema, once its code has loaded (tests build hostile and degenerate input from it). */
+  get schema(): Schema | null {
+    return this.module?.schema ?? null;
   }
 
   get mounted(): boolean {
@@ -185,13 +199,62 @@ export class WidgetHost {
     }
   }
 
-  private showFailure(err: unknown): void {
+  private showFailure(err: unknown, template: string = this.s.couldNotStart, restart?: () => void): void {
     const p = document.createElement('p');
     p.className = 'ib-error';
     p.setAttribute('role', 'alert');
-    p.textContent = fill(this.s.couldNotStart, { message: err instanceof Error ? err.message : String(err) });
+    p.textContent = fill(template, { message: errorMessage(err) });
+    if (restart) {
+      const again = document.createElement('button');
+      again.type = 'button';
+      again.className = 'ib-button ib-restart';
+      again.textContent = this.s.restart;
+      again.addEventListener('click', restart);
+      p.append(' ', again);
+    }
     this.body.replaceChildren(p);
     console.error(err);
+  }
+
+  /** Whether the widget stopped after an error at run time (its frame shows the failure). */
+  get failed(): boolean {
+    return this.failedState !== null;
+  }
+
+  /**
+   * Stop this widget after an error at run time: release what it holds, say so in its frame with a
+   * Restart button (which mounts it again from the last state it reported), leave every other widget be.
+   */
+  fail(err: unknown): void {
+    if (this.failedState) return;
+    let state: Record<string, unknown> | null = null;
+    try {
+      state = this.instance ? { ...this.instance.getState() } : null;
+    } catch {
+      state = null;
+    }
+    const restartWith = state ?? (this.module ? this.stateFromUrl(this.module).state : {});
+    this.failedState = restartWith;
+    try {
+      this.unmount();
+    } catch (disposeError) {
+      console.error(disposeError);
+    }
+    this.showFailure(err, this.s.stopped, () => {
+      this.failedState = null;
+      this.body.replaceChildren();
+      this.mountWith(restartWith);
+    });
+  }
+
+  /** Run a call into the widget; an exception stops the widget (not the caller) and gives `fallback`. */
+  private guard<T>(fallback: T, fn: () => T): T {
+    try {
+      return fn();
+    } catch (err) {
+      this.fail(err);
+      return fallback;
+    }
   }
 
   /**
@@ -303,21 +366,25 @@ export class WidgetHost {
   action(name: ActionName): boolean {
     const fn = this.instance?.actions?.[name];
     if (!fn) return false;
-    fn();
-    return true;
+    return this.guard(false, () => {
+      fn();
+      return true;
+    });
   }
 
   /** The widget's construction steps (current, count), when it has a StepPlayer. */
   steps(): { current: number; count: number } | null {
-    return this.instance?.actions?.steps?.() ?? null;
+    return this.guard(null, () => this.instance?.actions?.steps?.() ?? null);
   }
 
   /** The deck's `goto`: a step or a parameter value, when the widget has one. */
   goto(target: number): boolean {
     const fn = this.instance?.actions?.goto;
     if (!fn) return false;
-    fn(target);
-    return true;
+    return this.guard(false, () => {
+      fn(target);
+      return true;
+    });
   }
 
   /**
@@ -329,21 +396,23 @@ export class WidgetHost {
     const { patch, problems } = parsePatch(this.module.schema, raw);
     this.showProblems(problems, 'widget');
     if (Object.keys(patch).length === 0) return false;
-    this.instance.setState(patch as never);
-    return true;
+    return this.guard(false, () => {
+      this.instance?.setState(patch as never);
+      return true;
+    });
   }
 
   /** Test mode: the widget's probe values (sampled curves, poses), or null. */
   probe(): Record<string, unknown> | null {
-    return this.instance?.probe?.() ?? null;
+    return this.guard(null, () => this.instance?.probe?.() ?? null);
   }
 
   getState(): Record<string, unknown> | null {
-    return this.instance ? { ...this.instance.getState() } : null;
+    return this.guard(null, () => (this.instance ? { ...this.instance.getState() } : null));
   }
 
   setState(patch: Record<string, unknown>): void {
-    this.instance?.setState(patch as never);
+    this.guard(undefined, () => this.instance?.setState(patch as never));
   }
 
   /** Dispose and mount again with the same state (e.g. after a theme change). */

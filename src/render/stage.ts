@@ -2,6 +2,12 @@ import { WebGLRenderer, Color, Vector2 } from 'three';
 import type { View } from './view';
 
 /**
+ * The DOM event (bubbling, `detail` = the error) by which a failing part tells its widget's frame: the
+ * stage sends it from a view whose drawing threw, the app from an event handler inside a widget.
+ */
+export const WIDGET_ERROR_EVENT = 'ib-widget-error';
+
+/**
  * The one WebGL2 context of a page. Every view of every widget is a rectangle of this single canvas
  * (scissor + viewport), so twenty widgets on the lecture page cost one context, not twenty (browsers cap
  * contexts at ~16 and drop the oldest).
@@ -99,6 +105,11 @@ export class Stage {
     return this.frameCount;
   }
 
+  /** Every view on the page (tests read their scenes' buffers). */
+  eachView(fn: (view: View) => void): void {
+    for (const view of this.views) fn(view);
+  }
+
   addView(view: View): () => void {
     this.views.add(view);
     this.resizeObserver?.observe(view.element);
@@ -181,16 +192,24 @@ export class Stage {
       if (rect.width < 1 || rect.height < 1) continue;
       const bottom = rect.top + rect.height;
       if (bottom < 0 || rect.top > height || rect.left + rect.width < 0 || rect.left > width) continue;
-      view.layout(rect);
-      view.beforeRender();
-      // three's viewport/scissor take CSS px with a bottom-left origin and apply the pixel ratio themselves.
-      const x = rect.left;
-      const y = height - bottom;
-      renderer.setViewport(x, y, rect.width, rect.height);
-      renderer.setScissor(x, y, rect.width, rect.height);
-      renderer.setClearColor(view.background, view.backgroundAlpha);
-      renderer.clear(true, true, false);
-      renderer.render(view.scene, view.camera);
+      try {
+        view.layout(rect);
+        view.beforeRender();
+        // three's viewport/scissor take CSS px with a bottom-left origin and apply the pixel ratio themselves.
+        const x = rect.left;
+        const y = height - bottom;
+        renderer.setViewport(x, y, rect.width, rect.height);
+        renderer.setScissor(x, y, rect.width, rect.height);
+        renderer.setClearColor(view.background, view.backgroundAlpha);
+        renderer.clear(true, true, false);
+        renderer.render(view.scene, view.camera);
+      } catch (err) {
+        // One widget's failure must not stop the others: this view is no longer drawn, and its widget's
+        // frame is told (the app shows the failure there; see WIDGET_ERROR_EVENT).
+        this.views.delete(view);
+        this.rects.delete(view);
+        view.element.dispatchEvent(new CustomEvent(WIDGET_ERROR_EVENT, { bubbles: true, detail: err }));
+      }
     }
     renderer.setScissorTest(false);
     this.frameCount++;

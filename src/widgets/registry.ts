@@ -3,6 +3,7 @@ import type { ChapterId } from './chapters';
 import { STRINGS as ARM } from './arm/strings';
 import { STRINGS as FIXTURE_3D } from './fixture-3d/strings';
 import { STRINGS as FIXTURE_PARTS } from './fixture-parts/strings';
+import { STRINGS as FIXTURE_FAIL } from './fixture-fail/strings';
 import { STRINGS as BEZIER } from './bezier/strings';
 import { STRINGS as BSPLINE } from './bspline/strings';
 import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
@@ -55,6 +56,7 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'catmull-rom', chapter: 'catmull-rom', strings: CATMULL_ROM, load: lazy(() => import('./catmull-rom/index')) },
   { id: 'cubic-compare', chapter: 'cubic-compare', strings: CUBIC_COMPARE, load: lazy(() => import('./cubic-compare/index')) },
   { id: 'fixture-3d', chapter: 'surfaces', strings: FIXTURE_3D, load: lazy(() => import('./fixture-3d/index')), testOnly: true },
+  { id: 'fixture-fail', chapter: 'hierarchy', strings: FIXTURE_FAIL, load: lazy(() => import('./fixture-fail/index')), testOnly: true },
   { id: 'fixture-parts', chapter: 'bezier', strings: FIXTURE_PARTS, load: lazy(() => import('./fixture-parts/index')), testOnly: true },
 ];
 

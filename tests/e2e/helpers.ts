@@ -13,6 +13,14 @@ interface InbetweenHook {
   memory(): { geometries: number; textures: number };
   frames(): number;
   renderNow(): void;
+  /** Vertex buffers holding NaN or Infinity in any view ("object.attribute[index]"). */
+  nonFinite(): string[];
+  /** Whether the widget stopped after an error at run time (null: no such widget). */
+  failed(id: string): boolean | null;
+  /** The widget's state schema (null until its code has loaded). */
+  schema(id: string): Record<string, unknown> | null;
+  /** The lecture's widget ids in order. */
+  widgetIds(): string[];
 }
 declare global {
   interface Window {

@@ -31,3 +31,28 @@ describe('ConvexFill helpers', () => {
     expect(Array.from(out)).toEqual([0, 0, 1, 1, 0, 2, 0, 1, 3]);
   });
 });
+
+describe('nonFiniteAttributes (the robustness tests read every view with it)', () => {
+  it('names plain and interleaved attributes holding NaN or Infinity, and nothing in finite buffers', async () => {
+    const { BufferAttribute, BufferGeometry, Group, InstancedInterleavedBuffer, InterleavedBufferAttribute, Mesh } = await import('three');
+    const { nonFiniteAttributes } = await import('../../src/render/finite-check');
+    const root = new Group();
+    const clean = new BufferGeometry();
+    clean.setAttribute('position', new BufferAttribute(new Float32Array([0, 1, 2, 3, 4, 5]), 3));
+    root.add(new Mesh(clean));
+    expect(nonFiniteAttributes(root)).toEqual([]);
+
+    const plain = new BufferGeometry();
+    plain.setAttribute('position', new BufferAttribute(new Float32Array([0, 0, 0, 1, Number.NaN, 0]), 3));
+    const bad = new Mesh(plain);
+    bad.name = 'curve';
+    root.add(bad);
+    const interleaved = new BufferGeometry();
+    const buffer = new InstancedInterleavedBuffer(new Float32Array([0, 0, 0, 1, 1, Number.POSITIVE_INFINITY]), 6, 1);
+    interleaved.setAttribute('instanceStart', new InterleavedBufferAttribute(buffer, 3, 0));
+    interleaved.setAttribute('instanceEnd', new InterleavedBufferAttribute(buffer, 3, 3));
+    root.add(new Mesh(interleaved));
+    // The shared interleaved array is reported once, under the first attribute that views it.
+    expect(nonFiniteAttributes(root)).toEqual(['curve.position[4]', 'Mesh.instanceStart[5]']);
+  });
+});

@@ -1,0 +1,79 @@
+import { Disc } from '../../render/marks';
+import { View } from '../../render/view';
+import { button } from '../../ui/controls';
+import { HandleLayer } from '../../ui/handles';
+import { viewHost, widgetLayout } from '../../ui/layout';
+import { Store } from '../../ui/store';
+import { choice, vec2, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+
+/**
+ * Test-only fixture (registered with `testOnly`; `?embed=fixture-fail&test=1`, or on the lecture page with
+ * `?test=1&inject=fixture-fail`): a widget that throws where `fail` says — while mounting, in an event
+ * handler (its "Throw" button, or dragging its point), while its view is drawn, or in a deck action — so
+ * the error-boundary test can check that only this widget stops.
+ */
+const schema = {
+  fail: choice(['none', 'mount', 'click', 'drag', 'render', 'action'], 'none'),
+  p: vec2(0, 0, { min: -10, max: 10 }),
+};
+
+type FixtureState = StateOf<typeof schema>;
+
+export default defineWidget({
+  id: 'fixture-fail',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const store = new Store<FixtureState>(ctx.initial);
+    if (store.state.fail === 'mount') throw new Error('fixture-fail: thrown while mounting');
+    const areas = widgetLayout(scope, host, 'fixture-fail', ['main', 'controls']);
+    const view = new View(scope, ctx.stage, viewHost(areas.main, 'failing fixture'), {
+      kind: '2d',
+      label: 'Failing fixture view',
+      bounds: { xmin: -3, xmax: 3, ymin: -2, ymax: 2 },
+      background: theme.background,
+    });
+    const dot = new Disc(view, theme.symbol.p0, 10);
+    const handles = new HandleLayer(view, theme);
+    handles.add({
+      name: 'p',
+      label: 'p',
+      color: theme.symbol.p0,
+      get: () => store.state.p,
+      set: (p) => {
+        if (store.state.fail === 'drag') throw new Error('fixture-fail: thrown while dragging');
+        store.set({ p });
+      },
+    });
+    button(scope, areas.controls, 'Throw', () => {
+      if (store.state.fail === 'click') throw new Error('fixture-fail: thrown by a click');
+    });
+    scope.onDispose(
+      view.onBeforeRender(() => {
+        if (store.state.fail === 'render') throw new Error('fixture-fail: thrown while drawing');
+      }),
+    );
+    const update = (s: FixtureState) => {
+      dot.setPosition(s.p);
+      view.invalidate();
+    };
+    update(store.state);
+    scope.onDispose(
+      store.subscribe((s) => {
+        update(s);
+        ctx.changed();
+      }),
+    );
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        next: () => {
+          if (store.state.fail === 'action') throw new Error('fixture-fail: thrown by a deck action');
+        },
+      },
+      probe: () => ({ p: [...store.state.p] }),
+    };
+  },
+});
