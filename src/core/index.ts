@@ -8,7 +8,7 @@
  * only when it is omitted); out may alias an input. Bad input throws a RangeError naming the argument.
  */
 export { EPSILON } from './epsilon';
-export type { DerivativeOrder, Matrix, Matrix4, ReadonlyMatrix, ReadonlyVec, SampleBuffer, Vec } from './types';
+export type { DerivativeOrder, Matrix, Matrix4, ReadonlyMatrix, ReadonlyVec, SampleBuffer, SampleOrder, Vec } from './types';
 export { HERMITE, BEZIER, CATMULL_ROM, B_SPLINE, basisWeights, basisWeightsDerivative } from './basis';
 export { lerp, cubicPoint, cubicDerivative, powerCoefficients, hermite, naturalCubic } from './cubic';
 export type { NaturalCubic } from './cubic';

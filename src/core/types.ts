@@ -30,5 +30,8 @@ export type ReadonlyMatrix = readonly (readonly number[])[];
 /** The derivative orders a cubic has that are not identically zero. */
 export type DerivativeOrder = 1 | 2 | 3;
 
+/** What `Spline.sampleInto` samples: 0 the point itself, 1–3 a derivative. */
+export type SampleOrder = 0 | DerivativeOrder;
+
 /** A typed array `Spline.sampleInto` can fill. */
 export type SampleBuffer = Float32Array | Float64Array;

@@ -205,6 +205,39 @@ describe('Spline parameter handling and sampling', () => {
     },
   );
 
+  prop([fc.integer({ min: 1, max: 4 }), fc.integer({ min: 4, max: 12 }), fc.integer({ min: 2, max: 70 }), fc.boolean(), fc.constantFrom(1, 2, 3)])(
+    'sampleInto(out, n, order) equals derivative(k·segmentCount/(n − 1), order), open or closed, any dimension',
+    (dim, count, n, closed, order) => {
+      const P = randomPoints(count * dim + n + 7 * order, count, dim);
+      for (const s of [bSpline(P, { closed }), catmullRom(P, { closed, alpha: 0.5 })]) {
+        const out = new Float64Array(n * dim);
+        expect(s.sampleInto(out, n, order)).toBe(out);
+        for (let k = 0; k < n; k++) {
+          const d = s.derivative((k * s.segmentCount) / (n - 1), order);
+          expect(out.subarray(k * dim, (k + 1) * dim)).toBeVec(d, 1e-12 * Math.max(1, ...d.map(Math.abs)));
+        }
+      }
+    },
+  );
+
+  it('sampleInto derivatives of the twisted cubic (t, t², t³) are (1, 2t, 3t²), (0, 2, 6t), (0, 0, 6)', () => {
+    // Written as one Hermite segment: p0 = 0, p1 = (1, 1, 1), v0 = (1, 0, 0), v1 = (1, 2, 3).
+    const s = hermiteSpline([[0, 0, 0], [1, 1, 1]], [[1, 0, 0], [1, 2, 3]]);
+    const n = 5;
+    const d1 = s.sampleInto(new Float64Array(3 * n), n, 1);
+    const d2 = s.sampleInto(new Float64Array(3 * n), n, 2);
+    const d3 = s.sampleInto(new Float32Array(3 * n), n, 3);
+    for (let k = 0; k < n; k++) {
+      const t = k / (n - 1);
+      expect(d1.subarray(3 * k, 3 * k + 3)).toBeVec([1, 2 * t, 3 * t * t], 1e-14);
+      expect(d2.subarray(3 * k, 3 * k + 3)).toBeVec([0, 2, 6 * t], 1e-14);
+      expect(d3.subarray(3 * k, 3 * k + 3)).toBeVec([0, 0, 6], 1e-7);
+    }
+    // order 0 is the default and the points themselves.
+    expect(s.sampleInto(new Float64Array(3 * n), n, 0)).toEqual(s.sampleInto(new Float64Array(3 * n), n));
+    expect(() => s.sampleInto(new Float64Array(3 * n), n, 4 as 1)).toThrow(/^order/);
+  });
+
   it('sampleInto rejects a too-short buffer or n < 2', () => {
     const s = naturalSpline(P);
     expect(() => s.sampleInto(new Float32Array(9), 5)).toThrow(/^out/);
