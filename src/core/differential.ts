@@ -1,4 +1,5 @@
 import { EPSILON } from './epsilon';
+import type { Spline } from './spline';
 import type { ReadonlyVec } from './types';
 import { assertVector } from './validate';
 
@@ -40,4 +41,59 @@ export function torsion(d1: ReadonlyVec, d2: ReadonlyVec, d3: ReadonlyVec): numb
   const l1 = Math.sqrt(d1[0] ** 2 + d1[1] ** 2 + d1[2] ** 2), l2 = Math.sqrt(d2[0] ** 2 + d2[1] ** 2 + d2[2] ** 2);
   if (Math.sqrt(b2) <= EPSILON * Math.max(1, l1 * l2)) return 0;
   return (bx * d3[0] + by * d3[1] + bz * d3[2]) / b2;
+}
+
+/** The slowest point of a curve: where the speed |Q'(u)| is least, and that speed. */
+export interface SlowestPoint {
+  readonly u: number;
+  readonly speed: number;
+}
+
+/**
+ * The minimum of the speed |Q'(u)| over the whole spline (a stationary point — a cusp, three coincident
+ * B-spline control points — has speed 0, and no tangent direction, so no frame). Per segment, |Q'(t)|²
+ * is a quartic in t: sampled at 32 intervals, then every sampled local minimum refined by golden-section
+ * search, which finds the minimum to ~1e-8 in t (a zero to ~1e-8 of the curve's speed scale).
+ */
+export function minimumSpeed(spline: Spline): SlowestPoint {
+  const segs = spline.segmentCount;
+  const dim = spline.dimension;
+  let bestU = 0;
+  let best = Infinity;
+  const GRID = 32;
+  const f = new Float64Array(GRID + 1);
+  for (let s = 0; s < segs; s++) {
+    const [a, b, c] = spline.segmentCoefficients(s);
+    const speed2 = (t: number) => {
+      let sum = 0;
+      for (let j = 0; j < dim; j++) {
+        const v = (3 * a[j] * t + 2 * b[j]) * t + c[j];
+        sum += v * v;
+      }
+      return sum;
+    };
+    for (let g = 0; g <= GRID; g++) f[g] = speed2(g / GRID);
+    for (let g = 0; g <= GRID; g++) {
+      if ((g > 0 && f[g - 1] < f[g]) || (g < GRID && f[g + 1] < f[g])) continue; // not a sampled local minimum
+      // Golden-section search on the neighbouring intervals.
+      let lo = Math.max(0, (g - 1) / GRID), hi = Math.min(1, (g + 1) / GRID);
+      const r = (Math.sqrt(5) - 1) / 2;
+      let x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
+      let f1 = speed2(x1), f2 = speed2(x2);
+      for (let iter = 0; iter < 60 && hi - lo > 1e-12; iter++) {
+        if (f1 <= f2) {
+          hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = speed2(x1);
+        } else {
+          lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = speed2(x2);
+        }
+      }
+      for (const [t, v] of [[g / GRID, f[g]], [x1, f1], [x2, f2]]) {
+        if (v < best) {
+          best = v;
+          bestU = s + t;
+        }
+      }
+    }
+  }
+  return { u: bestU, speed: Math.sqrt(best) };
 }

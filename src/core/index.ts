@@ -21,7 +21,25 @@ export { continuity, continuityClass } from './continuity';
 export type { ContinuityClass, ContinuityReport } from './continuity';
 export { arcLength } from './arclength';
 export type { ArcLength } from './arclength';
-export { curvature, torsion } from './differential';
+export { curvature, torsion, minimumSpeed } from './differential';
+export type { SlowestPoint } from './differential';
+export {
+  frenetFrame,
+  frenetFramesInto,
+  parallelTransportFrames,
+  parallelTransportFramesInto,
+  parallelTransportSteps,
+  rotationMinimizingFrames,
+  rotationMinimizingFramesInto,
+  holonomyAngle,
+  distributeTwistInto,
+  chordLengthsInto,
+  normalAnglesInto,
+  cumulativeIntegralInto,
+  rotateAboutAxis,
+} from './frames';
+export type { FrenetFrame, TransportStep } from './frames';
+export { ribbonInto, tubeInto, ribbonIndices, tubeIndices, MAX_TUBE_SIDES } from './sweep';
 export { nearestParameter } from './nearest';
 export { seededRandom } from './random';
 export { convexHull, insideConvex } from './hull';
