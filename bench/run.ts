@@ -6,27 +6,36 @@
  *      both errors against an independent Romberg reference.
  *   3. Transformation matrices: multiplyInto / invertInto 4×4 vs three's Matrix4, the arm's pose and the
  *      robot hammer's world matrices (per drag / per frame work of those widgets), with heap growth.
+ *   4. Curve framing on the same curve: 4096 frames (sampling points and tangents + double reflection)
+ *      vs three's computeFrenetFrames(4095); re-sweeping a 4096 × 8 tube into existing buffers vs
+ *      constructing three's TubeGeometry(curve, 4095, r, 8); the 4096-sample ribbon update; heap per
+ *      call of each; and the twist error on a helix at 1000 samples against the closed form −τ·s.
  * Times are medians over several timed batches after a warm-up. Ends with one JSON line (name → number).
  */
 import { performance } from 'node:perf_hooks';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
-import { CatmullRomCurve3, Matrix4, Vector3 } from 'three';
+import { CatmullRomCurve3, Curve, Matrix4, TubeGeometry, Vector3 } from 'three';
 import {
-  ARM_DEFAULTS,
   arcLength,
+  ARM_DEFAULTS,
   armPoseInto,
+  bSpline,
   catmullRom,
   hermiteSpline,
   identity,
   invertInto,
   multiply,
   multiplyInto,
+  parallelTransportFramesInto,
+  ribbonInto,
   robotHammer,
   rotateAxis,
+  rotationMinimizingFramesInto,
   scale3,
   seededRandom,
   translate3,
+  tubeInto,
   worldTransformsInto,
 } from '../src/core';
 import type { Spline } from '../src/core';
@@ -71,6 +80,18 @@ function heapBytesPerCall(fn: () => void, calls: number): number {
   };
   const tries = [0, 1, 2].map(() => (grow(calls) - grow(0)) / calls);
   return Math.max(0, Math.min(...tries));
+}
+
+/**
+ * Warm fn until V8 has had the chance to optimise it, then take heapBytesPerCall twice and keep the
+ * second: the first measurement after a timing run still sees a one-time ~100 KB of V8's own (it
+ * reads ~200 B/call over 500 calls, then 0 at 100, 500 or 3000 calls), not the function's.
+ */
+function steadyHeapBytesPerCall(fn: () => void, calls: number): number {
+  const end = performance.now() + 150;
+  while (performance.now() < end) fn();
+  heapBytesPerCall(fn, calls);
+  return heapBytesPerCall(fn, calls);
 }
 
 // 16 points on a wobbly 3D path, deterministic (the core's seeded mulberry32).
@@ -272,6 +293,150 @@ results.arm_pose_heap_bytes_per_call = armHeap;
 results.hammer_worlds_us = tWorld;
 results.hammer_worlds_heap_bytes_per_call = worldHeap;
 
+// --- 4. curve framing (the ribbon widget's per-drag work) ---
+{
+  const ours = catmullRom(POINTS, { alpha: 0, ends: 'reflect' });
+  const theirs = new CatmullRomCurve3(POINTS.map((p) => new Vector3(...p)), false, 'catmullrom', 0.5);
+  const pos = new Float32Array(3 * N), tan = new Float32Array(3 * N), nor = new Float32Array(3 * N);
+  const r0 = [0, 0, 0];
+  /** r0 ⊥ the first tangent, as a widget picks it per drag (no allocation: r0 is reused). */
+  const startNormal = () => {
+    // T × ŷ = (−z, 0, x), normalised; the curve's first tangent is not vertical. (Math.hypot allocates.)
+    const len = Math.sqrt(tan[0] * tan[0] + tan[2] * tan[2]);
+    r0[0] = -tan[2] / len; r0[1] = 0; r0[2] = tan[0] / len;
+  };
+  // The work alone (heap is measured on these: `sink += x` stores a boxed double in a closure slot).
+  const framesOnly = () => {
+    ours.sampleInto(pos, N);
+    ours.sampleInto(tan, N, 1);
+    startNormal();
+    rotationMinimizingFramesInto(nor, pos, tan, r0);
+  };
+  const framesOurs = () => {
+    framesOnly();
+    sink += nor[7];
+  };
+  const framesThree = () => {
+    const f = theirs.computeFrenetFrames(N - 1, false);
+    sink += f.normals[7].x;
+  };
+  const fOurs = timeUs(framesOurs);
+  // Heap before three's run: right after it, its garbage is still being finalised.
+  const framesHeap = steadyHeapBytesPerCall(framesOnly, 500);
+  const fThree = timeUs(framesThree, 7);
+  rows.push([`frames ${N} (sample + double reflection)`, fmt(fOurs), fmt(fThree), fmt(fThree / fOurs) + '×', `vs computeFrenetFrames(${N - 1}); heap +${fmt(framesHeap)} B/call`]);
+  results.frames_4096_ours_us = fOurs;
+  results.frames_4096_three_us = fThree;
+  results.frames_4096_speedup = fThree / fOurs;
+  results.frames_4096_heap_bytes_per_call = framesHeap;
+
+  const SIDES = 8, RADIUS = 0.15;
+  const tubePos = new Float32Array(3 * SIDES * N), tubeNor = new Float32Array(3 * SIDES * N);
+  const tubeOnly = () => {
+    framesOnly();
+    tubeInto(tubePos, tubeNor, pos, tan, nor, RADIUS, SIDES);
+  };
+  const tubeOurs = () => {
+    tubeOnly();
+    sink += tubePos[11];
+  };
+  const tubeThree = () => {
+    const g = new TubeGeometry(theirs, N - 1, RADIUS, SIDES, false);
+    sink += g.attributes.position.array[11];
+  };
+  const tOurs = timeUs(tubeOurs);
+  const tubeHeap = steadyHeapBytesPerCall(tubeOnly, 300);
+  const tThree = timeUs(tubeThree, 5);
+  rows.push([`tube ${N} × ${SIDES} re-sweep`, fmt(tOurs), fmt(tThree), fmt(tThree / tOurs) + '×', `into existing buffers vs new TubeGeometry(curve, ${N - 1}, r, ${SIDES}); heap +${fmt(tubeHeap)} B/call`]);
+  results.tube_resweep_ours_us = tOurs;
+  results.tube_three_construct_us = tThree;
+  results.tube_speedup = tThree / tOurs;
+  results.tube_resweep_heap_bytes_per_call = tubeHeap;
+
+  const ribPos = new Float32Array(6 * N), ribNor = new Float32Array(6 * N);
+  const ribbonOnly = () => {
+    framesOnly();
+    ribbonInto(ribPos, ribNor, pos, tan, nor, 0.3);
+  };
+  const ribbonOurs = () => {
+    ribbonOnly();
+    sink += ribPos[11];
+  };
+  const rOurs = timeUs(ribbonOurs);
+  const ribbonHeap = steadyHeapBytesPerCall(ribbonOnly, 300);
+  // A whole drag step as the ribbon widget does it: a new B-spline from the moved control points, then the re-sweep.
+  const control = makePoints(77, 9);
+  let jiggle = 0;
+  const dragRibbon = () => {
+    jiggle = (jiggle + 0.013) % 1;
+    control[4][1] = jiggle;
+    const s = bSpline(control);
+    s.sampleInto(pos, N);
+    s.sampleInto(tan, N, 1);
+    startNormal();
+    rotationMinimizingFramesInto(nor, pos, tan, r0);
+    ribbonInto(ribPos, ribNor, pos, tan, nor, 0.3);
+    sink += ribPos[5];
+  };
+  const dOurs = timeUs(dragRibbon);
+  const dragHeap = steadyHeapBytesPerCall(dragRibbon, 300);
+  rows.push([`ribbon ${N} update`, fmt(rOurs), '—', '—', `sample + frames + 2 vertices per sample; heap +${fmt(ribbonHeap)} B/call`]);
+  rows.push([`ribbon drag (bSpline + update)`, fmt(dOurs), '—', '—', `a new 9-point B-spline per move; heap +${fmt(dragHeap)} B/call (the spline's coefficients)`]);
+  results.ribbon_update_us = rOurs;
+  results.ribbon_update_heap_bytes_per_call = ribbonHeap;
+  results.ribbon_drag_us = dOurs;
+  results.ribbon_drag_heap_bytes_per_call = dragHeap;
+
+  // Helix (a cos θ, a sin θ, bθ) over 3 turns at 1000 samples: the angle from the Frenet normal to the
+  // frame's normal must be −τ·s (closed form); three's frames must match their own start.
+  const A = 2, B = 0.5, TURNS = 3, M = 1000;
+  const C = Math.hypot(A, B), TAU = B / (A * A + B * B);
+  class Helix extends Curve<Vector3> {
+    constructor() {
+      super(); // Curve's own constructor is protected
+    }
+    override getPoint(t: number, target = new Vector3()): Vector3 {
+      const th = 2 * Math.PI * TURNS * t;
+      return target.set(A * Math.cos(th), A * Math.sin(th), B * th);
+    }
+  }
+  const hp = new Float64Array(3 * M), ht = new Float64Array(3 * M);
+  const frenetAt = (i: number) => {
+    const th = (2 * Math.PI * TURNS * i) / (M - 1);
+    return { th, T: [(-A * Math.sin(th)) / C, (A * Math.cos(th)) / C, B / C], N: [-Math.cos(th), -Math.sin(th), 0] };
+  };
+  for (let i = 0; i < M; i++) {
+    const { th, T } = frenetAt(i);
+    hp.set([A * Math.cos(th), A * Math.sin(th), B * th], 3 * i);
+    ht.set(T, 3 * i);
+  }
+  const angleFromN = (i: number, v: ArrayLike<number>) => {
+    const { T, N: n } = frenetAt(i);
+    const cx = n[1] * v[2] - n[2] * v[1], cy = n[2] * v[0] - n[0] * v[2], cz = n[0] * v[1] - n[1] * v[0];
+    return Math.atan2(cx * T[0] + cy * T[1] + cz * T[2], n[0] * v[0] + n[1] * v[1] + n[2] * v[2]);
+  };
+  const twistError = (normalAt: (i: number) => ArrayLike<number>) => {
+    const start = angleFromN(0, normalAt(0));
+    let worst = 0;
+    for (let i = 0; i < M; i++) {
+      let e = angleFromN(i, normalAt(i)) - start + TAU * C * frenetAt(i).th;
+      e -= 2 * Math.PI * Math.round(e / (2 * Math.PI));
+      worst = Math.max(worst, Math.abs(e));
+    }
+    return worst;
+  };
+  const rmf = rotationMinimizingFramesInto(new Float64Array(3 * M), hp, ht, frenetAt(0).N);
+  const hm = parallelTransportFramesInto(new Float64Array(3 * M), ht, frenetAt(0).N);
+  const threeFrames = new Helix().computeFrenetFrames(M - 1, false);
+  const errOurs = twistError((i) => rmf.subarray(3 * i, 3 * i + 3));
+  const errHM = twistError((i) => hm.subarray(3 * i, 3 * i + 3));
+  const errThree = twistError((i) => threeFrames.normals[i].toArray());
+  rows.push([`helix twist error, ${M} samples`, '—', '—', fmt(errThree / errOurs) + '×', `max |angle(N, V) + τs| over 3 turns: ours (double reflection) ${fmt(errOurs)} rad, Hanson–Ma ${fmt(errHM)}, three ${fmt(errThree)}`]);
+  results.helix_twist_error_ours_rad = errOurs;
+  results.helix_twist_error_hanson_ma_rad = errHM;
+  results.helix_twist_error_three_rad = errThree;
+}
+
 // A control for the heap measurement: one array per point must show up (~tens of bytes per point).
 const spline = catmullRom(POINTS);
 const allocating = () => {
@@ -301,7 +466,13 @@ const met =
   results.arclength_uniform_ours_rel_error <= 1e-9 &&
   results.arclength_centripetal_ours_rel_error <= 1e-9 &&
   Math.abs(results.sample_uniform_heap_bytes_per_call) < 1 &&
-  Math.abs(results.sample_centripetal_heap_bytes_per_call) < 1;
+  Math.abs(results.sample_centripetal_heap_bytes_per_call) < 1 &&
+  results.frames_4096_speedup >= 10 &&
+  results.tube_speedup >= 20 &&
+  results.helix_twist_error_ours_rad <= 1e-8 &&
+  results.frames_4096_heap_bytes_per_call < 1 &&
+  results.tube_resweep_heap_bytes_per_call < 1 &&
+  results.ribbon_update_heap_bytes_per_call < 1;
 results.targets_met = met ? 1 : 0;
 
 // --- report ---
@@ -315,7 +486,7 @@ for (const r of rows) console.log(line(r));
 console.log(`heap control (allocating point(u) × ${N}): +${fmt(controlHeap)} B/call, so the sampleInto figure can see allocation`);
 console.log(`heap control (a call returning a double, boxed by V8): +${fmt(boxingHeap)} B/call — the floor for uAt/distanceAt`);
 console.log(
-  `targets (sampling ≥ 10×, zero heap growth; arc length faster, more accurate, ≤ 1e-9 relative): ${met ? 'met' : 'NOT MET'}` +
+  `targets (sampling ≥ 10×, zero heap growth; arc length faster, more accurate, ≤ 1e-9 relative; frames ≥ 10×, tube ≥ 20×, helix twist ≤ 1e-8 rad, re-sweeps allocate nothing): ${met ? 'met' : 'NOT MET'}` +
     ` (checksum ${Number.isFinite(sink) ? 'ok' : 'bad'})`,
 );
 console.log(JSON.stringify(results));

@@ -108,7 +108,8 @@ export function frenetFramesInto(
     const bx = ay * qz - az * qy, by = az * qx - ax * qz, bz = ax * qy - ay * qx;
     const c2 = bx * bx + by * by + bz * bz;
     const d1sq = ax * ax + ay * ay + az * az;
-    if (degenerate(c2, d1sq, qx * qx + qy * qy + qz * qz)) {
+    // The test of `degenerate`, written out: a call with double arguments would box them (allocate) per sample.
+    if (Math.sqrt(c2) <= EPSILON * Math.max(1, Math.sqrt(d1sq * (qx * qx + qy * qy + qz * qz)))) {
       normals[o] = normals[o + 1] = normals[o + 2] = 0;
       if (curvatureOut) curvatureOut[i] = 0;
       if (torsionOut) torsionOut[i] = 0;
@@ -127,50 +128,100 @@ export function frenetFramesInto(
   return undefinedCount;
 }
 
-/** Scratch of one transport step: B⃗ (0–2), |B⃗| (3), θ (4), V⃗ᵢ₊₁ (5–7). Module-level: no allocation. */
-const STEP = new Float64Array(8);
+/**
+ * Scratch of the per-sample helpers below (module-level: they allocate nothing, and they take no double
+ * arguments, which V8 would box when a call is not inlined): T̂ᵢ 0–2, T̂ᵢ₊₁ 3–5, the vector V⃗ being
+ * rotated 6–8, B⃗ 9–11, |B⃗| 12, θ 13, the unit rotation axis 14–16, cos 17 and sin 18 of the rotation
+ * angle, and a signed angle 19.
+ */
+const STEP = new Float64Array(20);
+
+/** Rodrigues on STEP: V⃗ (6–8) ← R(k̂, angle) V⃗ = V⃗ cos + (k̂ × V⃗) sin + k̂ (k̂ · V⃗)(1 − cos). */
+function rotateStep(): void {
+  const kx = STEP[14], ky = STEP[15], kz = STEP[16], cos = STEP[17], sin = STEP[18];
+  const vx = STEP[6], vy = STEP[7], vz = STEP[8];
+  const kv = (kx * vx + ky * vy + kz * vz) * (1 - cos);
+  STEP[6] = vx * cos + (ky * vz - kz * vy) * sin + kx * kv;
+  STEP[7] = vy * cos + (kz * vx - kx * vz) * sin + ky * kv;
+  STEP[8] = vz * cos + (kx * vy - ky * vx) * sin + kz * kv;
+}
+
+/** The rotation angle of rotateStep. */
+function setAngle(angle: number): void {
+  STEP[17] = Math.cos(angle);
+  STEP[18] = Math.sin(angle);
+}
 
 /**
- * One step of the slide's algorithm, from unit tangents a = T̂ᵢ, b = T̂ᵢ₊₁ and v = V⃗ᵢ, into STEP:
+ * One step of the slide's algorithm on STEP, from T̂ᵢ (0–2), T̂ᵢ₊₁ (3–5) and V⃗ᵢ (6–8):
  *   B⃗ ← T̂ᵢ × T̂ᵢ₊₁; if |B⃗| = 0 then V⃗ᵢ₊₁ ← V⃗ᵢ else B̂ ← B⃗/|B⃗|, θ ← arccos(T̂ᵢ · T̂ᵢ₊₁),
- *   V⃗ᵢ₊₁ ← R(B̂, θ) V⃗ᵢ.
+ *   V⃗ᵢ₊₁ ← R(B̂, θ) V⃗ᵢ (into 6–8).
  * "|B⃗| = 0" is |B⃗| ≤ EPSILON (unit tangents: an angle below 1e-9 rad, or exactly opposite tangents);
- * the dot product is clamped to [−1, 1] so rounding cannot make arccos NaN. R is Rodrigues' rotation.
+ * the dot product is clamped to [−1, 1] so rounding cannot make arccos NaN.
  */
-function transportStep(ax: number, ay: number, az: number, bx: number, by: number, bz: number, vx: number, vy: number, vz: number): void {
+function transportStep(): void {
+  const ax = STEP[0], ay = STEP[1], az = STEP[2], bx = STEP[3], by = STEP[4], bz = STEP[5];
   const cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
   const len = Math.sqrt(cx * cx + cy * cy + cz * cz);
-  STEP[0] = cx; STEP[1] = cy; STEP[2] = cz; STEP[3] = len;
+  STEP[9] = cx; STEP[10] = cy; STEP[11] = cz; STEP[12] = len;
   if (len <= EPSILON) {
-    STEP[4] = 0;
-    STEP[5] = vx; STEP[6] = vy; STEP[7] = vz;
-    return;
+    STEP[13] = 0;
+    return; // V⃗ᵢ₊₁ ← V⃗ᵢ: 6–8 stay
   }
-  const kx = cx / len, ky = cy / len, kz = cz / len;
+  STEP[14] = cx / len; STEP[15] = cy / len; STEP[16] = cz / len;
   let d = ax * bx + ay * by + az * bz;
   d = d > 1 ? 1 : d < -1 ? -1 : d;
   const theta = Math.acos(d);
-  const cos = Math.cos(theta), sin = Math.sin(theta);
-  // R(k, θ) v = v cos θ + (k × v) sin θ + k (k · v)(1 − cos θ).
-  const kv = (kx * vx + ky * vy + kz * vz) * (1 - cos);
-  STEP[4] = theta;
-  STEP[5] = vx * cos + (ky * vz - kz * vy) * sin + kx * kv;
-  STEP[6] = vy * cos + (kz * vx - kx * vz) * sin + ky * kv;
-  STEP[7] = vz * cos + (kx * vy - ky * vx) * sin + kz * kv;
+  STEP[13] = theta;
+  setAngle(theta);
+  rotateStep();
 }
 
-/** 1/|t| for a tangent, with the error a zero tangent deserves. */
+/**
+ * The signed angle about tangent ti from normal ai to normal bi (indices of xyz triples) into STEP[19]:
+ * atan2((a × b) · t̂, a · b) ∈ (−π, π], NaN when either normal is zero (an undefined frame).
+ */
+function angleToStep(t: SampleBuffer, ti: number, a: SampleBuffer, ai: number, b: SampleBuffer, bi: number): void {
+  const ax = a[3 * ai], ay = a[3 * ai + 1], az = a[3 * ai + 2], bx = b[3 * bi], by = b[3 * bi + 1], bz = b[3 * bi + 2];
+  if ((ax === 0 && ay === 0 && az === 0) || (bx === 0 && by === 0 && bz === 0)) {
+    STEP[19] = NaN;
+    return;
+  }
+  const tx = t[3 * ti], ty = t[3 * ti + 1], tz = t[3 * ti + 2];
+  const cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+  // atan2 needs only a positive multiple of t̂: scale the cosine side by |t| instead of dividing.
+  STEP[19] = Math.atan2(cx * tx + cy * ty + cz * tz, (ax * bx + ay * by + az * bz) * Math.sqrt(tx * tx + ty * ty + tz * tz));
+}
+
+/** Writes tangent i of a flat array, normalised, to STEP[at…at + 2]; a zero tangent throws. */
+function unitTangentToStep(tangents: SampleBuffer, i: number, at: number): void {
+  const o = 3 * i;
+  const x = tangents[o], y = tangents[o + 1], z = tangents[o + 2];
+  const len = Math.sqrt(x * x + y * y + z * z);
+  if (!(len > EPSILON)) zeroTangent('tangents', i, len);
+  STEP[at] = x / len;
+  STEP[at + 1] = y / len;
+  STEP[at + 2] = z / len;
+}
+
+function zeroTangent(name: string, i: number, len: number): never {
+  throw new RangeError(`${name}[${i}] must be a non-zero vector, got length ${len}`);
+}
+
+/** 1/|t| for a tangent, with the error a zero tangent deserves (not for per-sample loops: it takes doubles). */
 function inverseLength(name: string, i: number, x: number, y: number, z: number): number {
   const len = Math.sqrt(x * x + y * y + z * z);
-  if (!(len > EPSILON)) throw new RangeError(`${name}[${i}] must be a non-zero vector, got length ${len}`);
+  if (!(len > EPSILON)) zeroTangent(name, i, len);
   return 1 / len;
 }
 
 /**
- * V⃗₀ without its component along T̂₀ (the slide asks for V⃗₀ ⊥ T̂₀; a caller's rounding must not make
- * that throw), written to out[0..2]; throws if nothing is left (V⃗₀ parallel to T̂₀, or zero).
+ * V⃗₀ without its component along T̂₀ (the unit tangent in STEP[0..2]) — the slide asks for V⃗₀ ⊥ T̂₀, and a
+ * caller's rounding must not make that throw — written to out[0..2], made unit if asked; throws if
+ * nothing is left (V⃗₀ parallel to T̂₀, or zero).
  */
-function perpendicularStart(name: string, v0: ReadonlyVec, tx: number, ty: number, tz: number, unit: boolean, out: SampleBuffer): void {
+function perpendicularStart(name: string, v0: ReadonlyVec, unit: boolean, out: SampleBuffer): void {
+  const tx = STEP[0], ty = STEP[1], tz = STEP[2];
   const along = v0[0] * tx + v0[1] * ty + v0[2] * tz;
   const x = v0[0] - along * tx, y = v0[1] - along * ty, z = v0[2] - along * tz;
   const len = Math.sqrt(x * x + y * y + z * z);
@@ -194,19 +245,17 @@ export function parallelTransportFramesInto<T extends SampleBuffer>(out: T, tang
   const n = sampleCount('tangents', tangents, count, 1);
   assertBuffer('out', out, 3 * n);
   assertVector('v0', v0, 3);
-  let inv = inverseLength('tangents', 0, tangents[0], tangents[1], tangents[2]);
-  let ax = tangents[0] * inv, ay = tangents[1] * inv, az = tangents[2] * inv;
-  perpendicularStart('v0', v0, ax, ay, az, false, out);
-  let vx = out[0], vy = out[1], vz = out[2];
+  unitTangentToStep(tangents, 0, 0);
+  perpendicularStart('v0', v0, false, out);
+  STEP[6] = out[0]; STEP[7] = out[1]; STEP[8] = out[2];
   for (let i = 1; i < n; i++) {
+    unitTangentToStep(tangents, i, 3);
+    transportStep();
     const o = 3 * i;
-    inv = inverseLength('tangents', i, tangents[o], tangents[o + 1], tangents[o + 2]);
-    const bx = tangents[o] * inv, by = tangents[o + 1] * inv, bz = tangents[o + 2] * inv;
-    transportStep(ax, ay, az, bx, by, bz, vx, vy, vz);
-    vx = out[o] = STEP[5];
-    vy = out[o + 1] = STEP[6];
-    vz = out[o + 2] = STEP[7];
-    ax = bx; ay = by; az = bz;
+    out[o] = STEP[6];
+    out[o + 1] = STEP[7];
+    out[o + 2] = STEP[8];
+    STEP[0] = STEP[3]; STEP[1] = STEP[4]; STEP[2] = STEP[5];
   }
   return out;
 }
@@ -255,28 +304,27 @@ export interface TransportStep {
 export function parallelTransportSteps(tangents: readonly ReadonlyVec[], v0: ReadonlyVec): TransportStep[] {
   const t = flatten('tangents', tangents, 1);
   assertVector('v0', v0, 3);
-  const unit = new Float64Array(t.length);
-  for (let i = 0; i < t.length; i += 3) {
-    const inv = inverseLength('tangents', i / 3, t[i], t[i + 1], t[i + 2]);
-    unit[i] = t[i] * inv; unit[i + 1] = t[i + 1] * inv; unit[i + 2] = t[i + 2] * inv;
-  }
+  unitTangentToStep(t, 0, 0);
   const start = new Float64Array(3);
-  perpendicularStart('v0', v0, unit[0], unit[1], unit[2], false, start);
+  perpendicularStart('v0', v0, false, start);
+  STEP.set(start, 6);
   let v = [start[0], start[1], start[2]];
   const steps: TransportStep[] = [];
-  for (let i = 0; i + 3 < unit.length; i += 3) {
-    transportStep(unit[i], unit[i + 1], unit[i + 2], unit[i + 3], unit[i + 4], unit[i + 5], v[0], v[1], v[2]);
-    const len = STEP[3];
-    const after = [STEP[5], STEP[6], STEP[7]];
+  for (let i = 1; i < tangents.length; i++) {
+    unitTangentToStep(t, i, 3);
+    transportStep();
+    const len = STEP[12];
+    const after = [STEP[6], STEP[7], STEP[8]];
     steps.push({
-      B: [STEP[0], STEP[1], STEP[2]],
+      B: [STEP[9], STEP[10], STEP[11]],
       length: len,
-      axis: len <= EPSILON ? null : [STEP[0] / len, STEP[1] / len, STEP[2] / len],
-      theta: STEP[4],
+      axis: len <= EPSILON ? null : [STEP[9] / len, STEP[10] / len, STEP[11] / len],
+      theta: STEP[13],
       before: v,
       after,
     });
     v = after;
+    STEP[0] = STEP[3]; STEP[1] = STEP[4]; STEP[2] = STEP[5];
   }
   return steps;
 }
@@ -294,11 +342,11 @@ export function rotationMinimizingFramesInto<T extends SampleBuffer>(out: T, poi
   assertBuffer('tangents', tangents, 3 * n);
   assertBuffer('out', out, 3 * n);
   assertVector('r0', r0, 3);
-  let inv = inverseLength('tangents', 0, tangents[0], tangents[1], tangents[2]);
-  let tx = tangents[0] * inv, ty = tangents[1] * inv, tz = tangents[2] * inv;
+  unitTangentToStep(tangents, 0, 0);
+  let tx = STEP[0], ty = STEP[1], tz = STEP[2];
   // xᵢ and tᵢ are carried in locals and sample i + 1 is read before out[i + 1] is written: out may alias an input.
   let xx = points[0], xy = points[1], xz = points[2];
-  perpendicularStart('r0', r0, tx, ty, tz, true, out);
+  perpendicularStart('r0', r0, true, out);
   let rx = out[0], ry = out[1], rz = out[2];
   for (let i = 0; i + 1 < n; i++) {
     const p = 3 * i + 3;
@@ -314,8 +362,10 @@ export function rotationMinimizingFramesInto<T extends SampleBuffer>(out: T, poi
       lx = rx - kr * v1x; ly = ry - kr * v1y; lz = rz - kr * v1z;
       ux = tx - kt * v1x; uy = ty - kt * v1y; uz = tz - kt * v1z;
     }
-    inv = inverseLength('tangents', i + 1, tangents[p], tangents[p + 1], tangents[p + 2]);
-    tx = tangents[p] * inv; ty = tangents[p + 1] * inv; tz = tangents[p + 2] * inv;
+    tx = tangents[p]; ty = tangents[p + 1]; tz = tangents[p + 2];
+    const tl = Math.sqrt(tx * tx + ty * ty + tz * tz);
+    if (!(tl > EPSILON)) zeroTangent('tangents', i + 1, tl);
+    tx /= tl; ty /= tl; tz /= tl;
     // Second reflection: in the plane with normal v2 = tᵢ₊₁ − tᴸᵢ (skipped when they already agree).
     const v2x = tx - ux, v2y = ty - uy, v2z = tz - uz;
     const c2 = v2x * v2x + v2y * v2y + v2z * v2z;
@@ -339,16 +389,6 @@ export function rotationMinimizingFrames(points: readonly ReadonlyVec[], tangent
 }
 
 /**
- * The signed angle about the tangent t̂ from normal a to normal b: atan2((a × b) · t̂, a · b), in (−π, π];
- * NaN when either normal is zero (an undefined frame).
- */
-function angleAbout(tx: number, ty: number, tz: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number): number {
-  if ((ax === 0 && ay === 0 && az === 0) || (bx === 0 && by === 0 && bz === 0)) return NaN;
-  const cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-  return Math.atan2(cx * tx + cy * ty + cz * tz, ax * bx + ay * by + az * bz);
-}
-
-/**
  * Holonomy of a closed loop: how far the transported normal comes back rotated after one loop — the
  * signed angle about the first tangent from normals[0] to normals[count − 1] (the last sample of a
  * closed curve is its first point again). Radians in (−π, π].
@@ -356,9 +396,9 @@ function angleAbout(tx: number, ty: number, tz: number, ax: number, ay: number, 
 export function holonomyAngle(tangents: SampleBuffer, normals: SampleBuffer, count?: number): number {
   const n = sampleCount('tangents', tangents, count, 2);
   assertBuffer('normals', normals, 3 * n);
-  const inv = inverseLength('tangents', 0, tangents[0], tangents[1], tangents[2]);
-  const l = 3 * (n - 1);
-  return angleAbout(tangents[0] * inv, tangents[1] * inv, tangents[2] * inv, normals[0], normals[1], normals[2], normals[l], normals[l + 1], normals[l + 2]);
+  inverseLength('tangents', 0, tangents[0], tangents[1], tangents[2]);
+  angleToStep(tangents, 0, normals, 0, normals, n - 1);
+  return STEP[19];
 }
 
 /**
@@ -408,19 +448,13 @@ export function distributeTwistInto<T extends SampleBuffer>(out: T, points: Samp
     s += Math.sqrt(dx * dx + dy * dy + dz * dz);
     px = qx; py = qy; pz = qz;
     const phi = total > 0 ? (-angle * s) / total : 0;
-    const inv = inverseLength('tangents', i, tangents[o], tangents[o + 1], tangents[o + 2]);
-    rotateInto(out, o, normals[o], normals[o + 1], normals[o + 2], tangents[o] * inv, tangents[o + 1] * inv, tangents[o + 2] * inv, phi);
+    unitTangentToStep(tangents, i, 14);
+    STEP[6] = normals[o]; STEP[7] = normals[o + 1]; STEP[8] = normals[o + 2];
+    setAngle(phi);
+    rotateStep();
+    out[o] = STEP[6]; out[o + 1] = STEP[7]; out[o + 2] = STEP[8];
   }
   return out;
-}
-
-/** Rodrigues: v rotated by angle about the unit axis k, written to out[o..o+2]. */
-function rotateInto(out: SampleBuffer | number[], o: number, vx: number, vy: number, vz: number, kx: number, ky: number, kz: number, angle: number): void {
-  const cos = Math.cos(angle), sin = Math.sin(angle);
-  const kv = (kx * vx + ky * vy + kz * vz) * (1 - cos);
-  out[o] = vx * cos + (ky * vz - kz * vy) * sin + kx * kv;
-  out[o + 1] = vy * cos + (kz * vx - kx * vz) * sin + ky * kv;
-  out[o + 2] = vz * cos + (kx * vy - ky * vx) * sin + kz * kv;
 }
 
 /**
@@ -432,8 +466,12 @@ export function rotateAboutAxis(v: ReadonlyVec, axis: ReadonlyVec, angle: number
   assertVector('axis', axis, 3);
   assertFinite('angle', angle);
   const inv = inverseLength('axis', 0, axis[0], axis[1], axis[2]);
+  STEP[14] = axis[0] * inv; STEP[15] = axis[1] * inv; STEP[16] = axis[2] * inv;
+  STEP[6] = v[0]; STEP[7] = v[1]; STEP[8] = v[2];
+  setAngle(angle);
+  rotateStep();
   const o = out ?? [0, 0, 0];
-  rotateInto(o, 0, v[0], v[1], v[2], axis[0] * inv, axis[1] * inv, axis[2] * inv, angle);
+  o[0] = STEP[6]; o[1] = STEP[7]; o[2] = STEP[8];
   return o;
 }
 
@@ -450,12 +488,12 @@ export function normalAnglesInto(out: SampleBuffer, tangents: SampleBuffer, from
   assertBuffer('out', out, n);
   let prev = NaN;
   for (let i = 0; i < n; i++) {
-    const o = 3 * i;
-    const inv = inverseLength('tangents', i, tangents[o], tangents[o + 1], tangents[o + 2]);
-    let a = angleAbout(tangents[o] * inv, tangents[o + 1] * inv, tangents[o + 2] * inv, from[o], from[o + 1], from[o + 2], to[o], to[o + 1], to[o + 2]);
-    if (Number.isFinite(a) && Number.isFinite(prev)) a += TWO_PI * Math.round((prev - a) / TWO_PI);
+    unitTangentToStep(tangents, i, 0); // only to refuse a zero tangent
+    angleToStep(tangents, i, from, i, to, i);
+    let a = STEP[19];
+    if (a === a && prev === prev) a += TWO_PI * Math.round((prev - a) / TWO_PI);
+    if (a === a) prev = a;
     out[i] = a;
-    if (Number.isFinite(a)) prev = a;
   }
   return out;
 }
