@@ -43,7 +43,8 @@ function el<K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string,
 }
 
 /**
- * A function plot over a parameter (t, time, arc length) in SVG: axes with ticks, one polyline per series,
+ * A function plot over a parameter (t, time, arc length) in SVG: axes with ticks, one path per series (broken
+ * where a value is undefined),
  * a cursor at the linked parameter with a dot on each series, optional vertical markers (keys, knots), and
  * a legend with the live values. Dragging in the plot scrubs the parameter. SVG, not WebGL: text stays
  * crisp and it costs no GL context. Sizes come from a ResizeObserver, so updates never read layout; moving
@@ -54,7 +55,7 @@ export class Plot {
   private readonly svg: SVGSVGElement;
   private readonly axes: SVGGElement;
   private readonly markerLayer: SVGGElement;
-  private readonly lines: SVGPolylineElement[] = [];
+  private readonly lines: SVGPathElement[] = [];
   private readonly dots: SVGCircleElement[] = [];
   private readonly cursor: SVGLineElement;
   private readonly values: HTMLElement[] = [];
@@ -95,7 +96,7 @@ export class Plot {
     this.markerLayer = el('g', { class: 'ib-plot-markers' });
     this.svg.append(this.axes, this.markerLayer);
     for (const s of options.series) {
-      const line = el('polyline', { fill: 'none', stroke: s.color, 'stroke-width': options.lineWidth ?? 2.5, 'stroke-linejoin': 'round' });
+      const line = el('path', { fill: 'none', stroke: s.color, 'stroke-width': options.lineWidth ?? 2.5, 'stroke-linejoin': 'round' });
       if (s.dashed) line.setAttribute('stroke-dasharray', '6 4');
       this.lines.push(line);
       this.svg.appendChild(line);
@@ -277,13 +278,19 @@ export class Plot {
     const ys = this.ys[i];
     const xs = this.xs[i];
     const n = this.counts[i];
-    let points = '';
+    // A path rather than a polyline: an undefined value (NaN) breaks the line instead of bridging it.
+    let d = '';
+    let pen = 'M';
     for (let k = 0; k < n; k++) {
-      if (!Number.isFinite(ys[k])) continue; // a gap where the value is undefined
+      if (!Number.isFinite(ys[k])) {
+        pen = 'M'; // a gap where the value is undefined
+        continue;
+      }
       const x = xs ? xs[k] : x0 + ((x1 - x0) * k) / Math.max(n - 1, 1);
-      points += `${this.sx(x).toFixed(1)},${this.sy(ys[k]).toFixed(1)} `;
+      d += `${pen}${this.sx(x).toFixed(1)},${this.sy(ys[k]).toFixed(1)} `;
+      pen = 'L';
     }
-    this.lines[i].setAttribute('points', points);
+    this.lines[i].setAttribute('d', d);
   }
 
   private drawMarkers(): void {

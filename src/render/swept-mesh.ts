@@ -1,0 +1,105 @@
+import { BackSide, BufferAttribute, BufferGeometry, Color, DynamicDrawUsage, FrontSide, Mesh, MeshLambertMaterial } from 'three';
+import { ribbonIndices, tubeIndices } from '../core/sweep';
+import type { View } from './view';
+
+export interface SweptMeshOptions {
+  /** 'ribbon': 2 vertices per sample; 'tube': `sides` per sample (see src/core/sweep.ts). */
+  readonly kind: 'ribbon' | 'tube';
+  /** Most samples it will ever draw; the buffers are allocated once for this many. */
+  readonly capacity: number;
+  readonly sides?: number;
+  /** Brightness of the back faces relative to the front (0…1): a flipped frame shows as dark. */
+  readonly backShade?: number;
+}
+
+/**
+ * A lit surface swept along a curve (ribbon or tube) whose vertex buffers — positions, normals, vertex
+ * colours — are allocated once and rewritten in place: a drag writes into `positions`, `normals` and
+ * `colors` (e.g. with ribbonInto / tubeInto and a colour scale) and calls `update(samples)`, which only
+ * flags the used ranges for upload. No geometry is created after construction. Front and back faces are
+ * drawn by two meshes sharing the geometry, the back ones darker, so a frame that turns the surface over
+ * is visible. `showIn(view)` draws the same geometry in another view (e.g. a camera riding the curve).
+ */
+export class SweptMesh {
+  readonly positions: Float32Array;
+  readonly normals: Float32Array;
+  readonly colors: Float32Array;
+  readonly geometry: BufferGeometry;
+  readonly verticesPerSample: number;
+  private readonly front: MeshLambertMaterial;
+  private readonly back: MeshLambertMaterial;
+  private readonly meshes: Mesh[] = [];
+  private readonly attributes: BufferAttribute[];
+  private shown = true;
+  private disposed = false;
+
+  constructor(
+    private readonly view: View,
+    readonly options: SweptMeshOptions,
+  ) {
+    const per = options.kind === 'ribbon' ? 2 : (options.sides ?? 8);
+    this.verticesPerSample = per;
+    const vertices = per * options.capacity;
+    this.positions = new Float32Array(3 * vertices);
+    this.normals = new Float32Array(3 * vertices);
+    this.colors = new Float32Array(3 * vertices).fill(1);
+    const g = new BufferGeometry();
+    this.attributes = [
+      new BufferAttribute(this.positions, 3).setUsage(DynamicDrawUsage),
+      new BufferAttribute(this.normals, 3).setUsage(DynamicDrawUsage),
+      new BufferAttribute(this.colors, 3).setUsage(DynamicDrawUsage),
+    ];
+    g.setAttribute('position', this.attributes[0]);
+    g.setAttribute('normal', this.attributes[1]);
+    g.setAttribute('color', this.attributes[2]);
+    g.setIndex(new BufferAttribute(options.kind === 'ribbon' ? ribbonIndices(options.capacity) : tubeIndices(options.capacity, per), 1));
+    g.setDrawRange(0, 0);
+    this.geometry = g;
+    this.front = new MeshLambertMaterial({ vertexColors: true, side: FrontSide });
+    const shade = options.backShade ?? 0.45;
+    this.back = new MeshLambertMaterial({ vertexColors: true, side: BackSide, color: new Color(shade, shade, shade) });
+    this.showIn(view);
+    view.scope.add(this);
+  }
+
+  /** Also draw this surface in another view's scene (shares geometry and materials; removed on dispose). */
+  showIn(view: View): void {
+    for (const material of [this.front, this.back]) {
+      const mesh = new Mesh(this.geometry, material);
+      mesh.frustumCulled = false; // the bounds change with every drag
+      mesh.visible = this.shown;
+      view.scene.add(mesh);
+      this.meshes.push(mesh);
+    }
+  }
+
+  /** Draw the first `samples` samples and upload just their vertices (and colours when asked). */
+  update(samples: number, colors = true): void {
+    const n = Math.max(0, Math.min(Math.floor(samples), this.options.capacity));
+    const per = this.verticesPerSample;
+    const floats = 3 * per * n;
+    const count = colors ? 3 : 2;
+    for (let a = 0; a < count; a++) {
+      const attr = this.attributes[a];
+      attr.clearUpdateRanges();
+      attr.addUpdateRange(0, Math.max(floats, 3));
+      attr.needsUpdate = true;
+    }
+    this.geometry.setDrawRange(0, n < 2 ? 0 : (this.options.kind === 'ribbon' ? 6 : 6 * per) * (n - 1));
+    this.view.invalidate();
+  }
+
+  set visible(v: boolean) {
+    this.shown = v;
+    for (const m of this.meshes) m.visible = v;
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    for (const m of this.meshes) m.removeFromParent();
+    this.geometry.dispose();
+    this.front.dispose();
+    this.back.dispose();
+  }
+}
