@@ -9,6 +9,9 @@ import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
 import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
 import { STRINGS as SCENE_GRAPH } from './scene-graph/strings';
+import { STRINGS as FRENET } from './frenet/strings';
+import { STRINGS as PARALLEL_TRANSPORT } from './parallel-transport/strings';
+import { STRINGS as RIBBON } from './ribbon/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
 
@@ -54,6 +57,9 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },
   { id: 'catmull-rom', chapter: 'catmull-rom', strings: CATMULL_ROM, load: lazy(() => import('./catmull-rom/index')) },
   { id: 'cubic-compare', chapter: 'cubic-compare', strings: CUBIC_COMPARE, load: lazy(() => import('./cubic-compare/index')) },
+  { id: 'frenet', chapter: 'framing', strings: FRENET, load: lazy(() => import('./frenet/index')) },
+  { id: 'parallel-transport', chapter: 'framing', strings: PARALLEL_TRANSPORT, load: lazy(() => import('./parallel-transport/index')) },
+  { id: 'ribbon', chapter: 'framing', strings: RIBBON, load: lazy(() => import('./ribbon/index')) },
   { id: 'fixture-3d', chapter: 'surfaces', strings: FIXTURE_3D, load: lazy(() => import('./fixture-3d/index')), testOnly: true },
   { id: 'fixture-parts', chapter: 'bezier', strings: FIXTURE_PARTS, load: lazy(() => import('./fixture-parts/index')), testOnly: true },
 ];

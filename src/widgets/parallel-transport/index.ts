@@ -1,0 +1,415 @@
+import { frenetFrame, parallelTransportSteps, rotateAboutAxis, type TransportStep } from '../../core';
+import type { Scope } from '../../render/scope';
+import { GroundGrid } from '../../render/ground';
+import { Arrow, Disc } from '../../render/marks';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { button, numberField, setRichText } from '../../ui/controls';
+import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
+import { Formula } from '../../ui/formula';
+import { HandleLayer } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { caption, viewHost, widgetLayout } from '../../ui/layout';
+import { PseudoCode } from '../../ui/pseudo-code';
+import { Slider } from '../../ui/slider';
+import { StepPlayer } from '../../ui/step-player';
+import { Store } from '../../ui/store';
+import { texCell } from '../../ui/tex';
+import { bool, int, num, points3, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+const DEFAULT = CURVE_PRESETS.helix;
+const MAX_N = 40;
+
+/**
+ * The parallel-transport widget's state: the curve (B-spline control points, open or closed), N (steps;
+ * N + 1 samples evenly spaced in the curve parameter), φ₀ (V⃗₀'s angle about T̂₀ from the Frenet normal,
+ * degrees) and the step of the replay (0 = input, then three per i, then the output).
+ */
+const schema = {
+  points: points3(DEFAULT.points, { minCount: 4, maxCount: 16, min: -20, max: 20, digits: 2 }),
+  closed: bool(DEFAULT.closed),
+  n: int(12, 2, MAX_N),
+  phi: num(0, { min: -180, max: 180, digits: 1 }),
+  step: int(0, 0, 3 * MAX_N + 1),
+};
+
+type TransportState = StateOf<typeof schema>;
+
+const T_LEN = 0.9;
+const V_LEN = 1.1;
+const ARC_N = 25;
+/** Lines of the slide's pseudo-code (indices into CODE below). */
+const LINE = { input: 0, for: 1, cross: 2, if: 3, keep: 4, else: 5, normalize: 6, theta: 7, rotate: 8, endIf: 9, endFor: 10, output: 11 } as const;
+const CELLS = ['i', 'bx', 'by', 'bz', 'blen', 'theta', 'vix', 'viy', 'viz', 'vjx', 'vjy', 'vjz', 'dot'] as const;
+
+/** Which part of the algorithm step k of the replay shows (N steps of the loop, 3 parts each). */
+type StepPart = { kind: 'input' } | { kind: 'output' } | { kind: 'cross' | 'angle' | 'rotate'; i: number };
+
+function stepPart(k: number, n: number): StepPart {
+  if (k <= 0) return { kind: 'input' };
+  if (k > 3 * n) return { kind: 'output' };
+  const i = Math.floor((k - 1) / 3);
+  return { kind: (['cross', 'angle', 'rotate'] as const)[(k - 1) % 3], i };
+}
+
+export default defineWidget({
+  id: 'parallel-transport',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    const store = new Store<TransportState>(ctx.initial);
+    const areas = widgetLayout(scope, host, 'parallel-transport', ['controls', 'main', 'side', 'formula', 'caption']);
+
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '3d',
+      label: s.viewLabel,
+      position: [4.3, 5.6, 6.8],
+      target: [0, 1.7, 0],
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new GroundGrid(view, theme, 12, 1);
+
+    // ---- Controls ------------------------------------------------------------------------------------
+    const handles = new HandleLayer(view, theme);
+    const editor = new CurveEditor3D(scope, view, handles, theme, {
+      get: () => store.state,
+      set: (next) => store.set(next),
+      notify: ctx.notify,
+      controls: areas.controls,
+      fallback: 'helix',
+      minCount: 4,
+      maxCount: 16,
+      lang: ctx.lang,
+    });
+    const nField = numberField(scope, areas.controls, {
+      tex: 'N',
+      label: s.samples,
+      min: 2,
+      max: MAX_N,
+      step: 1,
+      digits: 0,
+      value: store.state.n,
+      onChange: (v) => store.set({ n: Math.round(v) }),
+    });
+    const phiSlider = new Slider(scope, areas.controls, {
+      tex: '\\varphi_0',
+      label: s.phiLabel,
+      min: -180,
+      max: 180,
+      step: 1,
+      value: store.state.phi,
+      digits: 0,
+      onInput: (phi) => store.set({ phi }),
+    });
+    const initial = store.state;
+    button(scope, areas.controls, s.reset, () => store.set(initial), s.resetLabel);
+
+    // ---- The slide's algorithm and the step player ----------------------------------------------------
+    const code = new PseudoCode(
+      scope,
+      areas.side,
+      [
+        { text: s.codeInput },
+        { text: s.codeFor },
+        { text: s.codeCross, indent: 1 },
+        { text: s.codeIf, indent: 1 },
+        { text: s.codeKeep, indent: 2 },
+        { text: s.codeElse, indent: 1 },
+        { text: s.codeNormalize, indent: 2 },
+        { text: s.codeTheta, indent: 2, comment: s.codeThetaComment },
+        { text: s.codeRotate, indent: 2, comment: s.codeRotateComment },
+        { text: s.codeEndIf, indent: 1 },
+        { text: s.codeEndFor },
+        { text: s.codeOutput },
+      ],
+      s.codeLabel,
+    );
+    const playerHost = scope.element(areas.side, 'div', 'ib-pt-player');
+    let playerScope: Scope | null = null;
+    let player: StepPlayer | null = null;
+    let position = store.state.step;
+    /** The step player for N steps of the loop (rebuilt when N changes: its step list does). */
+    function buildPlayer(n: number): void {
+      playerScope?.dispose();
+      playerScope = scope.child();
+      const steps = [{ id: 'input', caption: fill(s.inputStep, { N: n }) }];
+      for (let i = 0; i < n; i++) {
+        const v = { i, j: i + 1 };
+        steps.push({ id: `cross-${i}`, caption: fill(s.crossStep, v) }, { id: `angle-${i}`, caption: fill(s.angleStep, v) }, { id: `rotate-${i}`, caption: fill(s.rotateStep, v) });
+      }
+      steps.push({ id: 'output', caption: fill(s.outputStep, { N: n }) });
+      player = new StepPlayer(playerScope, playerHost, {
+        steps,
+        label: s.stepsLabel,
+        get: () => store.state.step,
+        set: (step) => store.set({ step }),
+        onPosition: (p) => {
+          position = p;
+          draw();
+        },
+        testMode: ctx.testMode,
+        reducedMotion: ctx.reducedMotion,
+        lang: ctx.lang,
+      });
+    }
+
+    const formula = new Formula(
+      scope,
+      areas.formula,
+      [
+        `i = ${texCell('i', 0, 0)}:\\quad`,
+        `\\vec{\\mathbf{B}} = (${texCell('bx')}, ${texCell('by')}, ${texCell('bz')}),\\ \\|\\vec{\\mathbf{B}}\\| = ${texCell('blen')},\\ \\theta = ${texCell('theta')}^\\circ`,
+        `\\quad \\vec{\\mathbf{V}}_i = (${texCell('vix')}, ${texCell('viy')}, ${texCell('viz')}) \\;\\to\\; \\vec{\\mathbf{V}}_{i+1} = (${texCell('vjx')}, ${texCell('vjy')}, ${texCell('vjz')}),\\ \\vec{\\mathbf{V}}_{i+1} \\cdot \\hat{\\mathbf{T}}_{i+1} = ${texCell('dot')}`,
+      ].join(' '),
+      CELLS,
+      { label: s.formulaLabel, display: false, widest: '−0.000' },
+    );
+    const { warning } = caption(areas.caption, s.caption);
+
+    // ---- Drawn parts (pools for up to MAX_N + 1 samples) ----------------------------------------------
+    const curve = new ThickLine(view, 257, { color: theme.curve, width: 2, opacity: 0.8, renderOrder: 1 });
+    const curveBuf = new Float32Array(3 * 257);
+    const dots = Array.from({ length: MAX_N + 1 }, () => new Disc(view, theme.curve, 3.5));
+    const tangentArrows = Array.from({ length: MAX_N + 1 }, () => new Arrow(view, theme.symbol.T, theme.auxWidth, 10));
+    const normalArrows = Array.from({ length: MAX_N + 1 }, () => new Arrow(view, theme.symbol.V, theme.auxWidth + 0.5, 11));
+    const bArrow = new Arrow(view, theme.symbol.B, theme.auxWidth + 1);
+    const nextTangent = new Arrow(view, theme.symbol.ghost, theme.auxWidth, 10);
+    const moving = new Arrow(view, theme.symbol.V, theme.auxWidth + 1.5, 13);
+    const arc = new ThickLine(view, ARC_N, { color: theme.symbol.q, width: 2.5, renderOrder: 4 });
+    const arcBuf = new Float32Array(3 * ARC_N);
+    const labels = {
+      Ti: new Label(view, '\\hat{\\mathbf{T}}_i', { color: theme.symbol.T, offset: [6, -10] }),
+      Tj: new Label(view, '\\hat{\\mathbf{T}}_{i+1}', { color: theme.symbol.ghost, offset: [6, -10] }),
+      B: new Label(view, '\\hat{\\mathbf{B}}', { color: theme.symbol.B, offset: [6, -10] }),
+      theta: new Label(view, '\\theta', { color: theme.symbol.q, offset: [6, 6] }),
+      Vi: new Label(view, '\\vec{\\mathbf{V}}_i', { color: theme.symbol.V, offset: [6, -10] }),
+      Vj: new Label(view, '\\vec{\\mathbf{V}}_{i+1}', { color: theme.symbol.V, offset: [6, -10] }),
+      V0: new Label(view, '\\vec{\\mathbf{V}}_0', { color: theme.symbol.V, offset: [8, 14] }),
+    };
+
+    // ---- The algorithm's data ------------------------------------------------------------------------
+    let xs: number[][] = [];
+    let ts: number[][] = [];
+    let steps: TransportStep[] = [];
+    let normals: number[][] = [];
+    const ref = [0, 0, 0];
+    const v0 = [0, 0, 0];
+    const tip0 = [0, 0, 0];
+    const a = [0, 0, 0], b = [0, 0, 0], tmp = [0, 0, 0];
+    const at = (base: readonly number[], dir: readonly number[], len: number, out: number[]) => {
+      for (let j = 0; j < 3; j++) out[j] = base[j] + len * dir[j];
+      return out;
+    };
+    const unit = (v: readonly number[]) => {
+      const l = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      return [v[0] / l, v[1] / l, v[2] / l];
+    };
+
+    /** Samples, tangents, V⃗₀ from φ₀ and the whole run of the algorithm (cheap: N ≤ 40). */
+    function compute(st: TransportState): void {
+      const spline = editor.spline;
+      const n = st.n;
+      xs = [];
+      ts = [];
+      for (let k = 0; k <= n; k++) {
+        const u = (k * spline.segmentCount) / n;
+        xs.push(spline.point(u));
+        ts.push(unit(spline.derivative(u, 1)));
+      }
+      // φ₀ = 0 is the Frenet normal at the start, or (without one) a fixed perpendicular of T̂₀.
+      const u0 = 0;
+      const f = frenetFrame(spline.derivative(u0, 1), spline.derivative(u0, 2), spline.derivative(u0, 3));
+      const t0 = ts[0];
+      if (f) ref.splice(0, 3, ...f.N);
+      else {
+        const c = Math.abs(t0[1]) < 0.9 ? [t0[2], 0, -t0[0]] : [0, -t0[2], t0[1]]; // T̂₀ × ŷ or T̂₀ × x̂
+        ref.splice(0, 3, ...unit(c));
+      }
+      rotateAboutAxis(ref, t0, (st.phi * Math.PI) / 180, v0);
+      steps = parallelTransportSteps(ts, v0);
+      normals = [v0.slice(), ...steps.map((p) => p.after)];
+      at(xs[0], v0, V_LEN, tip0);
+      const buf = curveBuf;
+      spline.sampleInto(buf, 257);
+      curve.setPoints(buf, 257, 3);
+    }
+
+    /** Draw the state at the player's displayed position (a fraction while it moves to the next step). */
+    function draw(): void {
+      const n = store.state.n;
+      const k = Math.min(Math.floor(position + 1e-9), 3 * n + 1);
+      const f = position - k;
+      const part = stepPart(k, n);
+      // How many normals are known: V⃗₀ … V⃗_done.
+      const done = part.kind === 'input' ? 0 : part.kind === 'output' ? n : part.i + (part.kind === 'rotate' ? 1 : 0);
+      for (let m = 0; m <= MAX_N; m++) {
+        const shown = m <= n;
+        dots[m].visible = shown;
+        tangentArrows[m].visible = shown;
+        normalArrows[m].visible = shown && m <= done;
+        if (!shown) continue;
+        dots[m].setPosition(xs[m]);
+        tangentArrows[m].set(xs[m], at(xs[m], ts[m], T_LEN, tmp));
+        if (m <= done) normalArrows[m].set(xs[m], at(xs[m], normals[m], V_LEN, tmp));
+      }
+      labels.V0.setPosition(tip0);
+      const inLoop = part.kind === 'cross' || part.kind === 'angle' || part.kind === 'rotate';
+      const step = inLoop ? steps[part.i] : null;
+      const i = inLoop ? part.i : 0;
+      bArrow.visible = nextTangent.visible = labels.Ti.visible = labels.Tj.visible = labels.B.visible = inLoop;
+      const angleShown = inLoop && part.kind !== 'cross' && !!step?.axis;
+      arc.visible = labels.theta.visible = angleShown;
+      labels.Vi.visible = inLoop;
+      labels.Vj.visible = part.kind === 'rotate';
+      moving.visible = false;
+      if (inLoop && step) {
+        const x = xs[i];
+        labels.Ti.setPosition(at(x, ts[i], T_LEN, tmp));
+        nextTangent.set(x, at(x, ts[i + 1], T_LEN, tmp));
+        labels.Tj.setPosition(tmp);
+        if (step.axis) {
+          bArrow.set(x, at(x, step.axis, T_LEN, tmp));
+          labels.B.setPosition(tmp);
+        } else bArrow.visible = labels.B.visible = false;
+        labels.Vi.setPosition(at(x, normals[i], V_LEN, tmp));
+        if (angleShown && step.axis) {
+          // The arc from T̂ᵢ to T̂ᵢ₊₁ about B̂, at 60% of the tangent length.
+          for (let m = 0; m < ARC_N; m++) {
+            rotateAboutAxis(ts[i], step.axis, (step.theta * m) / (ARC_N - 1), a);
+            at(x, a, 0.6 * T_LEN, b);
+            arcBuf.set(b, 3 * m);
+          }
+          arc.setPoints(arcBuf, ARC_N, 3);
+          labels.theta.setPosition(b);
+        }
+        if (part.kind === 'rotate') labels.Vj.setPosition(at(xs[i + 1], normals[i + 1], V_LEN, tmp));
+      }
+      // Between "θ" and "rotate", V⃗ᵢ turns about B̂ while it moves to the next sample.
+      const next = stepPart(k + 1, n);
+      if (f > 0 && next.kind === 'rotate') {
+        const st = steps[next.i];
+        const v = st.axis ? rotateAboutAxis(st.before, st.axis, f * st.theta, a) : st.before;
+        for (let j = 0; j < 3; j++) b[j] = xs[next.i][j] + f * (xs[next.i + 1][j] - xs[next.i][j]);
+        moving.set(b, at(b, v, V_LEN, tmp));
+        moving.visible = true;
+      }
+      code.highlight(
+        part.kind === 'input'
+          ? [LINE.input]
+          : part.kind === 'output'
+            ? [LINE.endFor, LINE.output]
+            : part.kind === 'cross'
+              ? [LINE.for, LINE.cross]
+              : part.kind === 'angle'
+                ? step?.axis
+                  ? [LINE.else, LINE.normalize, LINE.theta]
+                  : [LINE.if, LINE.keep]
+                : step?.axis
+                  ? [LINE.rotate]
+                  : [LINE.endIf],
+      );
+      // The numbers of step i.
+      formula.set('i', i, 0);
+      if (step) {
+        step.B.forEach((x, j) => formula.set((['bx', 'by', 'bz'] as const)[j], x, 3));
+        formula.set('blen', step.length, 3);
+        if (step.axis) formula.set('theta', (step.theta * 180) / Math.PI, 2);
+        else formula.setText('theta', '—');
+        step.before.forEach((x, j) => formula.set((['vix', 'viy', 'viz'] as const)[j], x, 3));
+        step.after.forEach((x, j) => formula.set((['vjx', 'vjy', 'vjz'] as const)[j], x, 3));
+        formula.set('dot', step.after[0] * ts[i + 1][0] + step.after[1] * ts[i + 1][1] + step.after[2] * ts[i + 1][2], 3);
+      } else {
+        for (const c of ['bx', 'by', 'bz', 'blen', 'theta', 'vjx', 'vjy', 'vjz', 'dot'] as const) formula.setText(c, '—');
+        normals[0].forEach((x, j) => formula.set((['vix', 'viy', 'viz'] as const)[j], x, 3));
+      }
+      setRichText(warning, step && !step.axis && part.kind !== 'cross' ? s.zeroBranch : '');
+      view.invalidate();
+    }
+
+    // The tip of V⃗₀: dragged in the plane through it facing the camera, then projected onto the circle
+    // of radius |V⃗₀| around T̂₀ at x₀ — only its angle φ₀ about T̂₀ counts.
+    handles.add({
+      name: 'v0',
+      label: s.v0Tip,
+      color: theme.symbol.V,
+      hollow: true,
+      layer: 3,
+      get: () => tip0,
+      set: (p) => {
+        const x = xs[0], t = ts[0];
+        const d = [p[0] - x[0], p[1] - x[1], p[2] - x[2]];
+        const along = d[0] * t[0] + d[1] * t[1] + d[2] * t[2];
+        for (let j = 0; j < 3; j++) d[j] -= along * t[j];
+        if (Math.hypot(d[0], d[1], d[2]) < 1e-9) return;
+        const c = [ref[1] * d[2] - ref[2] * d[1], ref[2] * d[0] - ref[0] * d[2], ref[0] * d[1] - ref[1] * d[0]];
+        const phi = (Math.atan2(c[0] * t[0] + c[1] * t[1] + c[2] * t[2], ref[0] * d[0] + ref[1] * d[1] + ref[2] * d[2]) * 180) / Math.PI;
+        store.set({ phi: Math.round(phi * 10) / 10 });
+      },
+      // ← → (and ↑ ↓) turn V⃗₀ about T̂₀: 5°, Shift 15°, Alt 1°.
+      nudge: (dx, dy, size) => {
+        const stepDeg = size === 'coarse' ? 15 : size === 'fine' ? 1 : 5;
+        let phi = store.state.phi + Math.sign(dx + dy) * stepDeg;
+        if (phi > 180) phi -= 360;
+        if (phi < -180) phi += 360;
+        store.set({ phi: Math.round(phi * 10) / 10 });
+      },
+    });
+
+    function update(st: TransportState, prev?: TransportState): void {
+      const curveChanged = !prev || prev.points !== st.points || prev.closed !== st.closed;
+      if (curveChanged) editor.sync();
+      if (curveChanged || prev.n !== st.n || prev.phi !== st.phi) compute(st);
+      if (!prev || prev.n !== st.n) {
+        buildPlayer(st.n);
+        if (st.step > 3 * st.n + 1) store.set({ step: 3 * st.n + 1 });
+      }
+      player?.sync(st.step);
+      if (!prev || prev.step === st.step || ctx.reducedMotion) {
+        position = player?.displayed ?? st.step;
+      }
+      nField.set(st.n);
+      phiSlider.set(st.phi);
+      draw();
+    }
+    update(store.state);
+    scope.onDispose(
+      store.subscribe((st, prev) => {
+        update(st, prev);
+        ctx.changed();
+      }),
+    );
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      // The player is rebuilt when N changes: the actions go to the current one.
+      actions: {
+        next: () => player?.next(),
+        prev: () => player?.prev(),
+        reset: () => player?.reset(),
+        play: () => player?.togglePlay(),
+        goto: (step: number) => player?.goto(step),
+        resetView: () => view.resetView(),
+        resetState: () => store.set(initial),
+      },
+      probe: () => ({
+        step: store.state.step,
+        position,
+        part: stepPart(Math.floor(position + 1e-9), store.state.n),
+        highlighted: [...code.highlighted],
+        tangents: ts,
+        normals,
+        v0: [...v0],
+        thetas: steps.map((p) => p.theta),
+        axes: steps.map((p) => p.axis),
+        preset: editor.preset,
+      }),
+    };
+  },
+});

@@ -1,0 +1,500 @@
+import { Vector2, Vector3 } from 'three';
+import {
+  chordLengthsInto,
+  cumulativeIntegralInto,
+  distributeTwistInto,
+  formatNumber,
+  frenetFramesInto,
+  holonomyAngle,
+  normalAnglesInto,
+  parallelTransportFramesInto,
+  ribbonInto,
+  rotationMinimizingFramesInto,
+  tubeInto,
+} from '../../core';
+import { DivergingScale, niceCeiling } from '../../render/colormap';
+import { FrameClones } from '../../render/frame-clones';
+import { GroundGrid } from '../../render/ground';
+import { addLights } from '../../render/lights';
+import { Arrow } from '../../render/marks';
+import { SweptMesh } from '../../render/swept-mesh';
+import { View } from '../../render/view';
+import { ColorLegend } from '../../ui/color-legend';
+import { appendRichText, button, choice, numberField } from '../../ui/controls';
+import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
+import { HandleLayer } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { ParameterControl } from '../../ui/parameter';
+import { Plot } from '../../ui/plot';
+import { Store } from '../../ui/store';
+import { bool, choice as choiceField, int, num, points3, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+const DEFAULT = CURVE_PRESETS.trefoil;
+
+/**
+ * The ribbon widget's state: the B-spline's control points (and whether it is closed), the frame that
+ * sweeps the ribbon, ribbon or tube, whether a closed loop's holonomy is spread out, the number of clones,
+ * and where along the curve (fraction of arc length) the riding camera is.
+ */
+const schema = {
+  points: points3(DEFAULT.points, { minCount: 4, maxCount: 16, min: -20, max: 20, digits: 2 }),
+  closed: bool(DEFAULT.closed),
+  frame: choiceField(['frenet', 'transport', 'rmf'], 'transport'),
+  shape: choiceField(['ribbon', 'tube'], 'ribbon'),
+  seam: bool(true),
+  clones: int(14, 0, 48),
+  s: num(0.1, { min: 0, max: 1 }),
+};
+
+type RibbonState = StateOf<typeof schema>;
+type FrameId = 'frenet' | 'transport' | 'rmf';
+
+/** Samples of the swept surface (the issue's 4096: a drag re-sweeps all of them). */
+const N = 4096;
+const PLOT_N = 257;
+const HALF_WIDTH = 0.28;
+const TUBE_RADIUS = 0.13;
+const TUBE_SIDES = 8;
+const ARROW = 0.9;
+/** Where the riding camera sits: above the curve (along T̂ × V⃗), a little behind, looking ahead along T̂. */
+const RIDE_HEIGHT = 0.8;
+const RIDE_BEHIND = 0.9;
+const RIDE_AHEAD = 3;
+/** Sample indices reported by the probe: the ends, quarters and both sides of the middle (the S-curve's inflection). */
+const PROBE_AT = [0, 1024, 1800, 2000, 2040, 2048, 2056, 2100, 2300, 3072, N - 1];
+
+export default defineWidget({
+  id: 'ribbon',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    const store = new Store<RibbonState>(ctx.initial);
+    const areas = widgetLayout(scope, host, 'ribbon', ['controls', 'main', 'side', 'formula', 'caption']);
+
+    // ---- Views -------------------------------------------------------------------------------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '3d',
+      label: s.viewLabel,
+      position: [4.6, 6.2, 8],
+      target: [0, 1.2, 0.4],
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new GroundGrid(view, theme, 12, 1);
+    addLights(view);
+    const rider = new View(scope, ctx.stage, viewHost(areas.side, s.riderTitle), {
+      kind: '3d',
+      label: s.riderLabel,
+      fov: 70,
+      background: '#eef2f7',
+    });
+    if (rider.orbit) rider.orbit.enabled = false; // the frame steers this camera
+    new GroundGrid(rider, theme, 40, 1);
+    addLights(rider);
+    const legend = new ColorLegend(scope, areas.side, { title: s.legendTitle, label: s.legendLabel, colors: theme.diverging, digits: 2 });
+
+    // ---- Controls ------------------------------------------------------------------------------------
+    const frameChoice = choice<FrameId>(
+      scope,
+      areas.controls,
+      s.frame,
+      [
+        { value: 'frenet', label: s.frenet },
+        { value: 'transport', label: s.transport },
+        { value: 'rmf', label: s.rmf },
+      ],
+      store.state.frame as FrameId,
+      (frame) => store.set({ frame }),
+    );
+    const shapeChoice = choice<'ribbon' | 'tube'>(
+      scope,
+      areas.controls,
+      s.shape,
+      [
+        { value: 'ribbon', label: s.ribbon },
+        { value: 'tube', label: s.tube },
+      ],
+      store.state.shape as 'ribbon' | 'tube',
+      (shape) => store.set({ shape }),
+    );
+    const handles = new HandleLayer(view, theme);
+    const editor = new CurveEditor3D(scope, view, handles, theme, {
+      get: () => store.state,
+      set: (next) => store.set(next),
+      notify: ctx.notify,
+      controls: areas.controls,
+      fallback: 'trefoil',
+      minCount: 4,
+      maxCount: 16,
+      lang: ctx.lang,
+    });
+    const seamBox = (() => {
+      const c = document.createElement('label');
+      c.className = 'ib-check';
+      const input = document.createElement('input');
+      input.type = 'checkbox';
+      input.checked = store.state.seam;
+      input.addEventListener('change', () => store.set({ seam: input.checked }));
+      const text = document.createElement('span');
+      appendRichText(text, s.seam);
+      c.append(input, text);
+      areas.controls.appendChild(scope.node(c));
+      return { input, wrap: c };
+    })();
+    const clonesField = numberField(scope, areas.controls, {
+      tex: s.clonesTex,
+      label: s.clones,
+      min: 0,
+      max: 48,
+      step: 1,
+      digits: 0,
+      value: store.state.clones,
+      onChange: (v) => store.set({ clones: Math.round(v) }),
+    });
+    const param = new ParameterControl(scope, areas.controls, {
+      tex: 's/L',
+      label: s.sLabel,
+      playLabel: s.play,
+      min: 0,
+      max: 1,
+      step: 0.001,
+      digits: 3,
+      duration: 12,
+      get: () => store.state.s,
+      set: (v) => store.set({ s: v }),
+      testMode: ctx.testMode,
+    });
+    const initial = store.state;
+    button(scope, areas.controls, s.reset, () => store.set(initial), s.resetLabel);
+
+    // ---- Drawn parts -------------------------------------------------------------------------------
+    const meshes = {
+      ribbon: new SweptMesh(view, { kind: 'ribbon', capacity: N }),
+      tube: new SweptMesh(view, { kind: 'tube', capacity: N, sides: TUBE_SIDES }),
+    };
+    meshes.ribbon.showIn(rider);
+    meshes.tube.showIn(rider);
+    const clones = new FrameClones(view, 48, theme.symbol.V, theme.symbol.B);
+    clones.showIn(rider);
+    const arrowT = new Arrow(view, theme.symbol.T, theme.auxWidth);
+    const arrowV = new Arrow(view, theme.symbol.V, theme.auxWidth);
+    const arrowU = new Arrow(view, theme.symbol.B, theme.auxWidth);
+    const labelT = new Label(view, '\\hat{\\mathbf{T}}', { color: theme.symbol.T, offset: [8, -10] });
+    const labelV = new Label(view, '\\vec{\\mathbf{V}}', { color: theme.symbol.V, offset: [8, -10] });
+    const labelU = new Label(view, '\\hat{\\mathbf{T}} \\times \\vec{\\mathbf{V}}', { color: theme.symbol.B, offset: [8, -10] });
+    const seamFirst = new Arrow(view, theme.symbol.V, theme.auxWidth + 1);
+    const seamLast = new Arrow(view, theme.symbol.q, theme.auxWidth + 1);
+    const scale = new DivergingScale(theme.diverging);
+
+    // ---- Plots ---------------------------------------------------------------------------------------
+    const plotHosts = [scope.element(areas.formula, 'div', 'ib-ribbon-plot'), scope.element(areas.formula, 'div', 'ib-ribbon-plot')];
+    viewTitle(plotHosts[0], s.kappaTitle);
+    const scrub = (x: number) => store.set({ s: param.round(length > 0 ? x / length : 0) });
+    const kappaPlot = new Plot(scope, plotHosts[0], {
+      label: s.kappaLabel,
+      xTex: 's',
+      xDomain: [0, 1],
+      yDomain: [-1, 1],
+      series: [
+        { tex: '\\kappa', label: s.kappaSeries, color: theme.symbol.N },
+        { tex: '\\tau', label: s.tauSeries, color: theme.symbol.B },
+      ],
+      onScrub: scrub,
+      samples: PLOT_N,
+      lineWidth: theme.auxWidth,
+    });
+    viewTitle(plotHosts[1], s.angleTitle);
+    const anglePlot = new Plot(scope, plotHosts[1], {
+      label: s.angleLabel,
+      xTex: 's',
+      xDomain: [0, 1],
+      yDomain: [-1, 1],
+      series: [
+        { tex: '\\angle(\\vec{\\mathbf{V}}, \\hat{\\mathbf{N}})', label: s.angleSeries, color: theme.symbol.V },
+        { tex: '\\textstyle\\int_0^s \\tau\\, ds', label: s.intSeries, color: theme.symbol.B, dashed: true },
+      ],
+      onScrub: scrub,
+      samples: PLOT_N,
+      lineWidth: theme.auxWidth,
+    });
+
+    const { warning } = caption(areas.caption, s.caption);
+    const readout = document.createElement('p');
+    readout.className = 'ib-ribbon-readout';
+    readout.setAttribute('role', 'status');
+    areas.caption.appendChild(readout);
+    const holonomyPrefix = document.createElement('span');
+    appendRichText(holonomyPrefix, s.holonomy);
+    const holonomyValue = document.createElement('span');
+    holonomyValue.className = 'ib-num';
+    const holonomySuffixFixed = document.createElement('span');
+    appendRichText(holonomySuffixFixed, s.holonomyFixed);
+    const holonomySuffixOpen = document.createElement('span');
+    appendRichText(holonomySuffixOpen, s.holonomyOpen);
+    const frenetClosed = document.createElement('span');
+    appendRichText(frenetClosed, s.frenetClosed);
+    readout.append(holonomyPrefix, ' ', holonomyValue, ' ', holonomySuffixFixed, holonomySuffixOpen, frenetClosed);
+
+    // ---- Buffers (allocated once; every update writes into them) ------------------------------------
+    const pos = new Float64Array(3 * N), d1 = new Float64Array(3 * N), d2 = new Float64Array(3 * N), d3 = new Float64Array(3 * N);
+    const frenetN = new Float64Array(3 * N), pt = new Float64Array(3 * N), rmf = new Float64Array(3 * N), seamFixed = new Float64Array(3 * N);
+    const kappa = new Float64Array(N), tau = new Float64Array(N), arc = new Float64Array(N), intTau = new Float64Array(N), angle = new Float64Array(N);
+    const plotX = new Float64Array(PLOT_N), plotA = new Float64Array(PLOT_N), plotB = new Float64Array(PLOT_N), absTau = new Float64Array(PLOT_N);
+    const v0 = [0, 0, 0];
+    let chosen: Float64Array = pt;
+    let length = 1;
+    let undefinedCount = 0;
+    let holonomy = 0;
+    let tauMax = 1;
+    /** ∫τ ds + angleOffset is compared with the angle (they agree up to this constant). */
+    let angleOffset = 0;
+    let sweeps = 0;
+    const cursorValues = [0, 0];
+    const tmpA = [0, 0, 0], tmpB = [0, 0, 0], tmpC = [0, 0, 0];
+
+    /** The sample nearest to arc length d (binary search in the chord lengths). */
+    const sampleAt = (d: number): number => {
+      let lo = 0, hi = N - 1;
+      while (hi - lo > 1) {
+        const m = (lo + hi) >> 1;
+        if (arc[m] <= d) lo = m;
+        else hi = m;
+      }
+      return d - arc[lo] <= arc[hi] - d ? lo : hi;
+    };
+    /** The nearest sample to i with a frame (a Frenet frame may be undefined there), or −1. */
+    const framedNear = (i: number): number => {
+      for (let k = 0; k < N; k++) {
+        for (const j of [i - k, i + k]) {
+          if (j < 0 || j >= N) continue;
+          if (chosen[3 * j] !== 0 || chosen[3 * j + 1] !== 0 || chosen[3 * j + 2] !== 0) return j;
+        }
+      }
+      return -1;
+    };
+
+    /** Sample the curve, all three frames, κ, τ, the plots' data; then sweep the chosen frame. */
+    function computeCurve(): void {
+      const spline = editor.spline;
+      spline.sampleInto(pos, N);
+      spline.sampleInto(d1, N, 1);
+      spline.sampleInto(d2, N, 2);
+      spline.sampleInto(d3, N, 3);
+      undefinedCount = frenetFramesInto(frenetN, d1, d2, d3, kappa, tau);
+      // Start both transported frames on the Frenet normal if it exists there, else on T̂₀ × ŷ (or × x̂).
+      if (frenetN[0] !== 0 || frenetN[1] !== 0 || frenetN[2] !== 0) {
+        v0[0] = frenetN[0]; v0[1] = frenetN[1]; v0[2] = frenetN[2];
+      } else {
+        const tx = d1[0], ty = d1[1], tz = d1[2];
+        const vertical = Math.abs(ty) > 0.9 * Math.sqrt(tx * tx + ty * ty + tz * tz);
+        v0[0] = vertical ? 0 : -tz; v0[1] = vertical ? tz : 0; v0[2] = vertical ? -ty : tx;
+      }
+      parallelTransportFramesInto(pt, d1, v0);
+      const vl = Math.sqrt(pt[0] * pt[0] + pt[1] * pt[1] + pt[2] * pt[2]);
+      for (let i = 0; i < 3 * N; i++) pt[i] /= vl; // unit normals (v0 may not have been)
+      rotationMinimizingFramesInto(rmf, pos, d1, v0);
+      length = chordLengthsInto(arc, pos);
+      cumulativeIntegralInto(intTau, tau, arc);
+      normalAnglesInto(angle, d1, pt, frenetN);
+      // ∫τ ds starts where the angle has its first defined value, so the two curves can be compared.
+      let first = 0;
+      while (first < N && !(angle[first] === angle[first])) first++;
+      angleOffset = first < N ? angle[first] - intTau[first] : 0;
+      for (let k = 0; k < PLOT_N; k++) {
+        const i = Math.round((k * (N - 1)) / (PLOT_N - 1));
+        plotX[k] = arc[i];
+        plotA[k] = angle[i];
+        plotB[k] = intTau[i] + angleOffset;
+        absTau[k] = Math.abs(tau[i]);
+      }
+      anglePlot.setDomain([0, length], niceRange(plotA, plotB));
+      anglePlot.setSeriesData(0, plotX, plotA, PLOT_N);
+      anglePlot.setSeriesData(1, plotX, plotB, PLOT_N);
+      for (let k = 0; k < PLOT_N; k++) {
+        const i = Math.round((k * (N - 1)) / (PLOT_N - 1));
+        plotA[k] = kappa[i];
+        plotB[k] = frenetN[3 * i] !== 0 || frenetN[3 * i + 1] !== 0 || frenetN[3 * i + 2] !== 0 ? tau[i] : NaN;
+      }
+      kappaPlot.setDomain([0, length], niceRange(plotA, plotB));
+      kappaPlot.setSeriesData(0, plotX, plotA, PLOT_N);
+      kappaPlot.setSeriesData(1, plotX, plotB, PLOT_N);
+      // The colour scale: ±(95th percentile of |τ|), rounded, so a spike near an inflection does not wash it out.
+      absTau.sort();
+      tauMax = niceCeiling(absTau[Math.floor(0.95 * (PLOT_N - 1))]);
+      legend.setRange(tauMax);
+    }
+
+    /** Pick the frame, close the seam if asked, and re-sweep the surface, clones and seam marks. */
+    function sweep(st: RibbonState): void {
+      const frame = st.frame as FrameId;
+      const raw = frame === 'frenet' ? frenetN : frame === 'transport' ? pt : rmf;
+      holonomy = st.closed && frame !== 'frenet' ? holonomyAngle(d1, raw) : 0;
+      if (st.closed && frame !== 'frenet' && st.seam) {
+        distributeTwistInto(seamFixed, pos, d1, raw, holonomy);
+        chosen = seamFixed;
+      } else chosen = raw;
+      const tube = st.shape === 'tube';
+      const mesh = tube ? meshes.tube : meshes.ribbon;
+      if (tube) tubeInto(mesh.positions, mesh.normals, pos, d1, chosen, TUBE_RADIUS, TUBE_SIDES);
+      else ribbonInto(mesh.positions, mesh.normals, pos, d1, chosen, HALF_WIDTH);
+      scale.fillSamples(mesh.colors, tau, N, mesh.verticesPerSample, tauMax);
+      mesh.update(N);
+      meshes.ribbon.visible = !tube;
+      meshes.tube.visible = tube;
+      sweeps++;
+
+      const count = st.clones;
+      for (let k = 0; k < count; k++) {
+        const i = sampleAt(((k + 0.5) / count) * length);
+        clones.set(k, pos, d1, chosen, 3 * i);
+      }
+      clones.count = count;
+      clones.commit();
+
+      // The seam of a closed loop: the first normal and the last, drawn where they meet.
+      const showSeam = st.closed && frame !== 'frenet';
+      seamFirst.visible = showSeam;
+      seamLast.visible = showSeam && !st.seam;
+      if (showSeam) {
+        const l = 3 * (N - 1);
+        for (let j = 0; j < 3; j++) {
+          tmpA[j] = pos[j];
+          tmpB[j] = pos[j] + ARROW * chosen[j];
+          tmpC[j] = pos[j] + ARROW * chosen[l + j];
+        }
+        seamFirst.set(tmpA, tmpB);
+        seamLast.set(tmpA, tmpC);
+      }
+      holonomyPrefix.hidden = holonomyValue.hidden = !showSeam;
+      holonomySuffixFixed.hidden = !showSeam || !st.seam;
+      holonomySuffixOpen.hidden = !showSeam || st.seam;
+      frenetClosed.hidden = !(st.closed && frame === 'frenet');
+      const deg = formatNumber((holonomy * 180) / Math.PI, 1, '') + '°';
+      if (holonomyValue.textContent !== deg) holonomyValue.textContent = deg;
+      seamBox.wrap.hidden = !st.closed || frame === 'frenet';
+      const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
+      if (warning.textContent !== note) warning.textContent = note;
+    }
+
+    /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
+    function ride(st: RibbonState): void {
+      const i = framedNear(sampleAt(st.s * length));
+      const at = sampleAt(st.s * length);
+      cursorValues[0] = kappa[at];
+      cursorValues[1] = tau[at];
+      kappaPlot.setCursor(st.s * length, cursorValues);
+      cursorValues[0] = angle[at];
+      cursorValues[1] = intTau[at] + angleOffset;
+      anglePlot.setCursor(st.s * length, cursorValues);
+      param.sync(st.s);
+      if (i < 0) return;
+      const o = 3 * i;
+      const tl = Math.sqrt(d1[o] * d1[o] + d1[o + 1] * d1[o + 1] + d1[o + 2] * d1[o + 2]);
+      const tx = d1[o] / tl, ty = d1[o + 1] / tl, tz = d1[o + 2] / tl;
+      const vx = chosen[o], vy = chosen[o + 1], vz = chosen[o + 2];
+      const ux = ty * vz - tz * vy, uy = tz * vx - tx * vz, uz = tx * vy - ty * vx;
+      const cam = rider.camera;
+      cam.position.set(pos[o] + RIDE_HEIGHT * ux - RIDE_BEHIND * tx, pos[o + 1] + RIDE_HEIGHT * uy - RIDE_BEHIND * ty, pos[o + 2] + RIDE_HEIGHT * uz - RIDE_BEHIND * tz);
+      cam.up.set(ux, uy, uz);
+      cam.lookAt(pos[o] + RIDE_AHEAD * tx, pos[o + 1] + RIDE_AHEAD * ty, pos[o + 2] + RIDE_AHEAD * tz);
+      rider.invalidate();
+      for (let j = 0; j < 3; j++) tmpA[j] = pos[o + j];
+      tmpB[0] = tmpA[0] + ARROW * tx; tmpB[1] = tmpA[1] + ARROW * ty; tmpB[2] = tmpA[2] + ARROW * tz;
+      arrowT.set(tmpA, tmpB);
+      labelT.setPosition(tmpB);
+      tmpB[0] = tmpA[0] + ARROW * vx; tmpB[1] = tmpA[1] + ARROW * vy; tmpB[2] = tmpA[2] + ARROW * vz;
+      arrowV.set(tmpA, tmpB);
+      labelV.setPosition(tmpB);
+      tmpB[0] = tmpA[0] + ARROW * ux; tmpB[1] = tmpA[1] + ARROW * uy; tmpB[2] = tmpA[2] + ARROW * uz;
+      arrowU.set(tmpA, tmpB);
+      labelU.setPosition(tmpB);
+    }
+
+    function update(st: RibbonState, prev?: RibbonState): void {
+      const curve = !prev || prev.points !== st.points || prev.closed !== st.closed;
+      if (curve) {
+        editor.sync();
+        computeCurve();
+      }
+      if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones) sweep(st);
+      ride(st);
+      frameChoice.set(st.frame as FrameId);
+      shapeChoice.set(st.shape as 'ribbon' | 'tube');
+      seamBox.input.checked = st.seam;
+      clonesField.set(st.clones);
+      view.invalidate();
+    }
+    update(store.state);
+    scope.onDispose(
+      store.subscribe((st, prev) => {
+        update(st, prev);
+        ctx.changed();
+      }),
+    );
+
+    const triple = (b: Float64Array, i: number) => [b[3 * i], b[3 * i + 1], b[3 * i + 2]].map((x) => Math.round(x * 1e6) / 1e6);
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        ...param.actions,
+        resetView: () => view.resetView(),
+        resetState: () => store.set(initial),
+      },
+      probe: () => {
+        let flips = 0;
+        for (let i = 0; i + 1 < N; i++) {
+          const o = 3 * i;
+          if (chosen[o] * chosen[o + 3] + chosen[o + 1] * chosen[o + 4] + chosen[o + 2] * chosen[o + 5] < 0) flips++;
+        }
+        // Where the Frenet frame exists, the angle from V⃗ to N̂ and ∫τ ds + const agree (to O(h²)).
+        let worst = 0;
+        for (let i = 0; i < N; i++) if (angle[i] === angle[i]) worst = Math.max(worst, Math.abs(angle[i] - intTau[i] - angleOffset));
+        return {
+          samples: N,
+          frame: store.state.frame,
+          preset: editor.preset,
+          undefinedFrames: undefinedCount,
+          holonomyDeg: (holonomy * 180) / Math.PI,
+          seamGapDeg: !store.state.closed ? null : (Math.acos(Math.min(1, Math.max(-1, chosen[0] * chosen[3 * N - 3] + chosen[1] * chosen[3 * N - 2] + chosen[2] * chosen[3 * N - 1]))) * 180) / Math.PI,
+          normalsAt: PROBE_AT.map((i) => ({ i, V: triple(chosen, i) })),
+          flips,
+          angleMinusIntegral: worst,
+          tauMax,
+          length,
+          sweeps,
+          geometries: [meshes.ribbon.geometry.id, meshes.tube.geometry.id],
+          rider: { position: rider.camera.position.toArray(), up: rider.camera.up.toArray() },
+          // Where the middle sample (the S-curve's inflection) is drawn in the main view, local CSS px.
+          middle: (() => {
+            const p = view.worldToLocal(new Vector2(), new Vector3(pos[3 * (N >> 1)], pos[3 * (N >> 1) + 1], pos[3 * (N >> 1) + 2]));
+            return [p.x, p.y];
+          })(),
+        };
+      },
+    };
+  },
+});
+
+/** A y range covering the finite values of both series, padded and rounded so it is stable under drags. */
+function niceRange(a: Float64Array, b: Float64Array): [number, number] {
+  let lo = Infinity, hi = -Infinity;
+  for (const arr of [a, b]) {
+    for (let i = 0; i < arr.length; i++) {
+      const v = arr[i];
+      if (v === v) {
+        if (v < lo) lo = v;
+        if (v > hi) hi = v;
+      }
+    }
+  }
+  if (!(hi >= lo)) return [-1, 1];
+  const span = niceCeiling(Math.max(hi - lo, 1e-3) / 4);
+  return [Math.floor(lo / span - 0.25) * span, Math.ceil(hi / span + 0.25) * span];
+}

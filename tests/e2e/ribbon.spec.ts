@@ -1,0 +1,132 @@
+import { expect, test, type Locator, type Page } from '@playwright/test';
+import { differingPixels, dragHandle, openWidget, settle, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
+
+interface RibbonState {
+  points: number[][];
+  closed: boolean;
+  frame: string;
+  shape: string;
+  seam: boolean;
+  clones: number;
+  s: number;
+}
+interface RibbonProbe {
+  samples: number;
+  frame: string;
+  preset: string | null;
+  undefinedFrames: number;
+  holonomyDeg: number;
+  seamGapDeg: number | null;
+  normalsAt: { i: number; V: number[] }[];
+  flips: number;
+  angleMinusIntegral: number;
+  sweeps: number;
+  geometries: number[];
+  rider: { position: number[]; up: number[] };
+  middle: number[];
+}
+const probe = (page: Page) => widgetProbe<RibbonProbe>(page, 'ribbon');
+const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const normalAt = (p: RibbonProbe, i: number) => p.normalsAt.find((n) => n.i === i)!.V;
+
+/** A screenshot of the main view's square around the curve's middle sample. */
+async function aroundMiddle(page: Page, frame: Locator): Promise<Buffer> {
+  const box = (await frame.locator('.ib-view-host').first().boundingBox())!;
+  const [x, y] = (await probe(page)).middle;
+  return page.screenshot({ clip: { x: box.x + x - 90, y: box.y + y - 70, width: 180, height: 140 } });
+}
+
+test.describe('ribbon widget (embed mode)', () => {
+  // Two 3D views with 4096-sample lit surfaces on SwiftShader (CPU): a load takes a while on a busy machine.
+  test.describe.configure({ timeout: 120_000 });
+  test('opens clean on the trefoil and matches its screenshot; a drag re-sweeps the 4096-sample ribbon in place', async ({ page }) => {
+    const problems = watchConsole(page);
+    const frame = await openWidget(page, 'ribbon');
+    await expect(frame.locator('.ib-notice')).toBeHidden();
+    await expect(page).toHaveScreenshot('ribbon-embed.png');
+    const p0 = await probe(page);
+    expect(p0.samples).toBe(4096);
+    expect(p0.preset).toBe('trefoil');
+    expect(p0.frame).toBe('transport');
+    // Closed and seam fixed: the last normal is the first; the holonomy to spread is a real twist.
+    expect(Math.abs(p0.holonomyDeg)).toBeGreaterThan(10);
+    expect(p0.seamGapDeg!).toBeLessThan(0.01);
+    // Where the Frenet frame exists the angle from V⃗ to N̂ is ∫τ ds + const (O(h²) apart at 4096 samples).
+    expect(p0.angleMinusIntegral).toBeLessThan(5e-3);
+
+    const s0 = await widgetState<RibbonState>(page, 'ribbon');
+    const view = frame.locator('.ib-view-host').first();
+    const before = await view.screenshot();
+    await dragHandle(page, 'P3', 50, -40);
+    const s1 = await widgetState<RibbonState>(page, 'ribbon');
+    expect(s1.points[3]).not.toEqual(s0.points[3]);
+    expect(s1.points[2]).toEqual(s0.points[2]);
+    const p1 = await probe(page);
+    expect(p1.sweeps).toBeGreaterThan(p0.sweeps + 2); // one re-sweep per pointer move
+    expect(p1.geometries).toEqual(p0.geometries); // the same geometries: buffers rewritten, none created
+    expect(p1.preset).toBeNull();
+    expect(differingPixels(before, await view.screenshot())).toBeGreaterThan(300);
+    expect(problems).toEqual([]);
+  });
+
+  test('on the S-curve, Frenet → parallel transport changes the picture at the inflection, the normals there and the camera', async ({ page }) => {
+    const problems = watchConsole(page);
+    const frame = await openWidget(page, 'ribbon', { s: '0.8' });
+    await frame.locator('[data-preset="s-curve"]').click();
+    await frame.getByLabel(/^Frenet/).check();
+    await settle(page);
+    const frenet = await probe(page);
+    expect(frenet.preset).toBe('s-curve');
+    expect(frenet.flips).toBe(1); // N̂ flips once, at the inflection between samples 2047 and 2048
+    expect(dot(normalAt(frenet, 2040), normalAt(frenet, 2056))).toBeLessThan(-0.99);
+    expect(frenet.angleMinusIntegral).toBeCloseTo(Math.PI, 6); // the flip is a jump of π the torsion does not see
+    expect(frenet.rider.up[1]).toBeLessThan(-0.99); // past the inflection the Frenet camera rides upside down
+    const picFrenet = await aroundMiddle(page, frame);
+
+    await frame.getByLabel(/^Parallel transport/).check();
+    await settle(page);
+    const pt = await probe(page);
+    expect(pt.frame).toBe('transport');
+    expect(pt.flips).toBe(0);
+    expect(dot(normalAt(pt, 2040), normalAt(pt, 2056))).toBeGreaterThan(0.99);
+    // Before the inflection both frames agree (they start equal); after it they are opposite.
+    expect(dot(normalAt(pt, 1024), normalAt(frenet, 1024))).toBeGreaterThan(0.999);
+    expect(dot(normalAt(pt, 3072), normalAt(frenet, 3072))).toBeLessThan(-0.999);
+    expect(pt.rider.up[1]).toBeGreaterThan(0.99); // the transported camera stays upright
+    expect(differingPixels(picFrenet, await aroundMiddle(page, frame))).toBeGreaterThan(200);
+    // Double reflection gives the same frames as parallel transport here (a planar curve).
+    await frame.getByLabel(/^Rotation-minimizing/).check();
+    const rmf = await probe(page);
+    expect(dot(normalAt(rmf, 3072), normalAt(pt, 3072))).toBeGreaterThan(0.9999);
+    expect(problems).toEqual([]);
+  });
+
+  test('a closed loop shows the seam mismatch and the fix; the straight piece pinches Frenet; Copy link restores it all', async ({ page, context }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    const frame = await openWidget(page, 'ribbon');
+    const fixed = await probe(page);
+    await frame.getByLabel(/^Close the seam/).uncheck();
+    const open = await probe(page);
+    expect(open.seamGapDeg!).toBeCloseTo(Math.abs(fixed.holonomyDeg), 2); // the mismatch is the holonomy
+    await frame.getByLabel(/^Close the seam/).check();
+    expect((await probe(page)).seamGapDeg!).toBeLessThan(0.01);
+
+    await frame.locator('[data-preset="straight"]').click();
+    await frame.getByLabel(/^Frenet/).check();
+    await frame.getByLabel(/^Tube/).check();
+    const straight = await probe(page);
+    expect(straight.undefinedFrames).toBeGreaterThan(700); // u ∈ [2, 3] of 5 segments: a fifth of 4096
+    expect(normalAt(straight, 2048)).toEqual([0, 0, 0]); // undefined, drawn pinched — never garbage
+    await expect(frame.locator('.ib-area-caption .ib-warning')).toContainText('undefined');
+    await page.locator('[data-handle="P1"]').focus();
+    await page.keyboard.press('Shift+ArrowUp');
+    const state = await widgetState<RibbonState>(page, 'ribbon');
+    expect(state.shape).toBe('tube');
+    await frame.getByRole('button', { name: /copy a link/i }).click();
+    const link = await frame.locator('.ib-link-out').inputValue();
+    await page.goto(`${link}&test=1`);
+    await waitForWidget(page, 'ribbon');
+    const restored = await widgetState<RibbonState>(page, 'ribbon');
+    expect(restored).toEqual(state);
+  });
+});
