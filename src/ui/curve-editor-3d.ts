@@ -108,7 +108,7 @@ const STRINGS = defineStrings({
     presetLabel: 'Wczytaj przykład: {name}',
     closed: 'Krzywa zamknięta',
     point: 'P{i}, punkt kontrolny krzywej',
-    stationary: 'Odrzucono: przy tych punktach kontrolnych krzywa by się zatrzymała (Q′ = 0, np. trzy pokrywające się punkty), a reper wymaga stycznej. Zostaje ostatnia poprawna krzywa.',
+    stationary: 'Odrzucono: przy tych punktach kontrolnych krzywa by się zatrzymała (Q′ = 0, np. trzy pokrywające się punkty), a ramka wymaga stycznej. Zostaje ostatnia poprawna krzywa.',
   },
 });
 

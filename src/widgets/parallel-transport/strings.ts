@@ -42,7 +42,7 @@ export const STRINGS = defineStrings({
     zeroBranch: '$\\|\\vec{\\mathbf{B}}\\| = 0$: the tangent does not turn here, so $\\vec{\\mathbf{V}}$ is kept.',
   },
   pl: {
-    title: 'Reper transportu równoległego krok po kroku',
+    title: 'Ramka transportu równoległego krok po kroku',
     summary: 'Algorytm ze slajdu (Hanson i Ma 1995) odtwarzany na edytowalnej krzywej 3D: jednostkowe styczne T̂ᵢ, V⃗₀ ⊥ T̂₀ ustawiany przeciąganiem, potem B⃗, θ i V⃗ᵢ₊₁ = R(B̂, θ)·V⃗ᵢ linia po linii.',
     intro:
       'Transport równoległy (Hanson i Ma, „Parallel Transport Approach to Curve Framing”, 1995 — na slajdzie „Hansen et al.”) przenosi normalną wzdłuż krzywej bez skręcania jej: od jednej jednostkowej stycznej $\\hat{\\mathbf{T}}_i$ do następnej obraca $\\vec{\\mathbf{V}}_i$ wokół $\\vec{\\mathbf{B}} = \\hat{\\mathbf{T}}_i \\times \\hat{\\mathbf{T}}_{i+1}$ o kąt $\\theta$ między nimi — dokładnie tym obrotem, który przeprowadza $\\hat{\\mathbf{T}}_i$ na $\\hat{\\mathbf{T}}_{i+1}$ — a tam, gdzie styczna się nie obraca ($\\|\\vec{\\mathbf{B}}\\| = 0$), zostawia ją bez zmian.',
