@@ -3,6 +3,8 @@ import { describe, expect, it } from 'vitest';
 import { frenetFrame, minimumSpeed } from '../../src/core';
 import { DivergingScale, niceCeiling } from '../../src/render/colormap';
 import { CURVE_PRESETS, PRESET_IDS, curveProblem, framingCurve, presetOf } from '../../src/ui/curve-editor-3d';
+import { GestureThrottle } from '../../src/ui/gesture-throttle';
+import { gestureEnded, gestureStarted } from '../../src/ui/interaction';
 
 /** The shared parts of the curve-framing widgets that need no DOM: presets, the curve check, the colour scale. */
 
@@ -91,5 +93,26 @@ describe('DivergingScale and niceCeiling', () => {
   it('rounds a scale up to 1, 2, 2.5 or 5 × 10ᵏ', () => {
     expect([0.23, 0.25, 0.26, 1, 1.01, 3, 7, 0.0004].map((x) => niceCeiling(x))).toEqual([0.25, 0.25, 0.5, 1, 2, 5, 10, 0.001]);
     expect(niceCeiling(-0.3)).toBe(0.5);
+  });
+});
+
+describe('GestureThrottle', () => {
+  it('runs on every request outside a gesture, every third inside one, and once more when it ends', () => {
+    let runs = 0;
+    const t = new GestureThrottle(() => runs++, 3);
+    t.request();
+    t.request();
+    expect(runs).toBe(2);
+    gestureStarted();
+    for (let i = 0; i < 7; i++) t.request(); // requests 1, 4 and 7 run
+    expect(runs).toBe(5);
+    gestureEnded(); // the last one ran already: nothing pending
+    expect(runs).toBe(5);
+    gestureStarted();
+    t.request();
+    t.request(); // skipped, so it runs at the end
+    expect(runs).toBe(6);
+    gestureEnded();
+    expect(runs).toBe(7);
   });
 });

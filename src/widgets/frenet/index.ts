@@ -7,6 +7,7 @@ import { button, checkbox, setRichText } from '../../ui/controls';
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
 import { Formula } from '../../ui/formula';
 import { HandleLayer } from '../../ui/handles';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
 import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
@@ -30,9 +31,9 @@ const schema = {
 
 type FrenetState = StateOf<typeof schema>;
 
-const CURVE_SAMPLES = 513;
-const PLOT_N = 257;
-const CIRCLE_N = 129;
+const CURVE_SAMPLES = 257;
+const PLOT_N = 129;
+const CIRCLE_N = 65;
 const ARROW = 1.3;
 /** Above this radius the osculating circle is not drawn (it would be a line across the view). */
 const MAX_RADIUS = 40;
@@ -158,18 +159,23 @@ export default defineWidget({
           if (prev >= 0 && plotN[3 * prev] * plotN[3 * k] + plotN[3 * prev + 1] * plotN[3 * k + 1] + plotN[3 * prev + 2] * plotN[3 * k + 2] < 0) hasFlip = true;
           prev = k;
         }
-        for (const v of [kappa[k], tau[k]]) {
-          if (v === v) {
-            lo = Math.min(lo, v);
-            hi = Math.max(hi, v);
-          }
-        }
+        const kv = kappa[k], tv = tau[k];
+        if (kv < lo) lo = kv;
+        if (kv > hi) hi = kv;
+        if (tv < lo) lo = tv; // NaN (no frame) compares false
+        if (tv > hi) hi = tv;
       }
-      const pad = 0.1 * Math.max(hi - lo, 0.1);
-      plot.setDomain(null, [Math.floor((lo - pad) * 10) / 10, Math.ceil((hi + pad) * 10) / 10]);
+      yLo = lo;
+      yHi = hi;
+      plotSeries.request(); // every third move of a drag (SVG is dear), every change otherwise
+    }
+    let yLo = 0, yHi = 0;
+    const plotSeries = new GestureThrottle(() => {
+      const pad = 0.1 * Math.max(yHi - yLo, 0.1);
+      plot.setDomain(null, [Math.floor((yLo - pad) * 10) / 10, Math.ceil((yHi + pad) * 10) / 10]);
       plot.setSeriesData(0, null, kappa, PLOT_N);
       plot.setSeriesData(1, null, tau, PLOT_N);
-    }
+    });
 
     function updateFrame(st: FrenetState): void {
       const spline = editor.spline;

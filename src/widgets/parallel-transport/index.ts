@@ -7,6 +7,7 @@ import { View } from '../../render/view';
 import { button, numberField, setRichText } from '../../ui/controls';
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
 import { Formula } from '../../ui/formula';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { HandleLayer } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
@@ -39,6 +40,7 @@ const schema = {
 
 type TransportState = StateOf<typeof schema>;
 
+const CURVE_SAMPLES = 129;
 const T_LEN = 0.9;
 const V_LEN = 1.1;
 const ARC_N = 25;
@@ -173,8 +175,8 @@ export default defineWidget({
     const { warning } = caption(areas.caption, s.caption);
 
     // ---- Drawn parts (pools for up to MAX_N + 1 samples) ----------------------------------------------
-    const curve = new ThickLine(view, 257, { color: theme.curve, width: 2, opacity: 0.8, renderOrder: 1 });
-    const curveBuf = new Float32Array(3 * 257);
+    const curve = new ThickLine(view, CURVE_SAMPLES, { color: theme.curve, width: 2, opacity: 0.8, renderOrder: 1 });
+    const curveBuf = new Float32Array(3 * CURVE_SAMPLES);
     const dots = Array.from({ length: MAX_N + 1 }, () => new Disc(view, theme.curve, 3.5));
     const tangentArrows = Array.from({ length: MAX_N + 1 }, () => new Arrow(view, theme.symbol.T, theme.auxWidth, 10));
     const normalArrows = Array.from({ length: MAX_N + 1 }, () => new Arrow(view, theme.symbol.V, theme.auxWidth + 0.5, 11));
@@ -236,9 +238,28 @@ export default defineWidget({
       normals = [v0.slice(), ...steps.map((p) => p.after)];
       at(xs[0], v0, V_LEN, tip0);
       const buf = curveBuf;
-      spline.sampleInto(buf, 257);
-      curve.setPoints(buf, 257, 3);
+      spline.sampleInto(buf, CURVE_SAMPLES);
+      curve.setPoints(buf, CURVE_SAMPLES, 3);
     }
+
+    /** The numbers of step i in the formula's cells. */
+    const shown: { i: number; step: TransportStep | null } = { i: 0, step: null };
+    const numbers = new GestureThrottle(() => {
+      const { i, step } = shown;
+      formula.set('i', i, 0);
+      if (step) {
+        step.B.forEach((x, j) => formula.set((['bx', 'by', 'bz'] as const)[j], x, 3));
+        formula.set('blen', step.length, 3);
+        if (step.axis) formula.set('theta', (step.theta * 180) / Math.PI, 2);
+        else formula.setText('theta', '—');
+        step.before.forEach((x, j) => formula.set((['vix', 'viy', 'viz'] as const)[j], x, 3));
+        step.after.forEach((x, j) => formula.set((['vjx', 'vjy', 'vjz'] as const)[j], x, 3));
+        formula.set('dot', step.after[0] * ts[i + 1][0] + step.after[1] * ts[i + 1][1] + step.after[2] * ts[i + 1][2], 3);
+      } else {
+        for (const c of ['bx', 'by', 'bz', 'blen', 'theta', 'vjx', 'vjy', 'vjz', 'dot'] as const) formula.setText(c, '—');
+        normals[0].forEach((x, j) => formula.set((['vix', 'viy', 'viz'] as const)[j], x, 3));
+      }
+    });
 
     /** Draw the state at the player's displayed position (a fraction while it moves to the next step). */
     function draw(): void {
@@ -314,20 +335,9 @@ export default defineWidget({
                   ? [LINE.rotate]
                   : [LINE.endIf],
       );
-      // The numbers of step i.
-      formula.set('i', i, 0);
-      if (step) {
-        step.B.forEach((x, j) => formula.set((['bx', 'by', 'bz'] as const)[j], x, 3));
-        formula.set('blen', step.length, 3);
-        if (step.axis) formula.set('theta', (step.theta * 180) / Math.PI, 2);
-        else formula.setText('theta', '—');
-        step.before.forEach((x, j) => formula.set((['vix', 'viy', 'viz'] as const)[j], x, 3));
-        step.after.forEach((x, j) => formula.set((['vjx', 'vjy', 'vjz'] as const)[j], x, 3));
-        formula.set('dot', step.after[0] * ts[i + 1][0] + step.after[1] * ts[i + 1][1] + step.after[2] * ts[i + 1][2], 3);
-      } else {
-        for (const c of ['bx', 'by', 'bz', 'blen', 'theta', 'vjx', 'vjy', 'vjz', 'dot'] as const) formula.setText(c, '—');
-        normals[0].forEach((x, j) => formula.set((['vix', 'viy', 'viz'] as const)[j], x, 3));
-      }
+      shown.i = i;
+      shown.step = step;
+      numbers.request(); // the formula's cells: every third move of a drag, every change otherwise
       setRichText(warning, step && !step.axis && part.kind !== 'cross' ? s.zeroBranch : '');
       view.invalidate();
     }

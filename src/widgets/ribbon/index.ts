@@ -1,5 +1,6 @@
 import { Vector2, Vector3 } from 'three';
 import {
+  niceStep,
   chordLengthsInto,
   cumulativeIntegralInto,
   distributeTwistInto,
@@ -20,9 +21,10 @@ import { Arrow } from '../../render/marks';
 import { SweptMesh } from '../../render/swept-mesh';
 import { View } from '../../render/view';
 import { ColorLegend } from '../../ui/color-legend';
-import { appendRichText, button, choice, numberField } from '../../ui/controls';
+import { appendRichText, button, checkbox, choice, numberField } from '../../ui/controls';
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
 import { HandleLayer } from '../../ui/handles';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
 import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
@@ -56,7 +58,8 @@ type FrameId = 'frenet' | 'transport' | 'rmf';
 
 /** Samples of the swept surface (the issue's 4096: a drag re-sweeps all of them). */
 const N = 4096;
-const PLOT_N = 257;
+/** Points per plotted series: a plot is a few hundred px wide. */
+const PLOT_N = 129;
 const HALF_WIDTH = 0.28;
 const TUBE_RADIUS = 0.13;
 const TUBE_SIDES = 8;
@@ -134,19 +137,8 @@ export default defineWidget({
       maxCount: 16,
       lang: ctx.lang,
     });
-    const seamBox = (() => {
-      const c = document.createElement('label');
-      c.className = 'ib-check';
-      const input = document.createElement('input');
-      input.type = 'checkbox';
-      input.checked = store.state.seam;
-      input.addEventListener('change', () => store.set({ seam: input.checked }));
-      const text = document.createElement('span');
-      appendRichText(text, s.seam);
-      c.append(input, text);
-      areas.controls.appendChild(scope.node(c));
-      return { input, wrap: c };
-    })();
+    const seamBox = checkbox(scope, areas.controls, s.seam, store.state.seam, (seam) => store.set({ seam }));
+    const seamWrap = seamBox.input.closest('label')!;
     const clonesField = numberField(scope, areas.controls, {
       tex: s.clonesTex,
       label: s.clones,
@@ -244,7 +236,8 @@ export default defineWidget({
     // ---- Buffers (allocated once; every update writes into them) ------------------------------------
     const pos = new Float64Array(3 * N), d1 = new Float64Array(3 * N), d2 = new Float64Array(3 * N), d3 = new Float64Array(3 * N);
     const frenetN = new Float64Array(3 * N), pt = new Float64Array(3 * N), rmf = new Float64Array(3 * N), seamFixed = new Float64Array(3 * N);
-    const kappa = new Float64Array(N), tau = new Float64Array(N), arc = new Float64Array(N), intTau = new Float64Array(N), angle = new Float64Array(N);
+    const kappa = new Float64Array(N), tau = new Float64Array(N), arc = new Float64Array(N), intTau = new Float64Array(N);
+    const angle = new Float64Array(PLOT_N), subT = new Float64Array(3 * PLOT_N), subV = new Float64Array(3 * PLOT_N), subN = new Float64Array(3 * PLOT_N);
     const plotX = new Float64Array(PLOT_N), plotA = new Float64Array(PLOT_N), plotB = new Float64Array(PLOT_N), absTau = new Float64Array(PLOT_N);
     const v0 = [0, 0, 0];
     let chosen: Float64Array = pt;
@@ -255,6 +248,8 @@ export default defineWidget({
     /** ∫τ ds + angleOffset is compared with the angle (they agree up to this constant). */
     let angleOffset = 0;
     let sweeps = 0;
+    let rmfStale = true;
+    const plots = new GestureThrottle(() => refreshPlots());
     const cursorValues = [0, 0];
     const tmpA = [0, 0, 0], tmpB = [0, 0, 0], tmpC = [0, 0, 0];
 
@@ -269,12 +264,11 @@ export default defineWidget({
       return d - arc[lo] <= arc[hi] - d ? lo : hi;
     };
     /** The nearest sample to i with a frame (a Frenet frame may be undefined there), or −1. */
+    const framed = (j: number) => j >= 0 && j < N && (chosen[3 * j] !== 0 || chosen[3 * j + 1] !== 0 || chosen[3 * j + 2] !== 0);
     const framedNear = (i: number): number => {
       for (let k = 0; k < N; k++) {
-        for (const j of [i - k, i + k]) {
-          if (j < 0 || j >= N) continue;
-          if (chosen[3 * j] !== 0 || chosen[3 * j + 1] !== 0 || chosen[3 * j + 2] !== 0) return j;
-        }
+        if (framed(i - k)) return i - k;
+        if (framed(i + k)) return i + k;
       }
       return -1;
     };
@@ -298,41 +292,64 @@ export default defineWidget({
       parallelTransportFramesInto(pt, d1, v0);
       const vl = Math.sqrt(pt[0] * pt[0] + pt[1] * pt[1] + pt[2] * pt[2]);
       for (let i = 0; i < 3 * N; i++) pt[i] /= vl; // unit normals (v0 may not have been)
-      rotationMinimizingFramesInto(rmf, pos, d1, v0);
+      rmfStale = true; // computed in sweep, only when it is the chosen frame
       length = chordLengthsInto(arc, pos);
       cumulativeIntegralInto(intTau, tau, arc);
-      normalAnglesInto(angle, d1, pt, frenetN);
+      // The angle from V⃗ to N̂ is only plotted: compute it at the plot's samples (unwrapped along them).
+      for (let k = 0; k < PLOT_N; k++) {
+        const i = plotIndex(k);
+        for (let j = 0; j < 3; j++) {
+          subT[3 * k + j] = d1[3 * i + j];
+          subV[3 * k + j] = pt[3 * i + j];
+          subN[3 * k + j] = frenetN[3 * i + j];
+        }
+      }
+      normalAnglesInto(angle, subT, subV, subN);
       // ∫τ ds starts where the angle has its first defined value, so the two curves can be compared.
       let first = 0;
-      while (first < N && !(angle[first] === angle[first])) first++;
-      angleOffset = first < N ? angle[first] - intTau[first] : 0;
+      while (first < PLOT_N && !(angle[first] === angle[first])) first++;
+      angleOffset = first < PLOT_N ? angle[first] - intTau[plotIndex(first)] : 0;
       for (let k = 0; k < PLOT_N; k++) {
-        const i = Math.round((k * (N - 1)) / (PLOT_N - 1));
+        const i = plotIndex(k);
         plotX[k] = arc[i];
-        plotA[k] = angle[i];
-        plotB[k] = intTau[i] + angleOffset;
         absTau[k] = Math.abs(tau[i]);
       }
-      anglePlot.setDomain([0, length], niceRange(plotA, plotB));
-      anglePlot.setSeriesData(0, plotX, plotA, PLOT_N);
-      anglePlot.setSeriesData(1, plotX, plotB, PLOT_N);
-      for (let k = 0; k < PLOT_N; k++) {
-        const i = Math.round((k * (N - 1)) / (PLOT_N - 1));
-        plotA[k] = kappa[i];
-        plotB[k] = frenetN[3 * i] !== 0 || frenetN[3 * i + 1] !== 0 || frenetN[3 * i + 2] !== 0 ? tau[i] : NaN;
-      }
-      kappaPlot.setDomain([0, length], niceRange(plotA, plotB));
-      kappaPlot.setSeriesData(0, plotX, plotA, PLOT_N);
-      kappaPlot.setSeriesData(1, plotX, plotB, PLOT_N);
       // The colour scale: ±(95th percentile of |τ|), rounded, so a spike near an inflection does not wash it out.
       absTau.sort();
       tauMax = niceCeiling(absTau[Math.floor(0.95 * (PLOT_N - 1))]);
       legend.setRange(tauMax);
+      plots.request(); // every third move of a drag (SVG is dear; the 3D views follow every move)
+    }
+
+    /** The two plots' series and domains from the current samples. */
+    function refreshPlots(): void {
+      for (let k = 0; k < PLOT_N; k++) {
+        const i = plotIndex(k);
+        plotA[k] = angle[k];
+        plotB[k] = intTau[i] + angleOffset;
+      }
+      // Rounded domains: a drag changes the length a little, and a new domain rebuilds a plot's axes.
+      const xMax = niceEnd(length);
+      anglePlot.setDomain([0, xMax], niceRange(plotA, plotB));
+      anglePlot.setSeriesData(0, plotX, plotA, PLOT_N);
+      anglePlot.setSeriesData(1, plotX, plotB, PLOT_N);
+      for (let k = 0; k < PLOT_N; k++) {
+        const i = plotIndex(k);
+        plotA[k] = kappa[i];
+        plotB[k] = frenetN[3 * i] !== 0 || frenetN[3 * i + 1] !== 0 || frenetN[3 * i + 2] !== 0 ? tau[i] : NaN;
+      }
+      kappaPlot.setDomain([0, xMax], niceRange(plotA, plotB));
+      kappaPlot.setSeriesData(0, plotX, plotA, PLOT_N);
+      kappaPlot.setSeriesData(1, plotX, plotB, PLOT_N);
     }
 
     /** Pick the frame, close the seam if asked, and re-sweep the surface, clones and seam marks. */
     function sweep(st: RibbonState): void {
       const frame = st.frame as FrameId;
+      if (frame === 'rmf' && rmfStale) {
+        rotationMinimizingFramesInto(rmf, pos, d1, v0);
+        rmfStale = false;
+      }
       const raw = frame === 'frenet' ? frenetN : frame === 'transport' ? pt : rmf;
       holonomy = st.closed && frame !== 'frenet' ? holonomyAngle(d1, raw) : 0;
       if (st.closed && frame !== 'frenet' && st.seam) {
@@ -377,20 +394,21 @@ export default defineWidget({
       frenetClosed.hidden = !(st.closed && frame === 'frenet');
       const deg = formatNumber((holonomy * 180) / Math.PI, 1, '') + '°';
       if (holonomyValue.textContent !== deg) holonomyValue.textContent = deg;
-      seamBox.wrap.hidden = !st.closed || frame === 'frenet';
+      seamWrap.hidden = !st.closed || frame === 'frenet';
       const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
       if (warning.textContent !== note) warning.textContent = note;
     }
 
     /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
     function ride(st: RibbonState): void {
-      const i = framedNear(sampleAt(st.s * length));
       const at = sampleAt(st.s * length);
+      const i = framedNear(at);
       cursorValues[0] = kappa[at];
       cursorValues[1] = tau[at];
       kappaPlot.setCursor(st.s * length, cursorValues);
-      cursorValues[0] = angle[at];
-      cursorValues[1] = intTau[at] + angleOffset;
+      const k = Math.round((at * (PLOT_N - 1)) / (N - 1));
+      cursorValues[0] = angle[k];
+      cursorValues[1] = intTau[plotIndex(k)] + angleOffset;
       anglePlot.setCursor(st.s * length, cursorValues);
       param.sync(st.s);
       if (i < 0) return;
@@ -426,7 +444,7 @@ export default defineWidget({
       ride(st);
       frameChoice.set(st.frame as FrameId);
       shapeChoice.set(st.shape as 'ribbon' | 'tube');
-      seamBox.input.checked = st.seam;
+      seamBox.set(st.seam);
       clonesField.set(st.clones);
       view.invalidate();
     }
@@ -455,7 +473,7 @@ export default defineWidget({
         }
         // Where the Frenet frame exists, the angle from V⃗ to N̂ and ∫τ ds + const agree (to O(h²)).
         let worst = 0;
-        for (let i = 0; i < N; i++) if (angle[i] === angle[i]) worst = Math.max(worst, Math.abs(angle[i] - intTau[i] - angleOffset));
+        for (let k = 0; k < PLOT_N; k++) if (angle[k] === angle[k]) worst = Math.max(worst, Math.abs(angle[k] - intTau[plotIndex(k)] - angleOffset));
         return {
           samples: N,
           frame: store.state.frame,
@@ -481,6 +499,17 @@ export default defineWidget({
     };
   },
 });
+
+/** x rounded up to a multiple of a 1, 2 or 5 × 10ᵏ step of about a tenth of it (a plot's stable end). */
+function niceEnd(x: number): number {
+  const step = niceStep(Math.max(x, 1e-3) / 10);
+  return Math.ceil(x / step - 1e-9) * step;
+}
+
+/** The sample behind plot point k. */
+function plotIndex(k: number): number {
+  return Math.round((k * (N - 1)) / (PLOT_N - 1));
+}
 
 /** A y range covering the finite values of both series, padded and rounded so it is stable under drags. */
 function niceRange(a: Float64Array, b: Float64Array): [number, number] {
