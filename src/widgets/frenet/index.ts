@@ -69,6 +69,7 @@ export default defineWidget({
       duration: 8,
       get: () => store.state.t,
       set: (t) => store.set({ t }),
+      lang: ctx.lang,
       testMode: ctx.testMode,
     });
     const circleBox = checkbox(scope, areas.controls, s.circle, store.state.circle, (circle) => store.set({ circle }));

@@ -16,8 +16,8 @@ import {
 import { DivergingScale, niceCeiling } from '../../render/colormap';
 import { FrameClones } from '../../render/frame-clones';
 import { GroundGrid } from '../../render/ground';
-import { addLights } from '../../render/lights';
 import { Arrow } from '../../render/marks';
+import { addStudioLights } from '../../render/parts';
 import { SweptMesh } from '../../render/swept-mesh';
 import { View } from '../../render/view';
 import { ColorLegend } from '../../ui/color-legend';
@@ -90,7 +90,7 @@ export default defineWidget({
       background: theme.background,
     });
     new GroundGrid(view, theme, 12, 1);
-    addLights(view);
+    addStudioLights(view);
     const rider = new View(scope, ctx.stage, viewHost(areas.side, s.riderTitle), {
       kind: '3d',
       label: s.riderLabel,
@@ -99,7 +99,7 @@ export default defineWidget({
     });
     if (rider.orbit) rider.orbit.enabled = false; // the frame steers this camera
     new GroundGrid(rider, theme, 40, 1);
-    addLights(rider);
+    addStudioLights(rider);
     const legend = new ColorLegend(scope, areas.side, { title: s.legendTitle, label: s.legendLabel, colors: theme.diverging, digits: 2 });
 
     // ---- Controls ------------------------------------------------------------------------------------
@@ -160,6 +160,7 @@ export default defineWidget({
       duration: 12,
       get: () => store.state.s,
       set: (v) => store.set({ s: v }),
+      lang: ctx.lang,
       testMode: ctx.testMode,
     });
     const initial = store.state;
