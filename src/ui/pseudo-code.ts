@@ -21,7 +21,7 @@ export class PseudoCode {
   private current: readonly number[] = [];
 
   constructor(scope: Scope, host: HTMLElement, lines: readonly PseudoCodeLine[], label: string) {
-    this.element = scope.element(host, 'ol', 'ib-code');
+    this.element = scope.element(host, 'ol', 'ib-pseudo');
     this.element.setAttribute('aria-label', label);
     for (const line of lines) {
       const li = document.createElement('li');
@@ -29,7 +29,7 @@ export class PseudoCode {
       appendRichText(li, line.text);
       if (line.comment) {
         const c = document.createElement('span');
-        c.className = 'ib-code-comment';
+        c.className = 'ib-pseudo-comment';
         appendRichText(c, line.comment);
         li.append(' ', c);
       }
@@ -42,12 +42,12 @@ export class PseudoCode {
   highlight(lines: readonly number[]): void {
     if (lines.length === this.current.length && lines.every((l, i) => l === this.current[i])) return;
     for (const i of this.current) {
-      this.rows[i]?.classList.remove('ib-code-current');
+      this.rows[i]?.classList.remove('ib-pseudo-current');
       this.rows[i]?.removeAttribute('aria-current');
     }
     this.current = [...lines];
     for (const i of lines) {
-      this.rows[i]?.classList.add('ib-code-current');
+      this.rows[i]?.classList.add('ib-pseudo-current');
       this.rows[i]?.setAttribute('aria-current', 'step');
     }
   }

@@ -68,7 +68,7 @@ test.describe('parallel-transport widget (embed mode)', () => {
     let p = await probe(page);
     expect(p.part).toEqual({ kind: 'cross', i: 0 });
     expect(p.highlighted).toEqual([1, 2]);
-    await expect(frame.locator('.ib-code [aria-current="step"]')).toHaveCount(2);
+    await expect(frame.locator('.ib-pseudo [aria-current="step"]')).toHaveCount(2);
     await page.keyboard.press('n');
     p = await probe(page);
     expect(p.highlighted).toEqual([5, 6, 7]); // else: B̂ ← B⃗/‖B⃗‖, θ ← arccos(T̂₀ · T̂₁)
