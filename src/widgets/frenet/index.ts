@@ -34,6 +34,7 @@ type FrenetState = StateOf<typeof schema>;
 const CURVE_SAMPLES = 257;
 const PLOT_N = 129;
 const CIRCLE_N = 65;
+const VECTOR_CELLS = { T: ['tx', 'ty', 'tz'], N: ['nx', 'ny', 'nz'], B: ['bx', 'by', 'bz'] } as const;
 const ARROW = 1.3;
 /** Above this radius the osculating circle is not drawn (it would be a line across the view). */
 const MAX_RADIUS = 40;
@@ -178,6 +179,33 @@ export default defineWidget({
       plot.setSeriesData(1, null, tau, PLOT_N);
     });
 
+    /** The live numbers of the frame at t (κ, 1/κ, τ, T̂, N̂, B̂), or T̂ alone where there is no frame. */
+    const numbers = new GestureThrottle(() => {
+      const f = frame;
+      if (f) {
+        formula.set('kappa', f.curvature, 3);
+        formula.set('tau', f.torsion, 3);
+        const rho = f.curvature > 0 ? 1 / f.curvature : Infinity;
+        if (rho <= 1e4) formula.set('rho', rho, 3);
+        else formula.setText('rho', '∞');
+        for (let j = 0; j < 3; j++) {
+          formula.set(VECTOR_CELLS.T[j], f.T[j], 3);
+          formula.set(VECTOR_CELLS.N[j], f.N[j], 3);
+          formula.set(VECTOR_CELLS.B[j], f.B[j], 3);
+        }
+      } else {
+        const speed = Math.sqrt(d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2]);
+        for (let j = 0; j < 3; j++) {
+          formula.set(VECTOR_CELLS.T[j], d1[j] / speed, 3);
+          formula.setText(VECTOR_CELLS.N[j], '—');
+          formula.setText(VECTOR_CELLS.B[j], '—');
+        }
+        formula.setText('kappa', '0');
+        formula.setText('rho', '∞');
+        formula.setText('tau', '—');
+      }
+    });
+
     function updateFrame(st: FrenetState): void {
       const spline = editor.spline;
       const u = st.t * spline.segmentCount;
@@ -199,11 +227,12 @@ export default defineWidget({
       labels.undefined.visible = !f;
       labels.undefined.setPosition(q);
       if (f) {
-        for (const key of ['N', 'B'] as const) {
-          for (let j = 0; j < 3; j++) tip[j] = q[j] + ARROW * f[key][j];
-          arrows[key].set(q, tip);
-          labels[key].setPosition(tip);
-        }
+        for (let j = 0; j < 3; j++) tip[j] = q[j] + ARROW * f.N[j];
+        arrows.N.set(q, tip);
+        labels.N.setPosition(tip);
+        for (let j = 0; j < 3; j++) tip[j] = q[j] + ARROW * f.B[j];
+        arrows.B.set(q, tip);
+        labels.B.setPosition(tip);
       }
       const rho = f && f.curvature > 0 ? 1 / f.curvature : Infinity;
       const showCircle = !!f && st.circle && rho <= MAX_RADIUS;
@@ -219,17 +248,7 @@ export default defineWidget({
         radius.setSegment(q, c);
         centre.setPosition(c);
       }
-      if (f) {
-        formula.set('kappa', f.curvature, 3);
-        formula.set('tau', f.torsion, 3);
-        if (rho <= 1e4) formula.set('rho', rho, 3);
-        else formula.setText('rho', '∞');
-        const cells = [['tx', 'ty', 'tz'], ['nx', 'ny', 'nz'], ['bx', 'by', 'bz']] as const;
-        [f.T, f.N, f.B].forEach((v, r) => cells[r].forEach((name, j) => formula.set(name, v[j], 3)));
-      } else {
-        for (let j = 0; j < 3; j++) formula.set((['tx', 'ty', 'tz'] as const)[j], d1[j] / speed, 3);
-        for (const name of ['kappa', 'rho', 'tau', 'nx', 'ny', 'nz', 'bx', 'by', 'bz'] as const) formula.setText(name, name === 'kappa' ? '0' : name === 'rho' ? '∞' : '—');
-      }
+      numbers.request(); // the formula's cells: every third move of a drag, every change otherwise
       cursor[0] = f ? f.curvature : 0;
       cursor[1] = f ? f.torsion : NaN;
       plot.setCursor(st.t, cursor);

@@ -389,6 +389,16 @@ export default defineWidget({
         seamFirst.set(tmpA, tmpB);
         seamLast.set(tmpA, tmpC);
       }
+      swept = st;
+      readoutText.request(); // the text below: every third move of a drag (a text change lays the page out again)
+    }
+
+    /** The holonomy readout, the seam toggle's visibility and the undefined-frame note, for the current state. */
+    let swept: RibbonState = store.state;
+    const readoutText = new GestureThrottle(() => {
+      const st = swept;
+      const frame = st.frame as FrameId;
+      const showSeam = st.closed && frame !== 'frenet';
       holonomyPrefix.hidden = holonomyValue.hidden = !showSeam;
       holonomySuffixFixed.hidden = !showSeam || !st.seam;
       holonomySuffixOpen.hidden = !showSeam || st.seam;
@@ -398,7 +408,7 @@ export default defineWidget({
       seamWrap.hidden = !st.closed || frame === 'frenet';
       const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
       if (warning.textContent !== note) warning.textContent = note;
-    }
+    });
 
     /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
     function ride(st: RibbonState): void {
