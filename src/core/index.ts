@@ -76,6 +76,8 @@ export {
   worldTransforms,
   worldTransformsInto,
 } from './scene-graph';
+export { movedWorldsInto, transformMatrixInto } from './model-world';
+export type { PartMove, RelativeTo, TransformOrder } from './model-world';
 export type {
   ComposeOrder,
   NodePose,
