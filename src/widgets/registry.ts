@@ -8,7 +8,9 @@ import { STRINGS as BSPLINE } from './bspline/strings';
 import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
 import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
+import { STRINGS as ROBOT_HAMMER } from './robot-hammer/strings';
 import { STRINGS as SCENE_GRAPH } from './scene-graph/strings';
+import { STRINGS as TRANSFORMS } from './transforms/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
 
@@ -47,6 +49,8 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
 
 /** Every widget, in lecture order. Each loader is its own code chunk. */
 const ALL: readonly WidgetEntry[] = [
+  { id: 'transforms', chapter: 'modeling', strings: TRANSFORMS, load: lazy(() => import('./transforms/index')) },
+  { id: 'robot-hammer', chapter: 'model-world', strings: ROBOT_HAMMER, load: lazy(() => import('./robot-hammer/index')) },
   { id: 'arm', chapter: 'hierarchy', strings: ARM, load: lazy(() => import('./arm/index')) },
   { id: 'scene-graph', chapter: 'scene-graph', strings: SCENE_GRAPH, load: lazy(() => import('./scene-graph/index')) },
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },

@@ -19,7 +19,15 @@ export type Field =
       readonly digits?: number;
     }
   | { readonly kind: 'bool'; readonly default: boolean }
-  | { readonly kind: 'choice'; readonly values: readonly string[]; readonly default: string };
+  | { readonly kind: 'choice'; readonly values: readonly string[]; readonly default: string }
+  | {
+      /** A variable-length list of choices (the kinds of a list of objects), in the URL as `a,b,…`. */
+      readonly kind: 'choices';
+      readonly values: readonly string[];
+      readonly default: readonly string[];
+      readonly minCount: number;
+      readonly maxCount: number;
+    };
 
 export type Schema = Readonly<Record<string, Field>>;
 
@@ -31,7 +39,9 @@ type FieldValue<F extends Field> = F extends { kind: 'vec' }
     ? number
     : F extends { kind: 'bool' }
       ? boolean
-      : string;
+      : F extends { kind: 'choices' }
+        ? string[]
+        : string;
 
 export type StateOf<S extends Schema> = { [K in keyof S]: FieldValue<S[K]> };
 
@@ -40,6 +50,7 @@ export type NumberField = Extract<Field, { kind: 'number' }>;
 export type BoolField = Extract<Field, { kind: 'bool' }>;
 export type ChoiceField = Extract<Field, { kind: 'choice' }>;
 export type PointsField = Extract<Field, { kind: 'points' }>;
+export type ChoicesField = Extract<Field, { kind: 'choices' }>;
 
 export const vec2 = (x: number, y: number, range?: { min?: number; max?: number; digits?: number }): VecField => ({ kind: 'vec', dim: 2, default: [x, y], ...range });
 export const vec3 = (x: number, y: number, z: number, range?: { min?: number; max?: number; digits?: number }): VecField => ({ kind: 'vec', dim: 3, default: [x, y, z], ...range });
@@ -53,11 +64,18 @@ export const points2 = (list: readonly (readonly number[])[], options: PointsOpt
 export const points3 = (list: readonly (readonly number[])[], options: PointsOptions): PointsField => ({ kind: 'points', dim: 3, default: list, ...options });
 export const bool = (value: boolean): BoolField => ({ kind: 'bool', default: value });
 export const choice = (values: readonly string[], value: string): ChoiceField => ({ kind: 'choice', values, default: value });
+/** A list of minCount…maxCount values, each one of `values`. */
+export const choices = (values: readonly string[], list: readonly string[], options: { readonly minCount: number; readonly maxCount: number }): ChoicesField => ({
+  kind: 'choices',
+  values,
+  default: list,
+  ...options,
+});
 
 export function defaults<S extends Schema>(schema: S): StateOf<S> {
   const out: Record<string, unknown> = {};
   for (const [key, f] of Object.entries(schema)) {
-    out[key] = f.kind === 'vec' ? [...f.default] : f.kind === 'points' ? f.default.map((p) => [...p]) : f.default;
+    out[key] = f.kind === 'vec' || f.kind === 'choices' ? [...f.default] : f.kind === 'points' ? f.default.map((p) => [...p]) : f.default;
   }
   return out as StateOf<S>;
 }
@@ -125,6 +143,11 @@ function parseField(key: string, f: Field, raw: string): FieldParse {
     case 'choice':
       if (f.values.includes(raw)) return { ok: true, value: raw };
       return bad(`“${key}=${shown}” should be one of ${f.values.join(', ')}; using ${f.default}.`);
+    case 'choices': {
+      const list = raw.split(',');
+      if (list.length >= f.minCount && list.length <= f.maxCount && list.every((v) => f.values.includes(v))) return { ok: true, value: list };
+      return bad(`“${key}=${shown}” is not a list of ${f.minCount} to ${f.maxCount} of ${f.values.join(', ')} separated by commas; using ${f.default.join(',')}.`);
+    }
   }
 }
 
@@ -188,6 +211,9 @@ export function serializeState<S extends Schema>(schema: S, state: StateOf<S>): 
         break;
       case 'choice':
         out.push([key, String(v)]);
+        break;
+      case 'choices':
+        out.push([key, (v as string[]).join(',')]);
         break;
     }
   }

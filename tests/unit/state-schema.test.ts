@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { prop } from './property';
-import { bool, choice, defaults, num, parseState, serializeState, vec2 } from '../../src/widgets/schema';
+import { bool, choice, choices, defaults, num, parseState, serializeState, vec2 } from '../../src/widgets/schema';
 
 const schema = {
   p0: vec2(-4, -1.5, { min: -50, max: 50 }),
@@ -56,4 +56,21 @@ describe('URL state codec', () => {
       expect(back.state.bezier).toBe(b);
     },
   );
+
+  it('reads, refuses and round-trips a list of choices (the kinds of a list of objects)', () => {
+    const list = { kinds: choices(['box', 'cylinder', 'sphere'], ['box', 'sphere'], { minCount: 1, maxCount: 3 }) };
+    expect(parseState(list, from({})).state.kinds).toEqual(['box', 'sphere']);
+    const good = parseState(list, from({ kinds: 'sphere,sphere,cylinder' }));
+    expect([good.state.kinds, good.problems]).toEqual([['sphere', 'sphere', 'cylinder'], []]);
+    expect(serializeState(list, good.state)).toEqual([['kinds', 'sphere,sphere,cylinder']]);
+    for (const bad of ['', 'cone', 'box,cone', 'box,box,box,box', 'box,', '__proto__']) {
+      const r = parseState(list, from({ kinds: bad }));
+      expect(r.state.kinds).toEqual(['box', 'sphere']);
+      expect(r.problems).toHaveLength(1);
+      expect(r.problems[0]).toContain('using box,sphere');
+    }
+    // The default is copied: changing a parsed state does not change the schema.
+    parseState(list, from({})).state.kinds.push('box');
+    expect(list.kinds.default).toEqual(['box', 'sphere']);
+  });
 });

@@ -33,7 +33,7 @@ const HOSTILE = [
 ];
 
 function satisfies(f: Field, v: unknown): boolean {
-  const inRange = (x: number) => Number.isFinite(x) && (f.kind === 'bool' || f.kind === 'choice' || ((f.min === undefined || x >= f.min) && (f.max === undefined || x <= f.max)));
+  const inRange = (x: number) => Number.isFinite(x) && (f.kind === 'bool' || f.kind === 'choice' || f.kind === 'choices' || ((f.min === undefined || x >= f.min) && (f.max === undefined || x <= f.max)));
   switch (f.kind) {
     case 'vec':
       return Array.isArray(v) && v.length === f.dim && v.every((x) => typeof x === 'number' && inRange(x));
@@ -45,6 +45,8 @@ function satisfies(f: Field, v: unknown): boolean {
       return typeof v === 'boolean';
     case 'choice':
       return typeof v === 'string' && f.values.includes(v);
+    case 'choices':
+      return Array.isArray(v) && v.length >= f.minCount && v.length <= f.maxCount && v.every((x) => typeof x === 'string' && f.values.includes(x));
   }
 }
 
