@@ -32,8 +32,9 @@ import './style.css';
 /**
  * Model → world with the robot hammer (src/core/model-world.ts does the math): every part has a
  * translation t and two joint angles (about its own y and z axes), applied either to each part on its own,
- * relative to the origin (W = T·W⁰·R), or relative to its parent (W = W_parent·T·L⁰·R). In the first mode the
- * faint outlines show where the parts belong (the second mode's pose): the breakage is the lesson.
+ * relative to the origin (W = T·W⁰·R), or relative to its parent (W = W_parent·T·L⁰·R). Faint outlines show
+ * where the parts belong — the base where it was put, every other part on its joint with its angles — when
+ * any part is elsewhere: relative to the origin, the breakage is the lesson.
  */
 type Part = RobotHammerPart;
 const PARTS = ROBOT_HAMMER_PARTS;
@@ -87,6 +88,12 @@ export default defineWidget({
       lowerArm: { translate: [0, 0, 0], rotate: [0, 0, 0] },
       upperArm: { translate: [0, 0, 0], rotate: [0, 0, 0] },
       hammer: { translate: [0, 0, 0], rotate: [0, 0, 0] },
+    };
+    const attachedMoves: Record<Part, { translate: readonly number[]; rotate: readonly number[] }> = {
+      base: { translate: moves.base.translate, rotate: moves.base.rotate },
+      lowerArm: { translate: [0, 0, 0], rotate: moves.lowerArm.rotate },
+      upperArm: { translate: [0, 0, 0], rotate: moves.upperArm.rotate },
+      hammer: { translate: [0, 0, 0], rotate: moves.hammer.rotate },
     };
     const outOfPlace: Part[] = [];
     const restLocals = new Map(PARTS.map((p) => [p, findNode(graph, p)!.local]));
@@ -238,7 +245,9 @@ export default defineWidget({
         m.rotate[2] = a[1] * RAD;
       }
       movedWorldsInto(worlds, graph, moves as Record<string, PartMove>, rel);
-      movedWorldsInto(attached, graph, moves as Record<string, PartMove>, 'parent');
+      // Where the parts belong: the base where it was put, every other part on its joint with its angles
+      // (attachedMoves shares the vectors of moves, without the other parts' translations).
+      movedWorldsInto(attached, graph, attachedMoves as Record<string, PartMove>, 'parent');
       outOfPlace.length = 0;
       for (const p of PARTS) {
         const W = worlds.get(p)!;
@@ -258,7 +267,7 @@ export default defineWidget({
         }
         if (differs(W, attached.get(p)!)) outOfPlace.push(p);
       }
-      ghosts.visible = rel === 'origin';
+      ghosts.visible = outOfPlace.length > 0;
       const statusText = outOfPlace.length ? fill(s.detached, { parts: outOfPlace.map(partName).join(', ') }) : s.detachedNone;
       if (status.textContent !== statusText) status.textContent = statusText;
       status.classList.toggle('ib-warning', outOfPlace.length > 0);

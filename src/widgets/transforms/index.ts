@@ -128,8 +128,8 @@ export default defineWidget({
     const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
       kind: '3d',
       label: s.viewLabel,
-      position: [1.6, 4.6, 8.4],
-      target: [0.3, 1.3, 0],
+      position: [1.8, 5.2, 10],
+      target: [0.5, 1.9, 0],
       wheelZoom: ctx.embed,
       background: theme.background,
     });
@@ -383,7 +383,7 @@ export default defineWidget({
             other: ghosts.drawnMatrix(slotName(i, k as Kind)),
             visible: solids.group(slotName(i, k as Kind))!.visible,
           })),
-          visibleMeshes: [...solids.root.children].filter((g) => g.visible).length,
+          visibleMeshes: [...solids.root.children].filter((g) => g.name !== 'model' && g.visible).length,
           corner: applyToPointInto([0, 0, 0], matrices[selected()], HALF),
           camera: view.camera.position.toArray(),
         };
