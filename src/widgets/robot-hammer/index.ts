@@ -159,7 +159,7 @@ export default defineWidget({
     const tFields = (['x', 'y', 'z'] as const).map((axis, j) =>
       numberField(scope, fields, {
         tex: `t_${axis}`,
-        label: s[`t.${axis}`].replace('{part}', ''),
+        label: s[`t.${axis}`],
         min: T_RANGE.min,
         max: T_RANGE.max,
         step: 0.1,

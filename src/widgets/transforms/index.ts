@@ -305,9 +305,11 @@ export default defineWidget({
       const n = st.kinds.length;
       const sel = selected();
       const key = st.kinds.join(',');
+      const prevKey = listKey;
       if (key !== listKey) {
         listKey = key;
         buildList(st.kinds);
+        st.kinds.forEach((k, i) => centres[i].setLabel(fill(s.center, { kind: kindName(k), i: i + 1 })));
       }
       if (factorsKey !== `${sel}|${order}`) {
         factorsKey = `${sel}|${order}`;
@@ -326,7 +328,6 @@ export default defineWidget({
         }
         centres[i].visible = here;
         if (!here) continue;
-        centres[i].setLabel(fill(s.center, { kind: kindName(st.kinds[i]), i: i + 1 }));
         const M = matrices[i];
         const f = rows[i].formula;
         for (let r = 0; r < 3; r++) for (let c = 0; c < 4; c++) f.set(`o${i}${r}${c}`, M[r][c]);
@@ -334,7 +335,7 @@ export default defineWidget({
         rows[i].row.setAttribute('aria-pressed', String(i === sel));
       }
       solids.setHighlight(null);
-      corner.setLabel(fill(s.corner, { kind: kindName(st.kinds[sel]), i: sel + 1 }));
+      if (!prev || prev.sel !== st.sel || key !== prevKey) corner.setLabel(fill(s.corner, { kind: kindName(st.kinds[sel]), i: sel + 1 }));
       // The factors of the selected object.
       const f = factors!;
       const t = st.t[sel], sc = st.s[sel];
