@@ -331,8 +331,12 @@ export default defineWidget({
         const M = matrices[i];
         const f = rows[i].formula;
         for (let r = 0; r < 3; r++) for (let c = 0; c < 4; c++) f.set(`o${i}${r}${c}`, M[r][c]);
-        rows[i].row.classList.toggle('ib-tf-selected', i === sel);
-        rows[i].row.setAttribute('aria-pressed', String(i === sel));
+        const pressed = String(i === sel);
+        // Attribute writes, even of the same value, invalidate style: only on a change of selection.
+        if (rows[i].row.getAttribute('aria-pressed') !== pressed) {
+          rows[i].row.classList.toggle('ib-tf-selected', i === sel);
+          rows[i].row.setAttribute('aria-pressed', pressed);
+        }
       }
       solids.setHighlight(null);
       if (!prev || prev.sel !== st.sel || key !== prevKey) corner.setLabel(fill(s.corner, { kind: kindName(st.kinds[sel]), i: sel + 1 }));
