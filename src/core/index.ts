@@ -88,3 +88,17 @@ export type {
   TraversalOptions,
   Vec3,
 } from './scene-graph';
+export {
+  INTERPOLATIONS,
+  checkTrack,
+  frameCount,
+  frameTime,
+  inbetweenCount,
+  keyFrames,
+  keyIndexAt,
+  sampleTrack,
+  sampleTrackInto,
+  snapToFrame,
+  trackPolylineInto,
+} from './keyframes';
+export type { BezierHandle, Interpolation, KeyValue, Keyframe, Track } from './keyframes';
