@@ -102,3 +102,5 @@ export {
   trackPolylineInto,
 } from './keyframes';
 export type { BezierHandle, Interpolation, KeyValue, Keyframe, Track } from './keyframes';
+export { formatTrack, parseTrack } from './keyframes-text';
+export type { TrackTextLimits } from './keyframes-text';

@@ -284,9 +284,10 @@ function solveBezierTime(x1: number, x2: number, x3: number, x: number): number 
   let lo = 0;
   let hi = 1;
   let s = x / x3;
-  for (let iter = 0; iter < 60; iter++) {
+  // Converge in s, not only in time: where a handle is vertical the value changes fast with s.
+  for (let iter = 0; iter < 100; iter++) {
     const f = bez(x1, x2, x3, s) - x;
-    if (Math.abs(f) <= 1e-12 * x3) return s;
+    if (f === 0 || hi - lo < 1e-13) return s;
     if (f > 0) hi = s;
     else lo = s;
     const d = bezDerivative(x1, x2, x3, s);

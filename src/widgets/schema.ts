@@ -19,11 +19,28 @@ export type Field =
       readonly digits?: number;
     }
   | { readonly kind: 'bool'; readonly default: boolean }
-  | { readonly kind: 'choice'; readonly values: readonly string[]; readonly default: string };
+  | { readonly kind: 'choice'; readonly values: readonly string[]; readonly default: string }
+  | CodedField<any>;
+
+/**
+ * A structured value with its own compact text form (a keyframe track: keys, interpolations, tangents):
+ * the widget gives the codec; the URL codec calls it and, on a refusal, uses the default and says so.
+ */
+export interface CodedField<T> {
+  readonly kind: 'coded';
+  readonly default: T;
+  /** The value from its text, or a short reason why the text is refused. */
+  parse(raw: string): { readonly value: T } | { readonly problem: string };
+  format(value: T): string;
+  /** What the notice says is used instead, e.g. "the default animation". */
+  readonly fallback: string;
+}
 
 export type Schema = Readonly<Record<string, Field>>;
 
-type FieldValue<F extends Field> = F extends { kind: 'vec' }
+type FieldValue<F extends Field> = F extends CodedField<infer T>
+  ? T
+  : F extends { kind: 'vec' }
   ? number[]
   : F extends { kind: 'points' }
     ? number[][]
@@ -52,6 +69,8 @@ export const points2 = (list: readonly (readonly number[])[], options: PointsOpt
 /** A list of 3D points (minCount…maxCount of them). */
 export const points3 = (list: readonly (readonly number[])[], options: PointsOptions): PointsField => ({ kind: 'points', dim: 3, default: list, ...options });
 export const bool = (value: boolean): BoolField => ({ kind: 'bool', default: value });
+/** A value with its own text codec (see CodedField). */
+export const coded = <T>(value: T, codec: Omit<CodedField<T>, 'kind' | 'default'>): CodedField<T> => ({ kind: 'coded', default: value, ...codec });
 export const choice = (values: readonly string[], value: string): ChoiceField => ({ kind: 'choice', values, default: value });
 
 export function defaults<S extends Schema>(schema: S): StateOf<S> {
@@ -125,6 +144,16 @@ function parseField(key: string, f: Field, raw: string): FieldParse {
     case 'choice':
       if (f.values.includes(raw)) return { ok: true, value: raw };
       return bad(`“${key}=${shown}” should be one of ${f.values.join(', ')}; using ${f.default}.`);
+    case 'coded': {
+      let r: { readonly value: unknown } | { readonly problem: string };
+      try {
+        r = f.parse(raw);
+      } catch (e) {
+        r = { problem: e instanceof Error ? e.message : String(e) };
+      }
+      if ('value' in r) return { ok: true, value: r.value };
+      return bad(`“${key}=${shown}”: ${r.problem}; using ${f.fallback}.`);
+    }
   }
 }
 
@@ -188,6 +217,9 @@ export function serializeState<S extends Schema>(schema: S, state: StateOf<S>): 
         break;
       case 'choice':
         out.push([key, String(v)]);
+        break;
+      case 'coded':
+        out.push([key, f.format(v)]);
         break;
     }
   }

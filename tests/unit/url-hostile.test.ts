@@ -33,7 +33,7 @@ const HOSTILE = [
 ];
 
 function satisfies(f: Field, v: unknown): boolean {
-  const inRange = (x: number) => Number.isFinite(x) && (f.kind === 'bool' || f.kind === 'choice' || ((f.min === undefined || x >= f.min) && (f.max === undefined || x <= f.max)));
+  const inRange = (x: number) => Number.isFinite(x) && (f.kind === 'bool' || f.kind === 'choice' || f.kind === 'coded' || ((f.min === undefined || x >= f.min) && (f.max === undefined || x <= f.max)));
   switch (f.kind) {
     case 'vec':
       return Array.isArray(v) && v.length === f.dim && v.every((x) => typeof x === 'number' && inRange(x));
@@ -45,6 +45,11 @@ function satisfies(f: Field, v: unknown): boolean {
       return typeof v === 'boolean';
     case 'choice':
       return typeof v === 'string' && f.values.includes(v);
+    case 'coded': {
+      // A structured value is valid when its own text form is accepted again and reads back the same.
+      const again = f.parse(f.format(v));
+      return 'value' in again && f.format(again.value) === f.format(v);
+    }
   }
 }
 

@@ -4,6 +4,8 @@ import {
   INTERPOLATIONS,
   bezierPoint,
   catmullRom,
+  formatTrack,
+  parseTrack,
   frameCount,
   frameTime,
   hermite,
@@ -233,9 +235,9 @@ describe('angles and vectors', () => {
   });
   prop([keysArb(anyMode, 1, 5), keysArb(anyMode, 1, 5), uniform(-5, 70)])('a 2D track (S) is its two coordinates, each as its own track', (xs, ys, f) => {
     // The y keys take the x keys' frames and modes so that the two tracks share their key times.
-    const keys = xs.map((k, i) => ({ ...k, value: [k.value, ys[i % ys.length].value] }));
+    const keys: Keyframe<number[]>[] = xs.map((k, i) => ({ frame: k.frame, interpolation: k.interpolation, value: [k.value, ys[i % ys.length].value] }));
     const s = sampleTrack({ keys }, f);
-    expect(s).toBeVec([sampleTrack(track(xs), f), sampleTrack(track(keys.map((k) => ({ ...k, value: k.value[1] }))), f)], 1e-12);
+    expect(s).toBeVec([sampleTrack(track(xs), f), sampleTrack(track(keys.map((k) => ({ frame: k.frame, interpolation: k.interpolation, value: k.value[1] }))), f)], 1e-12);
   });
   it('writes into out, also when out is a key’s own value array', () => {
     const keys = [{ frame: 0, value: [0, 1], interpolation: 'catmull-rom' as const }, { frame: 10, value: [4, -1], interpolation: 'linear' as const }, { frame: 20, value: [2, 2], interpolation: 'linear' as const }];
@@ -274,5 +276,39 @@ describe('sampling every frame', () => {
       if (!onKeyJump) expect(v).toBeVec(sampleTrack(t, f), 1e-9);
     }
     expect(pts[n - 1][0]).toBe(to);
+  });
+});
+
+describe('a track as text (the URL form)', () => {
+  const limits = { maxKeys: 20, maxFrame: 7200, min: -1000, max: 1000 };
+  const withParams = (k: Keyframe<number>, a: number, b: number): Keyframe<number> =>
+    k.interpolation === 'tcb'
+      ? { ...k, tension: Number((a / 10).toFixed(3)), continuity: 0, bias: Number((b / 10).toFixed(3)) }
+      : k.interpolation === 'hermite'
+        ? { ...k, tangentIn: Number(a.toFixed(3)), tangentOut: Number(b.toFixed(3)) }
+        : k.interpolation === 'bezier'
+          ? { ...k, handleIn: { frames: -3, value: Number(a.toFixed(3)) }, handleOut: { frames: 4, value: Number(b.toFixed(3)) } }
+          : k;
+  prop([keysArb(anyMode, 1, 8), uniform(-9, 9), uniform(-9, 9)])('reads back what it writes', (keys, a, b) => {
+    const t = track(keys.map((k) => withParams({ ...k, value: Number(k.value.toFixed(3)) }, a, b)));
+    const text = formatTrack(t);
+    const back = parseTrack(text, limits);
+    expect('track' in back && back.track).toEqual(t);
+  });
+  it('writes the compact form and names what is wrong in bad text', () => {
+    const t = track([{ frame: 0, value: 25, interpolation: 'catmull-rom' }, { frame: 360, value: -40, interpolation: 'hermite', tangentOut: 0.2 }, { frame: 720, value: 60, interpolation: 'bezier', handleIn: { frames: -60, value: 0 } }]);
+    expect(formatTrack(t)).toBe('0,25,c;360,-40,h,,0.2;720,60,b,-60,0');
+    const problem = (s: string) => {
+      const r = parseTrack(s, limits);
+      return 'problem' in r ? r.problem : '';
+    };
+    expect(problem('0,1,l;30,2,l;30,3,l')).toMatch(/two keys on frame 30/);
+    expect(problem('0,1,x')).toMatch(/key 1 is not frame,value,mode/);
+    expect(problem('0.5,1,l')).toMatch(/whole number/);
+    expect(problem('0,5000,l')).toMatch(/between −?-?1000 and 1000/);
+    expect(problem('0,1,b,-3')).toMatch(/both its frames and its value/);
+    expect(problem('')).toMatch(/not a list/);
+    expect(problem('0,200,l')).toBe('');
+    expect('problem' in parseTrack('0,200,l', { ...limits, period: 360 })).toBe(true);
   });
 });
