@@ -100,6 +100,8 @@ export {
   sampleTrackInto,
   snapToFrame,
   trackPolylineInto,
+  segmentSlopesInto,
+  bezierHandlesInto,
 } from './keyframes';
 export type { BezierHandle, Interpolation, KeyValue, Keyframe, Track } from './keyframes';
 export { formatTrack, parseTrack } from './keyframes-text';

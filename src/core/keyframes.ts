@@ -488,3 +488,48 @@ export function keyIndexAt(keyFramesSorted: readonly number[], frame: number): n
   for (let i = 0; i < keyFramesSorted.length; i++) if (Math.abs(keyFramesSorted[i] - frame) < EPSILON) return i;
   return -1;
 }
+
+/**
+ * The slopes (value per frame) a cubic segment uses at its two keys, component c: out[0] leaving key i,
+ * out[1] arriving at key i + 1 — the Hermite tangents, the Catmull-Rom rule or Kochanek–Bartels, as the
+ * segment's mode says (0 for step and linear, which have none). For a graph editor's tangent handles.
+ */
+export function segmentSlopesInto(out: Float64Array | number[], track: Track, segment: number, component = 0): Float64Array | number[] {
+  const dim = checkTrack(track);
+  assertInteger('segment', segment, 0, track.keys.length - 2);
+  assertInteger('component', component, 0, Math.max(dim - 1, 0));
+  const keys = track.keys;
+  loadValues(keys, segment, component, track.period);
+  const mode = keys[segment].interpolation;
+  if (mode === 'step' || mode === 'linear') {
+    out[0] = 0;
+    out[1] = 0;
+  } else if (mode === 'bezier') {
+    const span = keys[segment + 1].frame - keys[segment].frame;
+    segmentHandles(keys, segment, component, span);
+    out[0] = H_OUT[0] > 0 ? H_OUT[1] / H_OUT[0] : H_OUT[1] === 0 ? 0 : Math.sign(H_OUT[1]) * Infinity;
+    out[1] = H_IN[0] < 0 ? H_IN[1] / H_IN[0] : H_IN[1] === 0 ? 0 : -Math.sign(H_IN[1]) * Infinity;
+  } else {
+    out[0] = slopeOut(keys, segment, component);
+    out[1] = slopeIn(keys, segment, component);
+  }
+  return out;
+}
+
+/**
+ * A Bezier segment's handles as used (defaults filled in, frame offsets clamped into the segment), as
+ * offsets from their keys: out = [outFrames, outValue, inFrames, inValue].
+ */
+export function bezierHandlesInto(out: Float64Array | number[], track: Track, segment: number, component = 0): Float64Array | number[] {
+  const dim = checkTrack(track);
+  assertInteger('segment', segment, 0, track.keys.length - 2);
+  assertInteger('component', component, 0, Math.max(dim - 1, 0));
+  const keys = track.keys;
+  loadValues(keys, segment, component, track.period);
+  segmentHandles(keys, segment, component, keys[segment + 1].frame - keys[segment].frame);
+  out[0] = H_OUT[0];
+  out[1] = H_OUT[1];
+  out[2] = H_IN[0];
+  out[3] = H_IN[1];
+  return out;
+}

@@ -16,6 +16,8 @@ import {
   sampleTrackInto,
   snapToFrame,
   trackPolylineInto,
+  segmentSlopesInto,
+  bezierHandlesInto,
   type Interpolation,
   type Keyframe,
   type Track,
@@ -310,5 +312,26 @@ describe('a track as text (the URL form)', () => {
     expect(problem('')).toMatch(/not a list/);
     expect(problem('0,200,l')).toBe('');
     expect('problem' in parseTrack('0,200,l', { ...limits, period: 360 })).toBe(true);
+  });
+});
+
+describe('what a graph editor draws for a segment', () => {
+  prop([keysArb(fc.constantFrom<Interpolation>('catmull-rom', 'tcb', 'hermite', 'bezier'), 2, 6)])('segment slopes are the curve’s one-sided derivatives at its keys', (keys) => {
+    const t = track(keys.map((k, i) => (k.interpolation === 'hermite' ? { ...k, tangentOut: (i % 3) * 0.1 - 0.1 } : k.interpolation === 'tcb' ? { ...k, tension: 0.3, bias: -0.2 } : k)));
+    const out = new Float64Array(2);
+    const h = 1e-6;
+    for (let i = 0; i + 1 < keys.length; i++) {
+      segmentSlopesInto(out, t, i);
+      const a = keys[i];
+      const b = keys[i + 1];
+      expect((sampleTrack(t, a.frame + h) - a.value) / h).toBeVec(out[0], 1e-3);
+      expect((b.value - sampleTrack(t, b.frame - h)) / h).toBeVec(out[1], 1e-3);
+    }
+  });
+  it('Bezier handles as used: defaults a third along the Catmull-Rom slopes, long handles clamped with their direction', () => {
+    const t = track([{ frame: 0, value: 0, interpolation: 'bezier', handleOut: { frames: 40, value: 8 } }, { frame: 20, value: 5, interpolation: 'linear' }, { frame: 30, value: 3, interpolation: 'linear' }]);
+    const out = bezierHandlesInto(new Float64Array(4), t, 0);
+    // Out handle 40 frames long in a 20-frame segment: halved, value halved. In handle: −20/3 frames along (3 − 0)/30 per frame.
+    expect(out).toBeVec([20, 4, -20 / 3, (-(3 - 0) / 30) * (20 / 3)]);
   });
 });
