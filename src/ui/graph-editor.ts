@@ -19,7 +19,7 @@ import './graph-editor.css';
 const SVG = 'http://www.w3.org/2000/svg';
 const MARGIN = { left: 44, right: 12, top: 8, bottom: 8 };
 const AXIS = 20;
-const HIT = 12;
+const HIT = 14;
 
 const STRINGS = defineStrings({
   en: {
