@@ -9,6 +9,10 @@ export interface DotsOptions {
   /** A white disc with a coloured ring (secondary points) instead of a coloured disc with a white ring. */
   readonly hollow?: boolean;
   readonly renderOrder?: number;
+  /** Draw the white (or coloured) ring around each dot (default true); false: one draw call, for tiny dots. */
+  readonly outline?: boolean;
+  /** Segments of each dot's circle (default 24); a few px wide dot needs far fewer. */
+  readonly segments?: number;
 }
 
 /**
@@ -48,8 +52,9 @@ export class Dots {
   private allocate(room: number): [InstancedMesh<CircleGeometry, MeshBasicMaterial>, InstancedMesh<RingGeometry, MeshBasicMaterial>] {
     const hollow = this.colored === 'ring';
     const order = this.options.renderOrder ?? 8;
-    const fill = new InstancedMesh(new CircleGeometry(1, 24), new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true }), room);
-    const ring = new InstancedMesh(new RingGeometry(hollow ? 0.7 : 0.78, 1, 24), new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true }), room);
+    const segments = this.options.segments ?? 24;
+    const fill = new InstancedMesh(new CircleGeometry(1, segments), new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true }), room);
+    const ring = new InstancedMesh(new RingGeometry(hollow ? 0.7 : 0.78, 1, segments), new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true }), room);
     // Both meshes share one matrix buffer (written once per layout).
     ring.instanceMatrix = fill.instanceMatrix;
     const target = hollow ? ring : fill;
@@ -61,6 +66,7 @@ export class Dots {
       m.frustumCulled = false;
       this.view.scene.add(m);
     }
+    ring.visible = this.options.outline ?? true;
     return [fill, ring];
   }
 
@@ -113,7 +119,7 @@ export class Dots {
   set visible(v: boolean) {
     if (this.fill.visible === v) return;
     this.fill.visible = v;
-    this.ring.visible = v;
+    this.ring.visible = v && (this.options.outline ?? true);
     this.view.invalidate();
   }
 
@@ -136,7 +142,8 @@ export class Dots {
     [this.fill, this.ring] = this.allocate(room);
     const next = this.colored === 'ring' ? this.ring : this.fill;
     colors.forEach((c, i) => next.setColorAt(i, c));
-    this.fill.visible = this.ring.visible = visible;
+    this.fill.visible = visible;
+    this.ring.visible = visible && (this.options.outline ?? true);
     this.dirty = true;
   }
 

@@ -173,6 +173,9 @@ export class GraphEditor {
   private dragId: number | null = null;
   private originX = 0;
   private originY = 0;
+  /** Offset between the pointer and the dragged point at the grab, (frames, value): no jump when grabbed off-centre. */
+  private grabFrame = 0;
+  private grabValue = 0;
   private focused: Target | null = null;
   private helpId: string;
 
@@ -371,8 +374,15 @@ export class GraphEditor {
     e.preventDefault();
     e.stopPropagation();
     const r = lane.svg.getBoundingClientRect();
-    this.originX = r.left;
-    this.originY = r.top;
+    // The SVG's coordinates start inside its border (read once per drag, not per move).
+    this.originX = r.left + lane.svg.clientLeft;
+    this.originY = r.top + lane.svg.clientTop;
+    const k = lane.keys[target.key];
+    const h = target.kind === 'key' ? null : target.kind === 'in' ? k.handleIn : k.handleOut;
+    const pf = lane.scale.frameAt(e.clientX - this.originX);
+    const pv = lane.scale.valueAt(e.clientY - this.originY);
+    this.grabFrame = k.frame + (h ? h[0] : 0) - pf;
+    this.grabValue = k.value + (h ? h[1] : 0) - pv;
     const hit = e.currentTarget as SVGCircleElement;
     hit.setPointerCapture(e.pointerId);
     this.dragId = e.pointerId;
@@ -386,8 +396,8 @@ export class GraphEditor {
     if (e.pointerId !== this.dragId || !this.dragging) return;
     const t = this.dragging;
     const lane = this.lanes[t.lane];
-    const frame = lane.scale.frameAt(e.clientX - this.originX);
-    const value = lane.scale.valueAt(e.clientY - this.originY);
+    const frame = lane.scale.frameAt(e.clientX - this.originX) + this.grabFrame;
+    const value = lane.scale.valueAt(e.clientY - this.originY) + this.grabValue;
     if (t.kind === 'key') this.options.onKeyMove(t.lane, t.key, frame, value);
     else {
       const k = lane.keys[t.key];

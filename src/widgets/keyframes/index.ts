@@ -151,7 +151,7 @@ export default defineWidget({
     new Grid2D(view, theme);
     const ghostStyle = { fill: null, stroke: theme.symbol.ghost, width: 1.2, renderOrder: 0 };
     const onion = ONION_OFFSETS.map(() => ({ A: new Piece2D(view, D.forearm, ghostStyle), B: new Piece2D(view, D.upperArm, ghostStyle), head: new Piece2D(view, HEAD, ghostStyle) }));
-    const pathDots = new Dots(view, 2048, { radius: 2.2, color: theme.symbol.q, renderOrder: 2 });
+    const pathDots = new Dots(view, 2048, { radius: 1.5, color: theme.symbol.q, renderOrder: 2, outline: false, segments: 8 });
     const keyDots = new Dots(view, 16, { radius: 5, color: theme.symbol.q, hollow: true, renderOrder: 3 });
     const pieceB = new Piece2D(view, D.upperArm, { fill: theme.symbol.upperArm, stroke: theme.symbol.upperArm, width: theme.auxWidth, opacity: 0.55, renderOrder: 4 });
     const pieceA = new Piece2D(view, D.forearm, { fill: theme.symbol.forearm, stroke: theme.symbol.forearm, width: theme.auxWidth, opacity: 0.65, renderOrder: 5 });
