@@ -21,6 +21,9 @@ describe('timeline (src/ui/timeline.ts)', () => {
     expect(advancePlayhead(1799.2, 1 / 60, 30, 1, 1800, false)).toEqual({ position: 1799.7, ended: false });
     expect(advancePlayhead(1799.7, 1 / 60, 30, 1, 1800, false)).toEqual({ position: 1799, ended: true });
     expect(advancePlayhead(1799.7, 1 / 60, 30, 1, 1800, true).position).toBeVec(0.2);
+    // Exactly at the end of the last frame: frame 1800 does not exist.
+    expect(advancePlayhead(1799.5, 1 / 60, 30, 1, 1800, false)).toEqual({ position: 1799, ended: true });
+    expect(advancePlayhead(1799.5, 1 / 60, 30, 1, 1800, true)).toEqual({ position: 0, ended: false });
   });
   prop([uniform(0, 1799.99), uniform(0, 0.1), fc.constantFrom(0.25, 0.5, 1, 2, 4), fc.boolean()])('the playhead always stays on the animation’s frames', (p, dt, speed, loop) => {
     const r = advancePlayhead(p, dt, 30, speed, 1800, loop);
