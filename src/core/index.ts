@@ -108,3 +108,21 @@ export type {
   TraversalOptions,
   Vec3,
 } from './scene-graph';
+export {
+  INTERPOLATIONS,
+  checkTrack,
+  frameCount,
+  frameTime,
+  inbetweenCount,
+  keyFrames,
+  keyIndexAt,
+  sampleTrack,
+  sampleTrackInto,
+  snapToFrame,
+  trackPolylineInto,
+  segmentSlopesInto,
+  bezierHandlesInto,
+} from './keyframes';
+export type { BezierHandle, Interpolation, KeyValue, Keyframe, Track } from './keyframes';
+export { formatTrack, parseTrack } from './keyframes-text';
+export type { TrackTextLimits } from './keyframes-text';

@@ -10,6 +10,7 @@ import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
 import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
 import { STRINGS as ROBOT_HAMMER } from './robot-hammer/strings';
+import { STRINGS as KEYFRAMES } from './keyframes/strings';
 import { STRINGS as SCENE_GRAPH } from './scene-graph/strings';
 import { STRINGS as FRENET } from './frenet/strings';
 import { STRINGS as PARALLEL_TRANSPORT } from './parallel-transport/strings';
@@ -57,6 +58,7 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'robot-hammer', chapter: 'model-world', strings: ROBOT_HAMMER, load: lazy(() => import('./robot-hammer/index')) },
   { id: 'arm', chapter: 'hierarchy', strings: ARM, load: lazy(() => import('./arm/index')) },
   { id: 'scene-graph', chapter: 'scene-graph', strings: SCENE_GRAPH, load: lazy(() => import('./scene-graph/index')) },
+  { id: 'keyframes', chapter: 'keyframing', strings: KEYFRAMES, load: lazy(() => import('./keyframes/index')) },
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
   { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },

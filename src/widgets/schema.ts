@@ -27,11 +27,28 @@ export type Field =
       readonly default: readonly string[];
       readonly minCount: number;
       readonly maxCount: number;
-    };
+    }
+  | CodedField<any>;
+
+/**
+ * A structured value with its own compact text form (a keyframe track: keys, interpolations, tangents):
+ * the widget gives the codec; the URL codec calls it and, on a refusal, uses the default and says so.
+ */
+export interface CodedField<T> {
+  readonly kind: 'coded';
+  readonly default: T;
+  /** The value from its text, or a short reason why the text is refused. */
+  parse(raw: string): { readonly value: T } | { readonly problem: string };
+  format(value: T): string;
+  /** What the notice says is used instead, e.g. "the default animation". */
+  readonly fallback: string;
+}
 
 export type Schema = Readonly<Record<string, Field>>;
 
-type FieldValue<F extends Field> = F extends { kind: 'vec' }
+type FieldValue<F extends Field> = F extends CodedField<infer T>
+  ? T
+  : F extends { kind: 'vec' }
   ? number[]
   : F extends { kind: 'points' }
     ? number[][]
@@ -63,6 +80,8 @@ export const points2 = (list: readonly (readonly number[])[], options: PointsOpt
 /** A list of 3D points (minCount…maxCount of them). */
 export const points3 = (list: readonly (readonly number[])[], options: PointsOptions): PointsField => ({ kind: 'points', dim: 3, default: list, ...options });
 export const bool = (value: boolean): BoolField => ({ kind: 'bool', default: value });
+/** A value with its own text codec (see CodedField). */
+export const coded = <T>(value: T, codec: Omit<CodedField<T>, 'kind' | 'default'>): CodedField<T> => ({ kind: 'coded', default: value, ...codec });
 export const choice = (values: readonly string[], value: string): ChoiceField => ({ kind: 'choice', values, default: value });
 /** A list of minCount…maxCount values, each one of `values`. */
 export const choices = (values: readonly string[], list: readonly string[], options: { readonly minCount: number; readonly maxCount: number }): ChoicesField => ({
@@ -148,6 +167,16 @@ function parseField(key: string, f: Field, raw: string): FieldParse {
       if (list.length >= f.minCount && list.length <= f.maxCount && list.every((v) => f.values.includes(v))) return { ok: true, value: list };
       return bad(`“${key}=${shown}” is not a list of ${f.minCount} to ${f.maxCount} of ${f.values.join(', ')} separated by commas; using ${f.default.join(',')}.`);
     }
+    case 'coded': {
+      let r: { readonly value: unknown } | { readonly problem: string };
+      try {
+        r = f.parse(raw);
+      } catch (e) {
+        r = { problem: e instanceof Error ? e.message : String(e) };
+      }
+      if ('value' in r) return { ok: true, value: r.value };
+      return bad(`“${key}=${shown}”: ${r.problem}; using ${f.fallback}.`);
+    }
   }
 }
 
@@ -214,6 +243,9 @@ export function serializeState<S extends Schema>(schema: S, state: StateOf<S>): 
         break;
       case 'choices':
         out.push([key, (v as string[]).join(',')]);
+        break;
+      case 'coded':
+        out.push([key, f.format(v)]);
         break;
     }
   }
