@@ -1,6 +1,6 @@
 import type { Stage } from '../render/stage';
 import { resumeAll, suspendAll } from '../ui/playback';
-import { originAllowed, parseMessage, revealCommand, stateToParams } from './protocol';
+import { originAllowed, parseMessage, readyMessage, revealCommand, stateToParams } from './protocol';
 import type { WidgetHost } from './widget-host';
 
 /**
@@ -54,6 +54,8 @@ export function connectDeck(host: WidgetHost, stage: Stage, allowedOrigin: strin
   };
   win.addEventListener('message', onMessage);
   win.addEventListener('keydown', onKey);
+  // Tell the deck when there is something to drive (load() is shared: this does not load twice).
+  if (embedded) void host.load().then(() => host.mounted && win.parent.postMessage(readyMessage(host.entry.id), allowedOrigin || '*'));
   return () => {
     win.removeEventListener('message', onMessage);
     win.removeEventListener('keydown', onKey);

@@ -8,8 +8,9 @@
  *   { type: 'inbetween:getState', requestId?: string | number }  → replies { type: 'inbetween:state', … }
  * and reveal.js's string messages 'slide:start' / 'slide:stop' (sent to iframes on the shown / hidden slide).
  * Anything else — unknown types, wrong field types, arrays, strings that are not those two — is ignored
- * without error. Outbound: the `inbetween:state` reply, and reveal.js's own postMessage API
- * (`JSON.stringify({ method: 'next' })`) for a clicker's PageDown/PageUp pressed inside the widget.
+ * without error. Outbound: the `inbetween:state` reply, `{ type: 'inbetween:ready', id }` once the widget is
+ * mounted (a deck sends its commands after it: before, there is nothing to drive), and reveal.js's own
+ * postMessage API (`JSON.stringify({ method: 'next' })`) for a clicker's PageDown/PageUp pressed inside the widget.
  * Pure: parsing only, no DOM (unit-tested in tests/unit/protocol.test.ts).
  */
 export type InboundMessage =
@@ -88,4 +89,9 @@ export function originAllowed(allowed: string | null, origin: string): boolean {
 /** reveal.js's postMessage API call for the deck's next/previous fragment or slide. */
 export function revealCommand(direction: 'next' | 'prev'): string {
   return JSON.stringify({ method: direction, args: [] });
+}
+
+/** Sent to the parent once the embedded widget is mounted and listening (examples/inbetween-plugin.js waits for it). */
+export function readyMessage(id: string): { readonly type: 'inbetween:ready'; readonly id: string } {
+  return { type: 'inbetween:ready', id };
 }

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { originAllowed, parseMessage, revealCommand, stateToParams } from '../../src/app/protocol';
+import { originAllowed, parseMessage, readyMessage, revealCommand, stateToParams } from '../../src/app/protocol';
 import { parsePatch, num, points2, vec2 } from '../../src/widgets/schema';
 
 describe('deck message protocol', () => {
@@ -59,5 +59,10 @@ describe('deck message protocol', () => {
     expect(originAllowed('https://deck.example', 'https://deck.example')).toBe(true);
     expect(originAllowed('https://deck.example', 'https://evil.example')).toBe(false);
     expect(JSON.parse(revealCommand('next'))).toEqual({ method: 'next', args: [] });
+  });
+  it('announces a mounted widget with a plain object that widgets themselves ignore (no echo between nested frames)', () => {
+    expect(readyMessage('arm')).toEqual({ type: 'inbetween:ready', id: 'arm' });
+    expect(parseMessage(readyMessage('arm'))).toBeNull();
+    expect(Object.getPrototypeOf(readyMessage('arm'))).toBe(Object.prototype);
   });
 });
