@@ -13,9 +13,12 @@ function newest(path) {
   return readdirSync(path).reduce((m, name) => Math.max(m, newest(join(path, name))), s.mtimeMs);
 }
 
-const built = existsSync('dist/index.html') ? statSync('dist/index.html').mtimeMs : 0;
+// `--single`: the same for release/inbetween.html (npm run build:single), which tests/e2e/single-file.spec.ts opens.
+const single = process.argv.includes('--single');
+const output = single ? 'release/inbetween.html' : 'dist/index.html';
+const built = existsSync(output) ? statSync(output).mtimeMs : 0;
 const source = Math.max(...inputs.map(newest));
 if (source > built) {
-  console.log(built ? 'dist/ is older than the sources: rebuilding' : 'no dist/: building');
-  execSync('npx vite build', { stdio: 'inherit' });
+  console.log(built ? `${output} is older than the sources: rebuilding` : `no ${output}: building`);
+  execSync(single ? 'npx vite build --mode single' : 'npx vite build', { stdio: 'inherit' });
 }
