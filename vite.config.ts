@@ -42,6 +42,8 @@ export default defineConfig(({ mode }) => {
       target: 'es2022',
       chunkSizeWarningLimit: 900,
       outDir: single ? 'release' : 'dist',
+      // dist/.vite/manifest.json: which chunks each page and widget loads (bench/page-budget.ts reads it).
+      manifest: !single,
       // The example deck (examples/deck.html, reveal.js) is built beside the app, so it works from dist/ too.
       rolldownOptions: single ? {} : { input: { main: 'index.html', deck: 'examples/deck.html' } },
     },
