@@ -28,6 +28,11 @@ export const APP_STRINGS = defineStrings({
     embedLabel: 'Copy an iframe snippet that shows this {title} configuration in a slide',
     fullscreen: 'Fullscreen',
     fullscreenLabel: 'Show {title} full screen',
+    exportPng: 'Export PNG',
+    exportPngLabel: 'Save the {title} figure as a PNG picture at twice its size (for handouts)',
+    exportSvg: 'Export SVG',
+    exportSvgLabel: 'Save the {title} figure as an SVG drawing (for handouts)',
+    exportFailed: 'The picture could not be made: {message}',
   },
   pl: {
     copyLink: 'Kopiuj link',
@@ -55,5 +60,10 @@ export const APP_STRINGS = defineStrings({
     embedLabel: 'Kopiuj kod iframe, który pokaże tę konfigurację ({title}) na slajdzie',
     fullscreen: 'Pełny ekran',
     fullscreenLabel: 'Pokaż {title} na pełnym ekranie',
+    exportPng: 'Eksportuj PNG',
+    exportPngLabel: 'Zapisz rysunek ({title}) jako obraz PNG w podwójnym rozmiarze (do materiałów)',
+    exportSvg: 'Eksportuj SVG',
+    exportSvgLabel: 'Zapisz rysunek ({title}) jako rysunek SVG (do materiałów)',
+    exportFailed: 'Nie udało się utworzyć obrazu: {message}',
   },
 });

@@ -11,6 +11,7 @@ import { APP_STRINGS } from './strings';
 import { embedUrl, PAGE_PARAMS, paramNames, readParam, writeWidgetParams } from './url';
 import { fill, pick } from '../ui/i18n';
 import { afterGesture, inGesture } from '../ui/interaction';
+import { download, figureView, viewPng, viewSvg } from './export';
 
 /** Four corner brackets (SVG, so no font needs the glyph). */
 function fullscreenIcon(): SVGSVGElement {
@@ -56,6 +57,7 @@ export class WidgetHost {
   readonly body: HTMLElement;
   private readonly notice: HTMLElement;
   private readonly linkOut: HTMLInputElement;
+  private readonly svgButton: HTMLButtonElement;
   private module: WidgetModule | null = null;
   private loading: Promise<void> | null = null;
   private instance: WidgetInstance<Schema> | null = null;
@@ -117,7 +119,22 @@ export class WidgetHost {
     full.title = this.s.fullscreen;
     full.setAttribute('aria-label', fill(this.s.fullscreenLabel, { title: titleOf(entry, options.lang) }));
     full.addEventListener('click', () => void this.toggleFullscreen());
-    bar.append(full, this.linkOut);
+    // Handout exports of the figure: PNG at 2×, SVG of the first 2D view (hidden when the widget has none).
+    const png = document.createElement('button');
+    png.type = 'button';
+    png.className = 'ib-button ib-export ib-export-png';
+    png.textContent = options.embed ? 'PNG' : this.s.exportPng;
+    png.title = this.s.exportPng;
+    png.setAttribute('aria-label', fill(this.s.exportPngLabel, { title: titleOf(entry, options.lang) }));
+    png.addEventListener('click', () => void this.exportPng());
+    this.svgButton = document.createElement('button');
+    this.svgButton.type = 'button';
+    this.svgButton.className = 'ib-button ib-export ib-export-svg';
+    this.svgButton.textContent = options.embed ? 'SVG' : this.s.exportSvg;
+    this.svgButton.title = this.s.exportSvg;
+    this.svgButton.setAttribute('aria-label', fill(this.s.exportSvgLabel, { title: titleOf(entry, options.lang) }));
+    this.svgButton.addEventListener('click', () => this.exportSvg());
+    bar.append(png, this.svgButton, full, this.linkOut);
     frame.classList.add('ib-widget-pending');
     frame.append(this.notice, this.body, bar);
     parent.appendChild(frame);
@@ -140,6 +157,7 @@ export class WidgetHost {
         this.module = await this.entry.load();
         const { state, problems } = this.stateFromUrl(this.module);
         this.mountWith(state);
+        this.svgButton.hidden = !figureView(this.options.stage, this.body, '2d');
         this.showProblems(problems);
       } catch (err) {
         this.showFailure(err);
@@ -275,6 +293,21 @@ export class WidgetHost {
   iframeSnippet(): string {
     const title = titleOf(this.entry, this.options.lang).replace(/[<>&"]/g, '');
     return `<iframe src="${this.link().replace(/"/g, '%22')}" width="1280" height="720" style="border:0" allow="fullscreen; clipboard-write" title="${title}"></iframe>`;
+  }
+
+  private async exportPng(): Promise<void> {
+    const view = figureView(this.options.stage, this.body);
+    if (!view) return;
+    try {
+      download(`${this.entry.id}.png`, await viewPng(this.options.stage, view));
+    } catch (err) {
+      this.showProblems([fill(this.s.exportFailed, { message: err instanceof Error ? err.message : String(err) })], 'widget');
+    }
+  }
+
+  private exportSvg(): void {
+    const view = figureView(this.options.stage, this.body, '2d');
+    if (view) download(`${this.entry.id}.svg`, new Blob([viewSvg(view)], { type: 'image/svg+xml' }));
   }
 
   private async toggleFullscreen(): Promise<void> {

@@ -111,6 +111,11 @@ export class Stage {
     };
   }
 
+  /** The views drawn inside `root` (a widget's body), in document order (handout exports). */
+  viewsWithin(root: Node): View[] {
+    return [...this.views].filter((v) => root.contains(v.element)).sort((a, b) => (a.element.compareDocumentPosition(b.element) & Node.DOCUMENT_POSITION_FOLLOWING ? -1 : 1));
+  }
+
   /** Element boxes may have moved: read them again before the next frame (and draw one). */
   invalidateLayout(): void {
     this.layoutValid = false;
