@@ -1,6 +1,8 @@
 import './style.css';
+import './theme-dark.css';
 import { sharedStage, type Stage } from '../render/stage';
 import { themeByName, type Theme } from '../render/theme';
+import { darkTheme } from '../render/theme-dark';
 import { appendRichText } from '../ui/controls';
 import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
@@ -29,7 +31,23 @@ function chooseLang(): Lang {
   }
   return isLang(asked) ? asked : isLang(stored) ? stored : 'en';
 }
-let theme: Theme = themeByName(readParam('theme'));
+type Scheme = 'light' | 'dark';
+/** `?scheme=dark` / `?scheme=light` (remembered for later visits), else the remembered choice, else light. */
+function chooseScheme(): Scheme {
+  const asked = readParam('scheme');
+  const valid = (x: string | null): x is Scheme => x === 'light' || x === 'dark';
+  let stored: string | null = null;
+  try {
+    if (valid(asked)) localStorage.setItem('inbetween.scheme', asked);
+    stored = localStorage.getItem('inbetween.scheme');
+  } catch {
+    // Storage blocked: the parameter alone still works.
+  }
+  return valid(asked) ? asked : valid(stored) ? stored : 'light';
+}
+let scheme: Scheme = chooseScheme();
+const themeFor = (name: string | null) => (scheme === 'dark' ? darkTheme(themeByName(name)) : themeByName(name));
+let theme: Theme = themeFor(readParam('theme'));
 const hosts: WidgetHost[] = [];
 let activeHost: WidgetHost | null = null;
 let presentation: { current(): WidgetHost | null } | null = null;
@@ -44,6 +62,8 @@ const hostById = (id: string) => allHosts().find((h) => h.entry.id === id) ?? nu
 
 function applyThemeClass(): void {
   document.documentElement.dataset.theme = theme.name;
+  document.documentElement.dataset.scheme = scheme;
+  document.getElementById('scheme-button')?.setAttribute('aria-pressed', String(scheme === 'dark'));
   document.documentElement.lang = lang;
 }
 
@@ -85,13 +105,30 @@ function hostOptions(stage: Stage, embed: boolean): HostOptions {
 }
 
 function setTheme(name: 'default' | 'projector'): void {
-  theme = themeByName(name);
+  theme = themeFor(name);
   applyThemeClass();
   const url = new URL(window.location.href);
   if (name === 'default') url.searchParams.delete('theme');
   else url.searchParams.set('theme', name);
   window.history.replaceState(window.history.state, '', url);
   for (const h of hosts) if (h.mounted) h.remount({ theme });
+}
+
+/** Light or dark, for the default and the projector theme alike; in the URL and remembered. */
+function setScheme(next: Scheme): void {
+  scheme = next;
+  try {
+    localStorage.setItem('inbetween.scheme', next);
+  } catch {
+    // Storage blocked: the URL still carries it.
+  }
+  theme = themeFor(theme.name);
+  applyThemeClass();
+  const url = new URL(window.location.href);
+  if (next === 'light') url.searchParams.delete('scheme');
+  else url.searchParams.set('scheme', next);
+  window.history.replaceState(window.history.state, '', url);
+  for (const h of allHosts()) if (h.mounted) h.remount({ theme });
 }
 
 function runAction(action: ActionName, help: { toggle(): void }): boolean {
@@ -120,6 +157,7 @@ function localizeHeader(): void {
   set('present-link', s.present, s.presentLabel);
   set('theme-button', s.projector, s.projectorLabel);
   set('help-button', s.help, s.helpLabel);
+  set('scheme-button', s.dark, s.darkLabel);
 }
 
 function start(): void {
@@ -129,6 +167,7 @@ function start(): void {
   localizeHeader();
   document.getElementById('help-button')?.addEventListener('click', () => help.toggle());
   document.getElementById('theme-button')?.addEventListener('click', () => runAction('projector', help));
+  document.getElementById('scheme-button')?.addEventListener('click', () => setScheme(scheme === 'dark' ? 'light' : 'dark'));
 
   // The widget under the pointer or holding focus receives the shortcuts.
   const track = (e: Event) => {

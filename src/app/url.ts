@@ -3,7 +3,7 @@
  * its fields — unprefixed in embed mode, `<id>.<field>` on the lecture page.
  */
 /** Parameters of the page itself, never a widget's (embed mode keeps them when it rewrites the address). */
-export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print']);
+export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print', 'scheme', 'autoplay']);
 
 export function readParam(key: string): string | null {
   return new URLSearchParams(window.location.search).get(key);
@@ -35,6 +35,8 @@ export function embedUrl(id: string, pairs: ReadonlyArray<readonly [string, stri
   const params = new URLSearchParams();
   params.set('embed', id);
   if (theme) params.set('theme', theme);
+  const scheme = url.searchParams.get('scheme');
+  if (scheme) params.set('scheme', scheme);
   for (const [k, v] of pairs) params.set(k, v);
   url.search = params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
   url.hash = '';

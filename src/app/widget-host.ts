@@ -12,6 +12,7 @@ import { embedUrl, PAGE_PARAMS, paramNames, readParam, writeWidgetParams } from 
 import { fill, pick } from '../ui/i18n';
 import { afterGesture, inGesture } from '../ui/interaction';
 import { download, figureView, viewPng, viewSvg } from './export';
+import { startAutoplay } from '../ui/playback';
 
 /** Four corner brackets (SVG, so no font needs the glyph). */
 function fullscreenIcon(): SVGSVGElement {
@@ -159,6 +160,8 @@ export class WidgetHost {
         this.mountWith(state);
         this.svgButton.hidden = !figureView(this.options.stage, this.body, '2d');
         this.showProblems(problems);
+        // `autoplay=1` in a slide's link starts the widget playing, unless the viewer prefers reduced motion.
+        if (this.options.embed && readParam('autoplay') === '1') startAutoplay(() => this.action('play'), this.options.reducedMotion);
       } catch (err) {
         this.showFailure(err);
       } finally {
@@ -187,6 +190,9 @@ export class WidgetHost {
         changed: () => this.scheduleWrite(),
         notify: (problems) => this.showProblems(problems, 'widget'),
       }) as WidgetInstance<Schema>;
+      // Views follow the theme's background (the dark scheme), also where a widget left the default white.
+      for (const view of this.options.stage.viewsWithin(this.body)) view.background.set(this.options.theme.background);
+      this.options.stage.requestRender();
     } catch (err) {
       this.disposeScope();
       this.showFailure(err);

@@ -31,3 +31,14 @@ export function resumeAll(): void {
   suspended = null;
   for (const p of was ?? []) if (players.has(p)) p.play();
 }
+
+/**
+ * The one autoplay rule: something may start playing by itself (a link's `autoplay=1`, a widget that
+ * would start animated) only when the user has not asked for reduced motion (`prefers-reduced-motion`).
+ * Returns whether it started.
+ */
+export function startAutoplay(start: () => void, reducedMotion: boolean): boolean {
+  if (reducedMotion) return false;
+  start();
+  return true;
+}
