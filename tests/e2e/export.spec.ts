@@ -1,7 +1,15 @@
-import { expect, test, type Download } from '@playwright/test';
+import { expect, test, type Download, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { openWidget, watchConsole } from './helpers';
+import { embedUrl, waitForWidget, watchConsole } from './helpers';
+
+
+/** openWidget with room for a busy machine: the first mount may take longer than expect's 10 s. */
+async function openSlowly(page: Page, id: string, params: Record<string, string> = {}) {
+  await page.goto(embedUrl(id, params));
+  await expect(page.locator(`[data-widget="${id}"] .ib-view-host`).first()).toBeVisible({ timeout: 60_000 });
+  return waitForWidget(page, id);
+}
 
 /** The widget bar's handout exports: PNG at 2× the figure's size, SVG of the 2D figure with the curve. */
 const read = async (d: Download) => readFileSync((await d.path())!);
@@ -10,7 +18,7 @@ test('Export PNG is twice the view’s size and shows the figure; Export SVG par
   // Rendering 2× with 4× multisampling on the CPU (SwiftShader) and encoding the PNG take a while.
   test.setTimeout(150_000);
   const problems = watchConsole(page);
-  const frame = await openWidget(page, 'hermite');
+  const frame = await openSlowly(page, 'hermite');
   const view = frame.locator('.ib-view-host').first();
   const box = (await view.boundingBox())!;
   // In a slide the exports wait in the bar until it is hovered (the bar stays small on the projector).

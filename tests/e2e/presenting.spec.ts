@@ -1,6 +1,14 @@
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { openWidget, settle, waitForWidget, watchConsole, widgetState } from './helpers';
+import { embedUrl, settle, waitForWidget, watchConsole, widgetState } from './helpers';
+
+
+/** openWidget with room for a busy machine: the first mount may take longer than expect's 10 s. */
+async function openSlowly(page: Page, id: string, params: Record<string, string> = {}) {
+  await page.goto(embedUrl(id, params));
+  await expect(page.locator(`[data-widget="${id}"] .ib-view-host`).first()).toBeVisible({ timeout: 60_000 });
+  return waitForWidget(page, id);
+}
 
 /** Presenting: the dark scheme (light and projector theme), and prefers-reduced-motion against autoplay. */
 
@@ -21,6 +29,7 @@ test('the dark scheme: a toggle on the lecture page, in the URL, remembered, for
   test.setTimeout(180_000);
   const problems = watchConsole(page);
   await page.goto('./?test=1#hermite');
+  await expect(page.locator('[data-widget="hermite"] .ib-view-host').first()).toBeVisible({ timeout: 60_000 });
   await waitForWidget(page, 'hermite');
   expect(await viewBackground(page, 'hermite')).toBeGreaterThan(230);
   await page.locator('#scheme-button').click();
@@ -33,12 +42,12 @@ test('the dark scheme: a toggle on the lecture page, in the URL, remembered, for
   const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
   expect(bg).toBe('rgb(11, 13, 18)');
   // Remembered: a plain link opens dark, here an embed in the projector theme (black ground).
-  await openWidget(page, 'hermite', { theme: 'projector' });
+  await openSlowly(page, 'hermite', { theme: 'projector' });
   await expect(page.locator('html')).toHaveAttribute('data-scheme', 'dark');
   await expect(page.locator('html')).toHaveAttribute('data-theme', 'projector');
   expect(await viewBackground(page, 'hermite')).toBeLessThan(10);
   // ?scheme=light wins over the remembered choice.
-  await openWidget(page, 'hermite', { scheme: 'light' });
+  await openSlowly(page, 'hermite', { scheme: 'light' });
   await expect(page.locator('html')).toHaveAttribute('data-scheme', 'light');
   expect(await viewBackground(page, 'hermite')).toBeGreaterThan(230);
   expect(problems).toEqual([]);
@@ -50,7 +59,7 @@ test.describe('autoplay', () => {
     for (const reducedMotion of ['no-preference', 'reduce'] as const) {
       const context = await browser.newContext({ reducedMotion, viewport: { width: 1280, height: 720 } });
       const page = await context.newPage();
-      await openWidget(page, 'hermite', { autoplay: '1', t: '0.1' });
+      await openSlowly(page, 'hermite', { autoplay: '1', t: '0.1' });
       const t0 = (await widgetState<{ t: number }>(page, 'hermite')).t;
       if (reducedMotion === 'reduce') {
         for (let i = 0; i < 10; i++) await settle(page);
