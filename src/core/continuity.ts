@@ -1,6 +1,7 @@
 import { EPSILON } from './epsilon';
 import type { Spline } from './spline';
-import { assertFinite, assertInteger } from './validate';
+import type { ReadonlyVec } from './types';
+import { assertFinite, assertInteger, assertPoints } from './validate';
 
 /** What `continuity` measured at one joint (all with respect to the spline parameter u). */
 export interface ContinuityReport {
@@ -88,4 +89,62 @@ export type ContinuityClass = 'C2' | 'C1' | 'G1' | 'C0' | 'none';
  */
 export function continuityClass(report: ContinuityReport): ContinuityClass {
   return report.c2 ? 'C2' : report.c1 ? 'C1' : report.g1 ? 'G1' : report.c0 ? 'C0' : 'none';
+}
+
+/** The conditions `imposeContinuity` can impose at a joint of two cubic Bezier segments. */
+export type ContinuityLevel = 'C0' | 'G1' | 'C1' | 'C2';
+
+/**
+ * The second of two cubic Bezier segments (P0…P3, then P4…P7), changed as little as the condition
+ * allows so that the joint P3 | P4 becomes `level`, with respect to the common parameter (both segments
+ * on unit intervals, as in bezierSegments):
+ * - C0: P4 = P3 (only P4 moves);
+ * - C1: also Q'₊(0) = 3(P5 − P4) = Q'₋(1) = 3(P3 − P2), so P5 = 2P3 − P2;
+ * - G1: P4 = P3 and P5 on the ray from P3 along P3 − P2: the point of the ray nearest to the old P5
+ *   (the old handle's direction is corrected, its component along the ray kept). Where that point would
+ *   be P3 itself (the old P5 lies behind the joint), P5 keeps its distance from P3 (the handle is turned
+ *   onto the ray); a zero handle gets the length |P3 − P2|. Throws when P3 = P2 (no tangent direction);
+ * - C2: C1, and Q''₊(0) = 6(P4 − 2P5 + P6) = Q''₋(1) = 6(P1 − 2P2 + P3), so P6 = P1 + 4(P3 − P2).
+ * P7 never moves. Returns the 4 new points (fresh arrays, or written into out, which may be second).
+ */
+export function imposeContinuity(first: readonly ReadonlyVec[], second: readonly ReadonlyVec[], level: ContinuityLevel, out?: number[][]): number[][] {
+  const dim = assertPoints('first', first, 4, 4);
+  assertPoints('second', second, 4, 4, dim);
+  if (level !== 'C0' && level !== 'G1' && level !== 'C1' && level !== 'C2') {
+    throw new RangeError(`level must be 'C0', 'G1', 'C1' or 'C2', got ${String(level)}`);
+  }
+  const [p1, p2, p3] = [first[1], first[2], first[3]];
+  const p4 = Array.from(second[0]), p5 = Array.from(second[1]), p6 = Array.from(second[2]), p7 = Array.from(second[3]);
+  for (let j = 0; j < dim; j++) p4[j] = p3[j];
+  if (level === 'C1' || level === 'C2') {
+    for (let j = 0; j < dim; j++) p5[j] = 2 * p3[j] - p2[j];
+  }
+  if (level === 'C2') {
+    for (let j = 0; j < dim; j++) p6[j] = p1[j] + 4 * (p3[j] - p2[j]);
+  }
+  if (level === 'G1') {
+    let dd = 0, q = 0, along = 0, ww = 0;
+    for (let j = 0; j < dim; j++) {
+      dd += (p3[j] - p2[j]) ** 2;
+      q += p3[j] * p3[j];
+    }
+    const dl = Math.sqrt(dd);
+    // The relative zero test of continuity(): a handle shorter than this has no direction.
+    if (dl <= EPSILON * Math.max(1, Math.sqrt(q))) {
+      throw new RangeError('first: P3 = P2, so the first segment has no tangent direction at the joint for G1 to follow');
+    }
+    for (let j = 0; j < dim; j++) {
+      const w = p5[j] - p3[j];
+      along += (w * (p3[j] - p2[j])) / dl;
+      ww += w * w;
+    }
+    const tiny = EPSILON * Math.max(1, dl);
+    const length = along > tiny ? along : Math.sqrt(ww) > tiny ? Math.sqrt(ww) : dl;
+    for (let j = 0; j < dim; j++) p5[j] = p3[j] + (length * (p3[j] - p2[j])) / dl;
+  }
+  const result = out ?? [new Array<number>(dim), new Array<number>(dim), new Array<number>(dim), new Array<number>(dim)];
+  [p4, p5, p6, p7].forEach((p, i) => {
+    for (let j = 0; j < dim; j++) result[i][j] = p[j];
+  });
+  return result;
 }

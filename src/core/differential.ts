@@ -41,3 +41,28 @@ export function torsion(d1: ReadonlyVec, d2: ReadonlyVec, d3: ReadonlyVec): numb
   if (Math.sqrt(b2) <= EPSILON * Math.max(1, l1 * l2)) return 0;
   return (bx * d3[0] + by * d3[1] + bz * d3[2]) / b2;
 }
+
+/**
+ * The curvature vector κ·N = Q''⊥ / |Q'|² from the first two derivatives (any parametrisation, any
+ * dimension): it points from the curve towards the centre of curvature and its length is the curvature
+ * (|κN| = curvature(d1, d2)); Q''⊥ is the part of Q'' perpendicular to Q'. A stationary point
+ * (|Q'| ≤ EPSILON) has none: the zero vector. out may alias d1 or d2.
+ */
+export function curvatureVector(d1: ReadonlyVec, d2: ReadonlyVec, out?: number[]): number[] {
+  const dim = assertVector('d1', d1);
+  assertVector('d2', d2, dim);
+  const o = out ?? new Array<number>(dim).fill(0);
+  let s11 = 0, s12 = 0;
+  for (let j = 0; j < dim; j++) {
+    s11 += d1[j] * d1[j];
+    s12 += d1[j] * d2[j];
+  }
+  if (Math.sqrt(s11) <= EPSILON) {
+    for (let j = 0; j < dim; j++) o[j] = 0;
+    return o;
+  }
+  const k = s12 / s11;
+  // Component by component, each reading only its own d1[j], d2[j]: safe when out is d1 or d2.
+  for (let j = 0; j < dim; j++) o[j] = (d2[j] - k * d1[j]) / s11;
+  return o;
+}

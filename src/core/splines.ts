@@ -47,6 +47,25 @@ export function bezierSpline(points: readonly ReadonlyVec[]): Spline {
   return new PiecewiseCubic(dim, segs, false, coefficients);
 }
 
+/**
+ * k independent cubic Bezier segments from 4k control points (k ≥ 1): segment i is the Bezier curve of
+ * points[4i … 4i + 3]. Unlike bezierSpline, neighbouring segments do not share their end point, so a
+ * joint may be broken (points[4i + 3] ≠ points[4i + 4]) — what `continuity` measures and a continuity
+ * demonstration edits.
+ */
+export function bezierSegments(points: readonly ReadonlyVec[]): Spline {
+  const dim = assertPoints('points', points, 4);
+  if (points.length % 4 !== 0) {
+    throw new RangeError(`points must have 4k points (k independent cubic segments), got ${points.length}`);
+  }
+  const segs = points.length / 4;
+  const coefficients = new Float64Array(4 * segs * dim);
+  for (let s = 0; s < segs; s++) {
+    writeMatrixSegment(coefficients, s, dim, BEZIER, points[4 * s], points[4 * s + 1], points[4 * s + 2], points[4 * s + 3]);
+  }
+  return new PiecewiseCubic(dim, segs, false, coefficients);
+}
+
 export interface BSplineOptions {
   /** Loop through all points (n segments) instead of n − 3 open segments. Default false. */
   closed?: boolean;

@@ -1,7 +1,8 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bSpline, bezierSpline, catmullRom, continuity, hermiteSpline } from '../../../src/core';
+import { bSpline, bezierSegments, bezierSpline, catmullRom, continuity, hermiteSpline, imposeContinuity } from '../../../src/core';
 import { PiecewiseCubic } from '../../../src/core/spline';
-import { randomPoints } from './helpers';
+import { points, prop, randomPoints } from './helpers';
 
 /** Two 2D segments given by their power coefficients [a, b, c, d] (they need not meet). */
 function twoSegments(first: number[][], second: number[][]): PiecewiseCubic {
@@ -116,5 +117,91 @@ describe('continuity', () => {
     expect(() => continuity(open, 2)).toThrow(/^joint/);
     expect(() => continuity(bSpline(randomPoints(2, 4, 2)), 1)).toThrow(/^joint/);
     expect(() => continuity(open, 1, -1)).toThrow(/^tolerance/);
+  });
+});
+
+describe('imposeContinuity', () => {
+  // A C⁰-only joint of two Bezier segments (the continuity widget's kind of shape).
+  const first = [[-5, -1], [-4, 2], [-1.5, 2.2], [0, 0]];
+  const second = [[0.4, -0.3], [2, -1], [3.5, 2.5], [5.5, 0.5]];
+  const joint = (a: number[][], b: number[][]) => continuity(bezierSegments([...a, ...b]), 1);
+
+  it('C0 moves only P4, onto P3', () => {
+    const r = imposeContinuity(first, second, 'C0');
+    expect(r).toEqual([first[3], second[1], second[2], second[3]]);
+    expect(joint(first, r)).toMatchObject({ c0: true, g1: false, c1: false });
+  });
+
+  it('C1 also puts P5 at 2P3 − P2 (the mirrored handle) and nothing else', () => {
+    const r = imposeContinuity(first, second, 'C1');
+    expect(r[1]).toBeVec([2 * 0 + 1.5, 2 * 0 - 2.2]);
+    expect(r.slice(2)).toEqual(second.slice(2));
+    expect(joint(first, r)).toMatchObject({ c0: true, g1: true, c1: true, c2: false });
+    expect(joint(first, r).jumps.velocity).toBeVec(0);
+  });
+
+  it('C2 also puts P6 at P1 + 4(P3 − P2), keeps P7, and the second derivatives meet', () => {
+    const r = imposeContinuity(first, second, 'C2');
+    expect(r[2]).toBeVec([-4 + 4 * 1.5, 2 + 4 * -2.2]);
+    expect(r[3]).toEqual(second[3]);
+    const report = joint(first, r);
+    expect(report).toMatchObject({ c0: true, g1: true, c1: true, c2: true });
+    expect(report.jumps.acceleration).toBeVec(0);
+  });
+
+  it('G1 turns P5 onto the ray from P3 along P3 − P2, to the ray point nearest the old P5: the tangent lengths differ', () => {
+    const r = imposeContinuity(first, second, 'G1');
+    const d = [1.5, -2.2];
+    const dl = Math.hypot(...d);
+    // Nearest point of the ray: the projection of P5 − P3 = (2, −1) onto d̂.
+    const s = (2 * d[0] + -1 * d[1]) / dl;
+    expect(r[1]).toBeVec([(s * d[0]) / dl, (s * d[1]) / dl]);
+    expect(r.slice(2)).toEqual(second.slice(2));
+    const report = joint(first, r);
+    expect(report).toMatchObject({ c0: true, g1: true, c1: false });
+    expect(report.jumps.tangentAngle).toBeVec(0);
+    // Any other point of the ray lies farther from the old P5.
+    for (const t of [0.5 * s, 0.9 * s, 1.1 * s, 2 * s]) {
+      const other = [(t * d[0]) / dl, (t * d[1]) / dl];
+      expect(Math.hypot(other[0] - 2, other[1] + 1)).toBeGreaterThan(Math.hypot(r[1][0] - 2, r[1][1] + 1));
+    }
+  });
+
+  it('G1 with the old handle behind the joint turns it onto the ray keeping its length; a zero handle gets |P3 − P2|', () => {
+    const behind = [[0, 0], [-1, 1], [3, 3], [4, 0]]; // P5 − P3 = (−1, 1): along d = (1.5, −2.2) it is negative
+    const r = imposeContinuity(first, behind, 'G1');
+    expect(Math.hypot(...r[1])).toBeVec(Math.SQRT2);
+    expect(joint(first, r).g1).toBe(true);
+    const zero = imposeContinuity(first, [[0, 0], [0, 0], [3, 3], [4, 0]], 'G1');
+    expect(zero[1]).toBeVec([1.5, -2.2]);
+  });
+
+  prop([points(2, 4), points(2, 4)])('each level holds afterwards, imposing again changes nothing, and out may be second', (a, b) => {
+    fc.pre(Math.hypot(a[3][0] - a[2][0], a[3][1] - a[2][1]) > 0.1);
+    for (const level of ['C0', 'G1', 'C1', 'C2'] as const) {
+      const r = imposeContinuity(a, b, level);
+      const report = continuity(bezierSegments([...a, ...r]), 1, 1e-9);
+      const want = { C0: report.c0, G1: report.g1, C1: report.c1 && report.g1, C2: report.c2 }[level];
+      expect(want, level).toBe(true);
+      const again = imposeContinuity(a, r, level);
+      again.forEach((p, i) => expect(p).toBeVec(r[i], 1e-9));
+      const alias = b.map((p) => [...p]);
+      expect(imposeContinuity(a, alias, level, alias)).toBe(alias);
+      alias.forEach((p, i) => expect(p).toEqual(r[i]));
+    }
+  });
+
+  it('G1 refuses a first segment without a tangent direction at the joint (P3 = P2); C1 there gives zero velocities', () => {
+    const flat = [[0, 0], [1, 1], [2, 2], [2, 2]];
+    expect(() => imposeContinuity(flat, second, 'G1')).toThrow(/^first: P3 = P2/);
+    const r = imposeContinuity(flat, second, 'C1');
+    expect(r[1]).toEqual([2, 2]);
+    expect(joint(flat, r)).toMatchObject({ c1: true, g1: false });
+  });
+
+  it('rejects an unknown level and segments of the wrong size', () => {
+    expect(() => imposeContinuity(first, second, 'G2' as 'C0')).toThrow(/^level/);
+    expect(() => imposeContinuity(first.slice(0, 3), second, 'C0')).toThrow(/^first/);
+    expect(() => imposeContinuity(first, [[0, 0, 0], [1, 1, 1], [2, 2, 2], [3, 3, 3]], 'C0')).toThrow(/^second\[0\]/);
   });
 });

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bSpline, bezierPoint, bezierSpline, catmullRom, continuity, hermite, hermiteSpline, naturalSpline } from '../../../src/core';
+import { bSpline, bezierPoint, bezierSegments, bezierSpline, catmullRom, continuity, hermite, hermiteSpline, naturalSpline } from '../../../src/core';
 import { norm, point, points, prop, randomPoints, sub, uniform, unit } from './helpers';
 
 describe('naturalSpline', () => {
@@ -115,6 +115,31 @@ describe('bezierSpline', () => {
 
   it('rejects a point count that is not 3k + 1', () => {
     expect(() => bezierSpline(randomPoints(1, 6, 2))).toThrow(/^points must have 3k \+ 1/);
+  });
+});
+
+describe('bezierSegments', () => {
+  prop([points(2, 8), unit])('segment i is the cubic Bezier of points 4i … 4i + 3; the joint need not close', (P, t) => {
+    const s = bezierSegments(P);
+    expect(s.segmentCount).toBe(2);
+    // u = 1 is the joint, which belongs to the right-hand segment (the Spline convention): t < 1 here.
+    const left = Math.min(t, 1 - 2 ** -20);
+    expect(s.point(left)).toBeVec(bezierPoint(P.slice(0, 4), left), 1e-12);
+    expect(s.point(1 + t)).toBeVec(bezierPoint(P.slice(4, 8), t), 1e-12);
+    expect(s.point(2)).toBeVec(P[7], 1e-12);
+    // The broken joint: P3 on the left, P4 on the right.
+    expect(continuity(s, 1).jumps.position).toBeVec(norm(sub(P[3], P[4])), 1e-12);
+  });
+
+  it('with shared joints it is bezierSpline', () => {
+    const P = randomPoints(5, 7, 3);
+    const a = bezierSpline(P);
+    const b = bezierSegments([...P.slice(0, 4), ...P.slice(3, 7)]);
+    for (const u of [0, 0.3, 1, 1.6, 2]) expect(b.point(u)).toBeVec(a.point(u), 1e-12);
+  });
+
+  it('rejects a point count that is not 4k', () => {
+    expect(() => bezierSegments(randomPoints(1, 7, 2))).toThrow(/^points must have 4k points/);
   });
 });
 
