@@ -48,6 +48,10 @@ describe('conditionNumber', () => {
     expect(conditionNumber(powers([0, 0.5, 0.5, 1]))).toBe(Infinity);
     expect(conditionNumber([[1, 2], [2, 4]])).toBe(Infinity);
     expect(conditionNumber([[0, 0], [0, 0]])).toBe(Infinity);
+    // Singular in exact arithmetic, but elimination in floating point leaves a pivot of rounding noise
+    // (~1e-16), not an exact 0: still Infinity, not a meaningless 1e16.
+    expect(conditionNumber([[1, 2, 3], [4, 5, 6], [7, 8, 9]])).toBe(Infinity);
+    expect(conditionNumber([[0.1, 0.2], [0.3, 0.6]])).toBe(Infinity);
   });
 
   const matrix = fc.array(fc.array(coord, { minLength: 3, maxLength: 3 }), { minLength: 3, maxLength: 3 });
