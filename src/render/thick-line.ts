@@ -127,6 +127,20 @@ export class ThickLine {
     this.buffer.needsUpdate = true;
   }
 
+  /**
+   * Disjoint segments (the teeth of a comb, tick marks): `count` segments from interleaved pairs of points
+   * — segment i from point 2i to point 2i + 1 (`dim` 2 or 3 numbers each). Line2 draws each instance as its
+   * own segment anyway, so this is the polyline's buffer filled with unconnected pairs. No allocation
+   * unless count exceeds the capacity's count − 1 segments (then it grows once).
+   */
+  setSegments(src: ArrayLike<number>, count: number, dim: 2 | 3 = 2): void {
+    const n = Math.max(0, Math.floor(count));
+    if (n + 1 > this.room) this.grow(n + 1);
+    writeSegmentPairs(this.segments, src, n, dim);
+    this.geometry.instanceCount = n;
+    this.upload(n);
+  }
+
   /** A single segment from a to b (2D or 3D points). */
   setSegment(a: ArrayLike<number>, b: ArrayLike<number>): void {
     const seg = this.segments;
@@ -148,4 +162,23 @@ export class ThickLine {
     this.geometry.dispose();
     this.material.dispose();
   }
+}
+
+/**
+ * Line2's instance layout for `count` disjoint segments: segment i (start xyz, end xyz at out[6i…]) from
+ * the interleaved pair of points 2i, 2i + 1 of src (`dim` 2 or 3 numbers each; z = 0 for 2D). Returns out.
+ */
+export function writeSegmentPairs(out: Float32Array, src: ArrayLike<number>, count: number, dim: 2 | 3): Float32Array {
+  for (let i = 0; i < count; i++) {
+    const a = 2 * i * dim;
+    const b = a + dim;
+    const o = i * 6;
+    out[o] = src[a];
+    out[o + 1] = src[a + 1];
+    out[o + 2] = dim === 3 ? src[a + 2] : 0;
+    out[o + 3] = src[b];
+    out[o + 4] = src[b + 1];
+    out[o + 5] = dim === 3 ? src[b + 2] : 0;
+  }
+  return out;
 }

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { splitAlpha, writeFan } from '../../src/render/fill';
+import { writeSegmentPairs } from '../../src/render/thick-line';
 
 describe('ConvexFill helpers', () => {
   it('splitAlpha separates the alpha of rgba() and leaves other colours alone', () => {
@@ -29,5 +30,18 @@ describe('ConvexFill helpers', () => {
     expect(Array.from(out)).toEqual([5, 5, 5, 5, 5, 5, 5, 5, 5]);
     expect(writeFan(out, [0, 0, 1, 1, 0, 2, 0, 1, 3], 3, 3)).toBe(3);
     expect(Array.from(out)).toEqual([0, 0, 1, 1, 0, 2, 0, 1, 3]);
+  });
+});
+
+describe('ThickLine segment pairs', () => {
+  it('writeSegmentPairs turns interleaved point pairs into disjoint Line2 segments (2D gets z = 0)', () => {
+    const out = new Float32Array(12).fill(9);
+    // Two teeth of a comb: (0,0)→(1,2) and (3,4)→(5,6).
+    writeSegmentPairs(out, [0, 0, 1, 2, 3, 4, 5, 6], 2, 2);
+    expect(Array.from(out)).toEqual([0, 0, 0, 1, 2, 0, 3, 4, 0, 5, 6, 0]);
+    writeSegmentPairs(out, [1, 2, 3, 4, 5, 6], 1, 3);
+    expect(Array.from(out.subarray(0, 6))).toEqual([1, 2, 3, 4, 5, 6]);
+    // Only `count` segments are written: the rest of the buffer is untouched.
+    expect(Array.from(out.subarray(6))).toEqual([3, 4, 0, 5, 6, 0]);
   });
 });
