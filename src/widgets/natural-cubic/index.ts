@@ -1,0 +1,384 @@
+import { conditionNumber, continuity, continuityClass, naturalCubic, naturalSpline, type NaturalCubic, type Spline } from '../../core';
+import { Grid2D } from '../../render/grid';
+import { Arrow } from '../../render/marks';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { button, setRichText } from '../../ui/controls';
+import { Formula } from '../../ui/formula';
+import { HandleLayer } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { caption, viewHost, widgetLayout } from '../../ui/layout';
+import { PointList } from '../../ui/point-list';
+import { Store } from '../../ui/store';
+import { texCell, texCellMatrix } from '../../ui/tex';
+import { num, points2, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+/** The four points the cubic passes through, Q(t1) … Q(t4): an S the cubic can just make. */
+const DEFAULT_POINTS = [
+  [-5, -1.5],
+  [-1.8, 2],
+  [1.8, -2],
+  [5, 1.5],
+];
+const DEFAULT_TS = [0, 1 / 3, 2 / 3, 1];
+/** The spline's points: a wave whose interior bends are all different, so every joint has its own Q''. */
+const SPLINE_POINTS = [
+  [-4.5, -1.5],
+  [-2.5, 1.8],
+  [0, -0.6],
+  [2, 2.2],
+  [4.5, -1],
+];
+const MIN_SPLINE = 3; // one joint: the smallest spline with something to show at a joint
+const MAX_SPLINE = 10;
+
+/**
+ * The t handles snap to this and keep at least this far apart: every tᵢ is then exact in the URL (4
+ * decimals) and T never becomes singular to double precision (naturalCubic refuses equal tᵢ).
+ */
+const T_STEP = 0.001;
+/**
+ * Above this condition number the cubic is not drawn. About log₁₀ κ digits of the data are lost in T⁻¹;
+ * the tᵢ are given to 3 decimals (the axis, the link), so beyond κ = 10⁴ their rounding alone can change
+ * the coefficients completely: the curve on screen would be an accident of rounding.
+ */
+const ILL_CONDITIONED = 1e4;
+
+const schema = {
+  points: points2(DEFAULT_POINTS, { minCount: 4, maxCount: 4, min: -50, max: 50 }),
+  t1: num(DEFAULT_TS[0], { min: 0, max: 1, digits: 4 }),
+  t2: num(DEFAULT_TS[1], { min: 0, max: 1, digits: 4 }),
+  t3: num(DEFAULT_TS[2], { min: 0, max: 1, digits: 4 }),
+  t4: num(DEFAULT_TS[3], { min: 0, max: 1, digits: 4 }),
+  spline: points2(SPLINE_POINTS, { minCount: MIN_SPLINE, maxCount: MAX_SPLINE, min: -50, max: 50 }),
+};
+
+type NaturalState = StateOf<typeof schema>;
+const T_KEYS = ['t1', 't2', 't3', 't4'] as const;
+
+const SAMPLES = 241;
+const SPLINE_PER_SEGMENT = 40;
+const SPLINE_SAMPLES = (MAX_SPLINE - 1) * SPLINE_PER_SEGMENT + 1;
+/** Second-derivative arrows at a tenth of Q'' (world units per unit of u²). */
+const ACCEL_SCALE = 0.1;
+const TICKS = 11;
+
+const T_CELLS = [0, 1, 2, 3].flatMap((r) => [0, 1, 2, 3].map((c) => `T${r}${c}`));
+const I_CELLS = [0, 1, 2, 3].flatMap((r) => [0, 1, 2, 3].map((c) => `I${r}${c}`));
+const CELLS = [...T_CELLS, ...I_CELLS, 'k'] as const;
+const END_CELLS = ['e0x', 'e0y', 'e1x', 'e1y'] as const;
+
+const tsOf = (st: NaturalState): number[] => [st.t1, st.t2, st.t3, st.t4];
+
+/** Whether t1 < t2 < t3 < t4 with at least T_STEP between neighbours (a little slack for decimals). */
+function tsValid(ts: readonly number[]): boolean {
+  for (let i = 1; i < 4; i++) if (!(ts[i] - ts[i - 1] >= T_STEP * 0.999)) return false;
+  return true;
+}
+
+/** A matrix entry in at most 6 characters: fixed up to 999, then as 2.4e4 (the inverse explodes). */
+function compact(x: number): string {
+  if (!Number.isFinite(x)) return x > 0 ? '∞' : x < 0 ? '−∞' : '—';
+  const a = Math.abs(x);
+  const s = a < 0.005 ? '0.00' : a < 100 ? a.toFixed(2) : a < 1000 ? a.toFixed(0) : a.toExponential(1).replace('e+', 'e');
+  return (x < 0 && s !== '0.00' ? '\u2212' : '') + s;
+}
+
+export default defineWidget({
+  id: 'natural-cubic',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    let start = ctx.initial;
+    if (!tsValid(tsOf(start))) {
+      ctx.notify([fill(s.badTs, { gap: T_STEP, ts: tsOf(start).join(', ') })]);
+      start = { ...start, t1: DEFAULT_TS[0], t2: DEFAULT_TS[1], t3: DEFAULT_TS[2], t4: DEFAULT_TS[3] };
+    }
+    const store = new Store<NaturalState>(start);
+    /** Refuses t values out of order (a URL, setState): the last good state stays. */
+    const apply = (patch: Partial<NaturalState>) => {
+      const next = { ...store.state, ...patch };
+      if (!tsValid(tsOf(next))) {
+        ctx.notify([fill(s.badTs, { gap: T_STEP, ts: tsOf(next).join(', ') }).replace(/;[^;]*$/, '.')]);
+        return;
+      }
+      store.set(patch);
+    };
+    const areas = widgetLayout(scope, host, 'natural-cubic', ['controls', 'main', 'side', 'formula', 'caption']);
+
+    // ---- 1. The cubic through four points --------------------------------------------------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '2d',
+      label: s.viewLabel,
+      bounds: { xmin: -6.5, xmax: 6.5, ymin: -3.2, ymax: 3.2 },
+      panZoom: true,
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new Grid2D(view, theme);
+    const ghost = new ThickLine(view, SAMPLES, { color: theme.symbol.ghost, width: theme.curveWidth, opacity: 0.5, renderOrder: 1 });
+    const curve = new ThickLine(view, SAMPLES, { color: theme.curve, width: theme.curveWidth, renderOrder: 2 });
+    const samples = new Float32Array(SAMPLES * 2);
+    let drawn = false;
+    const colors = [0, 1, 2, 3].map((i) => theme.controlPoints[i]);
+    const pointLabels = [0, 1, 2, 3].map((i) => new Label(view, `\\mathbf{Q}(t_${i + 1})`, { color: colors[i], offset: [12, -14] }));
+    const layer = new HandleLayer(view, theme);
+    [0, 1, 2, 3].forEach((i) => {
+      layer.add({
+        name: `Q${i + 1}`,
+        label: fill(s.point, { i: i + 1 }),
+        color: colors[i],
+        get: () => store.state.points[i],
+        set: (p) => apply({ points: store.state.points.map((q, k) => (k === i ? p : q)) }),
+      });
+    });
+
+    // ---- The t axis: a strip view whose x is t ------------------------------------------------------
+    const axisHost = viewHost(areas.main, s.axisTitle);
+    axisHost.classList.add('ib-nc-axis');
+    const axis = new View(scope, ctx.stage, axisHost, {
+      kind: '2d',
+      label: s.axisLabel,
+      bounds: { xmin: -0.05, xmax: 1.05, ymin: -0.07, ymax: 0.07 },
+      panZoom: false,
+      background: theme.background,
+    });
+    const axisLine = new ThickLine(axis, 2, { color: theme.axis, width: 1.5 });
+    axisLine.setSegment([0, 0], [1, 0]);
+    const ticks = new ThickLine(axis, TICKS + 1, { color: theme.axis, width: 1.5 });
+    const tickPairs = new Float32Array(TICKS * 4);
+    for (let k = 0; k < TICKS; k++) {
+      const x = k / (TICKS - 1);
+      const h = k % 5 === 0 ? 0.02 : 0.01;
+      tickPairs.set([x, -h, x, h], 4 * k);
+    }
+    ticks.setSegments(tickPairs, TICKS, 2);
+    for (const x of [0, 0.5, 1]) new Label(axis, String(x), { color: theme.muted, offset: [-4, 20] }).setPosition([x, 0]);
+    new Label(axis, 't', { color: theme.muted, offset: [10, 4] }).setPosition([1.02, 0]);
+    const tLabels = [0, 1, 2, 3].map((i) => new Label(axis, `t_${i + 1}`, { color: colors[i], offset: [-6, -16] }));
+    const axisLayer = new HandleLayer(axis, theme, { normal: 0.01, coarse: 0.1, fine: T_STEP });
+    const tHandles = T_KEYS.map((key, i) =>
+      axisLayer.add({
+        name: key,
+        label: fill(s.tHandle, { i: i + 1, t: store.state[key].toFixed(3) }),
+        color: colors[i],
+        get: () => [store.state[key], 0],
+        // On the axis, on the 0.001 grid, between its neighbours: at least one step from each (the default
+        // ⅓ and ⅔ are off the grid, so the bounds are rounded inwards onto it).
+        constrain: (p) => {
+          const ts = tsOf(store.state);
+          const lo = i === 0 ? 0 : Math.ceil((ts[i - 1] + T_STEP) / T_STEP - 1e-6);
+          const hi = i === 3 ? 1 / T_STEP : Math.floor((ts[i + 1] - T_STEP) / T_STEP + 1e-6);
+          const k = Math.min(Math.max(Math.round(p[0] / T_STEP), lo), hi);
+          return [Number((k * T_STEP).toFixed(4)), 0];
+        },
+        set: (p) => apply({ [key]: p[0] }),
+      }),
+    );
+
+    // ---- 2. The natural cubic spline through N points ---------------------------------------------------
+    const splineView = new View(scope, ctx.stage, viewHost(areas.side, s.splineTitle), {
+      kind: '2d',
+      label: s.splineLabel,
+      bounds: { xmin: -5.5, xmax: 5.5, ymin: -3, ymax: 3.2 },
+      panZoom: true,
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new Grid2D(splineView, theme);
+    const polygon = new ThickLine(splineView, MAX_SPLINE, { color: theme.symbol.ghost, width: 1.5, opacity: 0.45 });
+    const polygonFlat = new Float32Array(MAX_SPLINE * 2);
+    const splineCurve = new ThickLine(splineView, SPLINE_SAMPLES, { color: theme.curve, width: theme.curveWidth, renderOrder: 2 });
+    const splineSamples = new Float32Array(SPLINE_SAMPLES * 2);
+    const accel = Array.from({ length: MAX_SPLINE }, () => new Arrow(splineView, theme.symbol.a, theme.auxWidth));
+    const endLabels = [0, 1].map(() => new Label(splineView, "\\mathbf{Q}''=\\mathbf{0}", { color: theme.symbol.a, offset: [-30, 26] }));
+    const splineBar = scope.element(areas.side, 'div', 'ib-nc-bar');
+    const splineLayer = new HandleLayer(splineView, theme);
+    const list = new PointList(splineView, splineLayer, {
+      name: 'P',
+      label: (i) => fill(s.splinePoint, { i }),
+      color: (i) => theme.controlPoints[i % theme.controlPoints.length],
+      minCount: MIN_SPLINE,
+      maxCount: MAX_SPLINE,
+      insert: 'nearest',
+      tex: (i) => `P_{${i}}`,
+      labelColor: theme.text,
+      get: () => store.state.spline,
+      set: (spline) => apply({ spline }),
+      buttonHost: splineBar,
+      lang: ctx.lang,
+    });
+
+    // ---- Controls -----------------------------------------------------------------------------------
+    const initial = store.state;
+    button(scope, areas.controls, s.even, () => apply({ t1: DEFAULT_TS[0], t2: DEFAULT_TS[1], t3: DEFAULT_TS[2], t4: DEFAULT_TS[3] }), s.evenLabel);
+    button(scope, areas.controls, s.crowd, () => apply({ t1: 0, t2: 0.332, t3: 0.334, t4: 1 }), s.crowdLabel);
+    button(scope, areas.controls, s.reset, () => apply(initial), s.resetLabel);
+
+    // ---- Formulas -------------------------------------------------------------------------------------
+    const formula = new Formula(
+      scope,
+      areas.formula,
+      [
+        '\\begin{aligned}',
+        '\\mathbf{Q}(t) &= \\begin{bmatrix} t^3 & t^2 & t & 1 \\end{bmatrix} T^{-1} \\begin{bmatrix} \\mathbf{Q}(t_1) \\\\ \\mathbf{Q}(t_2) \\\\ \\mathbf{Q}(t_3) \\\\ \\mathbf{Q}(t_4) \\end{bmatrix}, \\qquad',
+        `\\kappa_\\infty(T) = \\|T\\|_\\infty \\, \\|T^{-1}\\|_\\infty = ${texCell('k', 216, 0)} \\\\[4pt]`,
+        `T &= ${texCellMatrix('T', 4, 4, undefined, 3)}, \\qquad T^{-1} = ${texCellMatrix('I', 4, 4)}`,
+        '\\end{aligned}',
+      ].join(' '),
+      CELLS,
+      { label: s.formulaLabel, widest: '\u2212000.00' },
+    );
+    const splineFormula = new Formula(
+      scope,
+      areas.formula,
+      `\\mathbf{Q}''(\\tau_0) = (${texCell('e0x')},\\ ${texCell('e0y')}), \\qquad \\mathbf{Q}''(\\tau_{N-1}) = (${texCell('e1x')},\\ ${texCell('e1y')})`,
+      END_CELLS,
+      { label: s.splineFormulaLabel, display: false },
+    );
+    const splineStatus = scope.element(areas.formula, 'p', 'ib-nc-status');
+    const { warning } = caption(areas.caption, s.caption);
+
+    // ---- One update from the state to every view ---------------------------------------------------------
+    /** The cubic of the current tᵢ, and the last well-conditioned one (drawn faded when T is not). */
+    let current: NaturalCubic | null = null;
+    let cubic: NaturalCubic | null = null;
+    let kappa = NaN;
+    let spline: Spline = naturalSpline(store.state.spline);
+    const joints: string[] = [];
+    const secondDerivatives: number[][] = [];
+    const d2 = [0, 0];
+    const tip = [0, 0];
+
+    function updateCubic(st: NaturalState): void {
+      const ts = tsOf(st);
+      // tsValid guarantees distinct tᵢ, so naturalCubic cannot refuse them.
+      const next = naturalCubic(st.points, ts);
+      current = next;
+      kappa = conditionNumber(next.matrix);
+      for (let r = 0; r < 4; r++) {
+        for (let c = 0; c < 4; c++) {
+          formula.set(T_CELLS[4 * r + c] as (typeof CELLS)[number], next.matrix[r][c], 3);
+          formula.setText(I_CELLS[4 * r + c] as (typeof CELLS)[number], compact(next.inverse[r][c]));
+        }
+      }
+      formula.setText('k', compact(kappa).replace(/\.00$/, ''));
+      const ill = !(kappa <= ILL_CONDITIONED);
+      if (!ill) {
+        cubic = next;
+        const t0 = ts[0];
+        const t1 = ts[3];
+        const q = [0, 0];
+        for (let k = 0; k < SAMPLES; k++) {
+          next.point(t0 + ((t1 - t0) * k) / (SAMPLES - 1), q);
+          samples[2 * k] = q[0];
+          samples[2 * k + 1] = q[1];
+        }
+        curve.setPoints(samples, SAMPLES, 2);
+        ghost.setPoints(samples, SAMPLES, 2);
+      }
+      drawn = !ill;
+      curve.visible = !ill;
+      ghost.visible = ill && cubic !== null;
+      let gap = Infinity;
+      let at = 1;
+      for (let i = 1; i < 4; i++) if (ts[i] - ts[i - 1] < gap) [gap, at] = [ts[i] - ts[i - 1], i];
+      setRichText(warning, ill ? fill(s.illConditioned, { kappa: compact(kappa), i: at, j: at + 1, gap: gap.toFixed(3) }) : '');
+      warning.classList.toggle('ib-nc-ill', ill);
+    }
+
+    function updateSpline(st: NaturalState): void {
+      spline = naturalSpline(st.spline);
+      const n = st.spline.length;
+      const segs = spline.segmentCount;
+      const count = segs * SPLINE_PER_SEGMENT + 1;
+      spline.sampleInto(splineSamples, count);
+      splineCurve.setPoints(splineSamples, count, 2);
+      for (let i = 0; i < n; i++) polygonFlat.set(st.spline[i], 2 * i);
+      polygon.setPoints(polygonFlat, n, 2);
+      secondDerivatives.length = 0;
+      let max = 0;
+      for (let i = 0; i < MAX_SPLINE; i++) {
+        accel[i].visible = i < n;
+        if (i >= n) continue;
+        spline.derivative(i, 2, d2);
+        secondDerivatives.push([d2[0], d2[1]]);
+        if (i > 0 && i < n - 1) max = Math.max(max, Math.hypot(d2[0], d2[1]));
+        tip[0] = st.spline[i][0] + ACCEL_SCALE * d2[0];
+        tip[1] = st.spline[i][1] + ACCEL_SCALE * d2[1];
+        accel[i].set(st.spline[i], tip);
+      }
+      endLabels[0].setPosition(st.spline[0]);
+      endLabels[1].setPosition(st.spline[n - 1]);
+      const first = secondDerivatives[0];
+      const last = secondDerivatives[n - 1];
+      splineFormula.set('e0x', first[0]);
+      splineFormula.set('e0y', first[1]);
+      splineFormula.set('e1x', last[0]);
+      splineFormula.set('e1y', last[1]);
+      joints.length = 0;
+      for (let j = 1; j < segs; j++) joints.push(continuityClass(continuity(spline, j)));
+      const allC2 = joints.every((c) => c === 'C2');
+      const classes = allC2 ? fill(s.allC2, { n: joints.length }) : joints.map((c, j) => `$P_{${j + 1}}$: ${c === 'none' ? '—' : `$${c[0]}^${c[1]}$`}`).join(', ');
+      setRichText(splineStatus, `${fill(s.joints, { last: n - 2, classes })} ${fill(s.ends, { max: max.toFixed(2) })}`);
+      list.sync();
+    }
+
+    function update(st: NaturalState, prev?: NaturalState): void {
+      const cubicChanged = !prev || prev.points !== st.points || T_KEYS.some((k) => prev[k] !== st[k]);
+      if (cubicChanged) {
+        updateCubic(st);
+        for (let i = 0; i < 4; i++) {
+          pointLabels[i].setPosition(st.points[i]);
+          tLabels[i].setPosition([st[T_KEYS[i]], 0]);
+        }
+        if (!prev || T_KEYS.some((k) => prev[k] !== st[k])) {
+          T_KEYS.forEach((k, i) => tHandles[i].setLabel(fill(s.tHandle, { i: i + 1, t: st[k].toFixed(3) })));
+        }
+      }
+      if (!prev || prev.spline !== st.spline) updateSpline(st);
+      view.invalidate();
+      axis.invalidate();
+      splineView.invalidate();
+    }
+    update(store.state);
+    scope.onDispose(
+      store.subscribe((st, prev) => {
+        update(st, prev);
+        ctx.changed();
+      }),
+    );
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => apply(patch),
+      actions: {
+        resetView: () => {
+          view.resetView();
+          splineView.resetView();
+        },
+        resetState: () => apply(initial),
+      },
+      probe: () => ({
+        kappa,
+        drawn,
+        ghost: !drawn && cubic !== null,
+        samples: Array.from(samples),
+        ts: current ? [...current.ts] : null,
+        coefficients: current ? current.coefficients.map((r) => [...r]) : null,
+        inverse: current ? current.inverse.map((r) => [...r]) : null,
+        spline: {
+          segments: spline.segmentCount,
+          samples: Array.from(splineSamples.subarray(0, 2 * (spline.segmentCount * SPLINE_PER_SEGMENT + 1))),
+          secondDerivatives: secondDerivatives.map((d) => [...d]),
+          joints: [...joints],
+        },
+      }),
+    };
+  },
+});
