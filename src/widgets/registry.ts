@@ -6,8 +6,10 @@ import { STRINGS as FIXTURE_PARTS } from './fixture-parts/strings';
 import { STRINGS as BEZIER } from './bezier/strings';
 import { STRINGS as BSPLINE } from './bspline/strings';
 import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
+import { STRINGS as CONTINUITY } from './continuity/strings';
 import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
+import { STRINGS as NATURAL_CUBIC } from './natural-cubic/strings';
 import { STRINGS as SCENE_GRAPH } from './scene-graph/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
@@ -49,6 +51,8 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
 const ALL: readonly WidgetEntry[] = [
   { id: 'arm', chapter: 'hierarchy', strings: ARM, load: lazy(() => import('./arm/index')) },
   { id: 'scene-graph', chapter: 'scene-graph', strings: SCENE_GRAPH, load: lazy(() => import('./scene-graph/index')) },
+  { id: 'natural-cubic', chapter: 'cubic', strings: NATURAL_CUBIC, load: lazy(() => import('./natural-cubic/index')) },
+  { id: 'continuity', chapter: 'continuity', strings: CONTINUITY, load: lazy(() => import('./continuity/index')) },
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
   { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },

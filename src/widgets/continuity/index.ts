@@ -1,0 +1,435 @@
+import {
+  bezierSegments,
+  continuity,
+  continuityClass,
+  curvatureCombInto,
+  imposeContinuity,
+  nearestParameter,
+  niceStep,
+  type ContinuityClass,
+  type ContinuityLevel,
+  type ContinuityReport,
+  type Spline,
+} from '../../core';
+import { Grid2D } from '../../render/grid';
+import { Arrow, Disc } from '../../render/marks';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { button, checkbox, setRichText } from '../../ui/controls';
+import { Formula } from '../../ui/formula';
+import { HandleLayer } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { snapToGrid } from '../../ui/constraints';
+import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { ParameterControl } from '../../ui/parameter';
+import { Plot } from '../../ui/plot';
+import { Store } from '../../ui/store';
+import { Table } from '../../ui/table';
+import { texCell } from '../../ui/tex';
+import { bool, num, points2, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+/**
+ * The slide's question at a glance: the segments meet (C⁰) but at a corner — the tangents from the two
+ * sides point different ways and have different lengths, so the object's direction and speed both jump.
+ */
+const DEFAULT_POINTS = [
+  [-6, -1],
+  [-5, 2],
+  [-2.2, 2.4],
+  [-0.5, 0],
+  [-0.5, 0],
+  [1.5, -1.3],
+  [3.5, 2.6],
+  [6, 0.6],
+];
+
+/** Dragged points snap to this grid, so their link is short; imposed ones may not lie on it (G¹ needs a root). */
+const GRID = 0.001;
+
+const schema = {
+  /**
+   * 12 decimals: an imposed joint must still be one after a reload (continuity() measures to 1e-9
+   * relative); points on the drag grid still print short ("1.5").
+   */
+  points: points2(DEFAULT_POINTS, { minCount: 8, maxCount: 8, min: -50, max: 50, digits: 12 }),
+  /** The object's parameter: segment 1 on [0, 1], segment 2 on [1, 2]. */
+  u: num(0.75, { min: 0, max: 2 }),
+  comb: bool(true),
+};
+
+type ContinuityState = StateOf<typeof schema>;
+const LEVELS: readonly ContinuityLevel[] = ['C0', 'G1', 'C1', 'C2'];
+
+const PER_SEGMENT = 96;
+const CURVE_SAMPLES = PER_SEGMENT + 1;
+const TEETH = 33;
+const COMB_SCALE = 2.2;
+const COMB_MAX = 2.5;
+/** Plot samples per segment (both ends, so the value on each side of the joint is plotted). */
+const PLOT_PER_SEGMENT = 101;
+/** Tangent arrows at a third of Q′: then they are the Bezier legs P3 − P2 and P5 − P4 themselves. */
+const ARROW_SCALE = 1 / 3;
+const CELLS = ['v1x', 'v1y', 'v2x', 'v2y', 'a1x', 'a1y', 'a2x', 'a2y'] as const;
+const ROWS = ['c0', 'g1', 'c1', 'c2'] as const;
+
+/** Distance below which P3 and P4 count as one point (the joint is closed), relative like continuity(). */
+function joined(a: readonly number[], b: readonly number[]): boolean {
+  return Math.hypot(a[0] - b[0], a[1] - b[1]) <= 1e-9 * Math.max(1, Math.hypot(a[0], a[1]));
+}
+
+/** The upper end of a plot's y range: a multiple of a nice step above the largest value. */
+function niceCeil(x: number): number {
+  if (!(x > 0)) return 1;
+  const step = niceStep(x / 4);
+  return Math.ceil((x * 1.05) / step) * step;
+}
+
+export default defineWidget({
+  id: 'continuity',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    const store = new Store<ContinuityState>(ctx.initial);
+    const areas = widgetLayout(scope, host, 'continuity', ['controls', 'main', 'side', 'formula', 'caption']);
+    const segColor = [theme.symbol.p0, theme.symbol.p1];
+
+    // ---- The curve view ----------------------------------------------------------------------------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '2d',
+      label: s.viewLabel,
+      bounds: { xmin: -6.8, xmax: 6.8, ymin: -2.6, ymax: 3.4 },
+      panZoom: true,
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new Grid2D(view, theme);
+    const polygons = [0, 1].map(() => new ThickLine(view, 4, { color: theme.symbol.ghost, width: 1.5, opacity: 0.7 }));
+    const curves = [0, 1].map((k) => new ThickLine(view, CURVE_SAMPLES, { color: segColor[k], width: theme.curveWidth, renderOrder: 2 }));
+    const curveSamples = new Float32Array(2 * CURVE_SAMPLES * 2);
+    const polygonFlat = new Float32Array(8);
+    const combTeeth = new ThickLine(view, 2 * TEETH + 1, { color: theme.symbol.N, width: 1, opacity: 0.75 });
+    const combEdge = new ThickLine(view, 2 * TEETH + 1, { color: theme.symbol.N, width: 1.5, opacity: 0.9 });
+    const comb = new Float32Array(2 * 2 * 2 * TEETH);
+    const edgePairs = new Float32Array(2 * 2 * 2 * (TEETH - 1));
+    const arrowIn = new Arrow(view, theme.symbol.v0, theme.auxWidth + 0.5);
+    const arrowOut = new Arrow(view, theme.symbol.v1, theme.auxWidth + 0.5);
+    const object = new Disc(view, theme.symbol.q, theme.handleRadius * 0.9);
+    const objectVelocity = new Arrow(view, theme.symbol.q, theme.auxWidth);
+    const labels = DEFAULT_POINTS.map((_, i) => new Label(view, `P_${i}`, { color: theme.text, offset: i === 4 ? [10, 16] : i === 3 ? [-22, -12] : [10, -12] }));
+    const arrowLabels = [
+      new Label(view, "\\tfrac13\\mathbf{Q}_1'(1)", { color: theme.symbol.v0, offset: [8, -14] }),
+      new Label(view, "\\tfrac13\\mathbf{Q}_2'(0)", { color: theme.symbol.v1, offset: [8, 16] }),
+    ];
+
+    // ---- Controls ---------------------------------------------------------------------------------------
+    const param = new ParameterControl(scope, areas.controls, {
+      tex: 'u',
+      label: s.uLabel,
+      playLabel: s.play,
+      min: 0,
+      max: 2,
+      step: 0.001,
+      digits: 3,
+      duration: 4,
+      get: () => store.state.u,
+      set: (u) => store.set({ u }),
+      testMode: ctx.testMode,
+      lang: ctx.lang,
+    });
+    const imposeBar = scope.element(areas.controls, 'span', 'ib-ct-impose');
+    imposeBar.append(s.impose);
+    const levelTex: Record<ContinuityLevel, string> = { C0: '$C^0$', G1: '$G^1$', C1: '$C^1$', C2: '$C^2$' };
+    for (const level of LEVELS) {
+      const b = button(scope, imposeBar, levelTex[level], () => impose(level), fill(s.imposeLabel, { level }));
+      b.dataset.level = level;
+    }
+    const combToggle = checkbox(scope, areas.controls, s.comb, store.state.comb, (v) => store.set({ comb: v }));
+    const initial = ctx.initial;
+    button(scope, areas.controls, s.reset, () => store.set(initial), s.resetLabel);
+
+    function impose(level: ContinuityLevel): void {
+      const p = store.state.points;
+      try {
+        const second = imposeContinuity(p.slice(0, 4), p.slice(4, 8), level);
+        ctx.notify([]);
+        store.set({ points: [...p.slice(0, 4).map((q) => [...q]), ...second] });
+      } catch {
+        // Only G¹ can refuse: P3 = P2 leaves no tangent direction. The shape stays as it was.
+        ctx.notify([s.noDirection]);
+      }
+    }
+
+    // ---- Handles: P0 … P7, then the object ------------------------------------------------------------------
+    const layer = new HandleLayer(view, theme);
+    const move = (i: number) => (p: number[]) => {
+      const pts = store.state.points.map((q) => [...q]);
+      if (i === 3) {
+        // The joint carries its neighbours along (their legs, and with them G¹/C¹/C², are kept), and P4 too
+        // while the joint is closed.
+        const dx = p[0] - pts[3][0];
+        const dy = p[1] - pts[3][1];
+        const carried = joined(pts[3], pts[4]) ? [2, 3, 4, 5] : [2, 3];
+        for (const k of carried) pts[k] = [pts[k][0] + dx, pts[k][1] + dy];
+        pts[3] = p;
+        if (carried.includes(4)) pts[4] = [...p];
+      } else pts[i] = p;
+      store.set({ points: pts });
+    };
+    for (let i = 0; i < 8; i++) {
+      layer.add({
+        name: `P${i}`,
+        label: i === 3 ? s.jointPoint : fill(s.point, { i }),
+        color: i < 4 ? segColor[0] : segColor[1],
+        // P3 over P4 at a closed joint (dragging the joint keeps it closed); P4 is reached by Tab.
+        layer: i === 3 ? 3 : i === 4 ? 1 : 2,
+        hollow: i !== 0 && i !== 3 && i !== 4 && i !== 7,
+        constrain: snapToGrid(GRID),
+        get: () => store.state.points[i],
+        set: move(i),
+      });
+    }
+    let spline: Spline = bezierSegments(store.state.points);
+    const q = [0, 0];
+    const dq = [0, 0];
+    const qTip = [0, 0];
+    layer.add({
+      name: 'object',
+      label: s.object,
+      color: theme.symbol.q,
+      layer: 0,
+      get: () => q,
+      set: (p) => store.set({ u: nearestParameter(spline, p) }),
+      nudge: param.nudge,
+    });
+
+    // ---- Plots: speed and direction over u ---------------------------------------------------------------------
+    const plotHost = scope.element(areas.side, 'div', 'ib-ct-plots');
+    viewTitle(plotHost, s.speedTitle);
+    const speedPlot = new Plot(scope, plotHost, {
+      label: s.speedLabel,
+      xTex: 'u',
+      xDomain: [0, 2],
+      yDomain: [0, 10],
+      series: [{ tex: "|\\mathbf{Q}'(u)|", label: 'speed', color: theme.symbol.q }],
+      onScrub: (u) => store.set({ u }),
+      lineWidth: theme.auxWidth + 0.5,
+      digits: 2,
+    });
+    viewTitle(plotHost, s.directionTitle);
+    const directionPlot = new Plot(scope, plotHost, {
+      label: s.directionLabel,
+      xTex: 'u',
+      xDomain: [0, 2],
+      yDomain: [-180, 180],
+      series: [{ tex: '\\theta(u)', label: 'direction', color: theme.symbol.V }],
+      onScrub: (u) => store.set({ u }),
+      lineWidth: theme.auxWidth + 0.5,
+      digits: 1,
+    });
+    speedPlot.setMarkers([1]);
+    directionPlot.setMarkers([1]);
+    const plotX = new Float64Array(2 * PLOT_PER_SEGMENT);
+    const speeds = new Float64Array(2 * PLOT_PER_SEGMENT);
+    const angles = new Float64Array(2 * PLOT_PER_SEGMENT);
+    for (let k = 0; k < 2 * PLOT_PER_SEGMENT; k++) plotX[k] = Math.floor(k / PLOT_PER_SEGMENT) + (k % PLOT_PER_SEGMENT) / (PLOT_PER_SEGMENT - 1);
+
+    // ---- Formula and table ---------------------------------------------------------------------------------
+    const formula = new Formula(
+      scope,
+      areas.formula,
+      [
+        '\\begin{aligned}',
+        `\\mathbf{Q}_1'(1) &= 3(P_3 - P_2) = (${texCell('v1x')},\\ ${texCell('v1y')}), & \\mathbf{Q}_2'(0) &= 3(P_5 - P_4) = (${texCell('v2x')},\\ ${texCell('v2y')}) \\\\`,
+        `\\mathbf{Q}_1''(1) &= 6(P_1 - 2P_2 + P_3) = (${texCell('a1x')},\\ ${texCell('a1y')}), & \\mathbf{Q}_2''(0) &= 6(P_4 - 2P_5 + P_6) = (${texCell('a2x')},\\ ${texCell('a2y')})`,
+        '\\end{aligned}',
+      ].join(' '),
+      CELLS,
+      { label: s.formulaLabel },
+    );
+    const table = new Table(scope, areas.formula, {
+      caption: s.tableCaption,
+      rows: [
+        { name: 'c0', header: s.rowC0 },
+        { name: 'g1', header: s.rowG1 },
+        { name: 'c1', header: s.rowC1 },
+        { name: 'c2', header: s.rowC2 },
+      ],
+      columns: [
+        { name: 'jump', header: s.colJump },
+        { name: 'holds', header: s.colHolds },
+      ],
+    });
+    const status = scope.element(areas.formula, 'p', 'ib-ct-status');
+    status.setAttribute('role', 'status');
+    caption(areas.caption, s.caption);
+
+    // ---- One update from the state to every view ---------------------------------------------------------------
+    let report: ContinuityReport = continuity(spline, 1);
+    let klass: ContinuityClass = continuityClass(report);
+    const coefficients: number[][] = [[0, 0], [0, 0], [0, 0], [0, 0]];
+    const tip = [0, 0];
+    let speedTop = 0;
+    let angleRange: [number, number] = [-180, 180];
+
+    function updateGeometry(st: ContinuityState): void {
+      const pts = st.points;
+      spline = bezierSegments(pts);
+      for (let k = 0; k < 2; k++) {
+        // Each segment on its own (the joint may be open): its power form sampled over its own t.
+        const [a, b, c, d] = spline.segmentCoefficients(k, coefficients);
+        for (let m = 0; m < CURVE_SAMPLES; m++) {
+          const t = m / (CURVE_SAMPLES - 1);
+          for (let j = 0; j < 2; j++) curveSamples[2 * (k * CURVE_SAMPLES + m) + j] = ((a[j] * t + b[j]) * t + c[j]) * t + d[j];
+        }
+        curves[k].setPoints(curveSamples.subarray(2 * k * CURVE_SAMPLES), CURVE_SAMPLES, 2);
+        for (let m = 0; m < 4; m++) polygonFlat.set(pts[4 * k + m], 2 * m);
+        polygons[k].setPoints(polygonFlat, 4, 2);
+        // Speed and direction per segment, both ends included: the plotted line jumps where the joint does.
+        let previous = NaN;
+        for (let m = 0; m < PLOT_PER_SEGMENT; m++) {
+          const t = m / (PLOT_PER_SEGMENT - 1);
+          const x = (3 * a[0] * t + 2 * b[0]) * t + c[0];
+          const y = (3 * a[1] * t + 2 * b[1]) * t + c[1];
+          const idx = k * PLOT_PER_SEGMENT + m;
+          speeds[idx] = Math.hypot(x, y);
+          // Degrees, unwrapped along the segment (no ±180° seam inside a segment); a stationary point has no
+          // direction and keeps the previous one.
+          let angle = speeds[idx] > 1e-12 ? (Math.atan2(y, x) * 180) / Math.PI : Number.isNaN(previous) ? 0 : previous;
+          if (!Number.isNaN(previous)) angle += 360 * Math.round((previous - angle) / 360);
+          else if (k === 1 && m === 0) {
+            // The second segment starts as close as it can to where the first ended.
+            const end = angles[PLOT_PER_SEGMENT - 1];
+            angle += 360 * Math.round((end - angle) / 360);
+          }
+          angles[idx] = angle;
+          previous = angle;
+        }
+      }
+      let top = 0;
+      let lo = Infinity;
+      let hi = -Infinity;
+      for (let k = 0; k < 2 * PLOT_PER_SEGMENT; k++) {
+        top = Math.max(top, speeds[k]);
+        lo = Math.min(lo, angles[k]);
+        hi = Math.max(hi, angles[k]);
+      }
+      // Ranges change in nice steps only, so the axes do not twitch on every move.
+      const nextTop = niceCeil(top);
+      if (nextTop !== speedTop) {
+        speedTop = nextTop;
+        speedPlot.setDomain(null, [0, speedTop]);
+      }
+      const nextRange: [number, number] = [Math.floor(lo / 45) * 45 - 15, Math.ceil(hi / 45) * 45 + 15];
+      if (nextRange[0] !== angleRange[0] || nextRange[1] !== angleRange[1]) {
+        angleRange = nextRange;
+        directionPlot.setDomain(null, angleRange);
+      }
+      speedPlot.setSeriesData(0, plotX, speeds);
+      directionPlot.setSeriesData(0, plotX, angles);
+
+      // The comb: teeth and the line through their tips, per segment (not joined across the joint).
+      curvatureCombInto(comb, spline, TEETH, COMB_SCALE, COMB_MAX);
+      combTeeth.setSegments(comb, 2 * TEETH, 2);
+      for (let k = 0; k < 2; k++) {
+        for (let m = 0; m + 1 < TEETH; m++) {
+          const from = 4 * (k * TEETH + m) + 2; // the tip of tooth m
+          const o = 4 * (k * (TEETH - 1) + m);
+          edgePairs[o] = comb[from];
+          edgePairs[o + 1] = comb[from + 1];
+          edgePairs[o + 2] = comb[from + 4];
+          edgePairs[o + 3] = comb[from + 5];
+        }
+      }
+      combEdge.setSegments(edgePairs, 2 * (TEETH - 1), 2);
+
+      // Tangents from both sides of the joint, at a third: P3 → P3 + (P3 − P2) and P4 → P5.
+      const [p1, p2, p3, p4, p5, p6] = [pts[1], pts[2], pts[3], pts[4], pts[5], pts[6]];
+      tip[0] = p3[0] + (p3[0] - p2[0]);
+      tip[1] = p3[1] + (p3[1] - p2[1]);
+      arrowIn.set(p3, tip);
+      arrowLabels[0].setPosition(tip);
+      arrowOut.set(p4, p5);
+      arrowLabels[1].setPosition(p5);
+      for (let i = 0; i < 8; i++) labels[i].setPosition(pts[i]);
+      labels[4].visible = !joined(p3, p4);
+      for (let j = 0; j < 2; j++) {
+        formula.set(CELLS[j], 3 * (p3[j] - p2[j]));
+        formula.set(CELLS[2 + j], 3 * (p5[j] - p4[j]));
+        formula.set(CELLS[4 + j], 6 * (p1[j] - 2 * p2[j] + p3[j]));
+        formula.set(CELLS[6 + j], 6 * (p4[j] - 2 * p5[j] + p6[j]));
+      }
+
+      report = continuity(spline, 1);
+      klass = continuityClass(report);
+      const { jumps } = report;
+      const holds = { c0: report.c0, g1: report.g1, c1: report.c1, c2: report.c2 };
+      table.set('c0', 'jump', jumps.position.toFixed(2));
+      table.set('g1', 'jump', jumps.tangentAngle === null ? '—' : `${((jumps.tangentAngle * 180) / Math.PI).toFixed(1)}°`);
+      table.set('c1', 'jump', jumps.velocity.toFixed(2));
+      table.set('c2', 'jump', jumps.acceleration.toFixed(2));
+      for (const r of ROWS) {
+        table.set(r, 'holds', holds[r] ? s.yes : s.no);
+        table.setRowDimmed(r, !holds[r]);
+      }
+      const angle = jumps.tangentAngle === null ? '—' : ((jumps.tangentAngle * 180) / Math.PI).toFixed(1);
+      const sentence = { C2: s.classC2, C1: s.classC1, G1: s.classG1, C0: fill(s.classC0, { angle }), none: s.classNone }[klass];
+      setRichText(status, sentence);
+      status.dataset.class = klass;
+    }
+
+    function update(st: ContinuityState, prev?: ContinuityState): void {
+      if (!prev || prev.points !== st.points) updateGeometry(st);
+      if (!prev || prev.comb !== st.comb) {
+        combTeeth.visible = st.comb;
+        combEdge.visible = st.comb;
+        combToggle.set(st.comb);
+      }
+      spline.point(st.u, q);
+      spline.derivative(st.u, 1, dq);
+      qTip[0] = q[0] + dq[0] * ARROW_SCALE;
+      qTip[1] = q[1] + dq[1] * ARROW_SCALE;
+      object.setPosition(q);
+      objectVelocity.set(q, qTip);
+      param.sync(st.u);
+      const speed = Math.hypot(dq[0], dq[1]);
+      speedPlot.setCursor(st.u, [speed]);
+      // The direction at u on the plotted (unwrapped) branch.
+      const k = Math.min(Math.floor(st.u), 1);
+      const m = Math.round((st.u - k) * (PLOT_PER_SEGMENT - 1));
+      directionPlot.setCursor(st.u, [angles[k * PLOT_PER_SEGMENT + m]]);
+      view.invalidate();
+    }
+    update(store.state);
+    scope.onDispose(
+      store.subscribe((st, prev) => {
+        update(st, prev);
+        ctx.changed();
+      }),
+    );
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        ...param.actions,
+        resetView: () => view.resetView(),
+        resetState: () => store.set(initial),
+      },
+      probe: () => ({
+        class: klass,
+        report: { c0: report.c0, g1: report.g1, c1: report.c1, c2: report.c2, jumps: { ...report.jumps } },
+        curves: Array.from(curveSamples),
+        comb: Array.from(comb),
+        speeds: Array.from(speeds),
+        angles: Array.from(angles),
+        object: [...q],
+        velocity: [...dq],
+      }),
+    };
+  },
+});
