@@ -14,14 +14,14 @@ export { lerp, cubicPoint, cubicDerivative, powerCoefficients, hermite, naturalC
 export type { NaturalCubic } from './cubic';
 export { bernstein, deCasteljau, deCasteljauInto, deCasteljauLevelStart, bezierPoint, bezierDerivative, splitBezier } from './bezier';
 export type { Spline } from './spline';
-export { hermiteSpline, bezierSpline, bSpline, catmullRom, catmullRomSequence, catmullRomTangents, naturalSpline } from './splines';
+export { hermiteSpline, bezierSpline, bezierSegments, bSpline, catmullRom, catmullRomSequence, catmullRomTangents, naturalSpline } from './splines';
 export type { BSplineOptions, CatmullRomEnds, CatmullRomOptions, CatmullRomSequence, NaturalSpline } from './splines';
 export { bSplineBasis } from './bspline-basis';
-export { continuity, continuityClass } from './continuity';
-export type { ContinuityClass, ContinuityReport } from './continuity';
+export { continuity, continuityClass, imposeContinuity } from './continuity';
+export type { ContinuityClass, ContinuityLevel, ContinuityReport } from './continuity';
 export { arcLength } from './arclength';
 export type { ArcLength } from './arclength';
-export { curvature, torsion, minimumSpeed } from './differential';
+export { curvature, curvatureVector, torsion, minimumSpeed } from './differential';
 export type { SlowestPoint } from './differential';
 export {
   frenetFrame,
@@ -40,6 +40,9 @@ export {
 } from './frames';
 export type { FrenetFrame, TransportStep } from './frames';
 export { ribbonInto, tubeInto, ribbonIndices, tubeIndices, MAX_TUBE_SIDES } from './sweep';
+export { curvatureCombInto } from './comb';
+export { conditionNumber } from './conditioning';
+export type { MatrixNorm } from './conditioning';
 export { nearestParameter } from './nearest';
 export { seededRandom } from './random';
 export { convexHull, insideConvex } from './hull';
