@@ -88,3 +88,10 @@ export type {
   TraversalOptions,
   Vec3,
 } from './scene-graph';
+export { linearSpline } from './linear-spline';
+export { MAX_SYSTEM_SIZE, factorLinearSystem, invertMatrix, residualInto, residualTolerance, solveInto, solveLinearSystem } from './linear-system';
+export type { LinearFactor, LinearSolution } from './linear-system';
+export { cubicConstraintRow, solveCubicConstraints } from './cubic-constraints';
+export type { CubicConstraint, CubicConstraintKind } from './cubic-constraints';
+export { EXPRESSION_LIMITS, expressionToTex, knownNames, parseExpression } from './expression';
+export type { ExprNode, ExpressionError, ExpressionErrorCode, FunctionName, ParseOptions, ParsedExpression } from './expression';
