@@ -4,6 +4,37 @@ import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import type { View } from './view';
 
+/** Beyond this a coordinate cannot be drawn usefully (Float32 positions; the shader's precision). */
+const DRAWABLE = 1e30;
+
+/**
+ * Write the segments of a polyline (`count` points, `dim` 2 or 3 per point in `src`) into `out` as
+ * (start xyz, end xyz) sextuples, leaving out every segment that touches an undrawable point — a
+ * coordinate that is NaN, ±Infinity or beyond ±1e30 — so a curve undefined somewhere is drawn with gaps
+ * and no NaN reaches the position buffer. Returns the number of segments written.
+ */
+export function writeSegmentsSkippingGaps(out: Float32Array, src: ArrayLike<number>, count: number, dim: 2 | 3): number {
+  let written = 0;
+  let prevOk = false;
+  for (let i = 0; i < count; i++) {
+    const a = i * dim;
+    const ok = Math.abs(src[a]) <= DRAWABLE && Math.abs(src[a + 1]) <= DRAWABLE && (dim === 2 || Math.abs(src[a + 2]) <= DRAWABLE);
+    if (ok && prevOk) {
+      const p = a - dim;
+      const o = written * 6;
+      out[o] = src[p];
+      out[o + 1] = src[p + 1];
+      out[o + 2] = dim === 3 ? src[p + 2] : 0;
+      out[o + 3] = src[a];
+      out[o + 4] = src[a + 1];
+      out[o + 5] = dim === 3 ? src[a + 2] : 0;
+      written++;
+    }
+    prevOk = ok;
+  }
+  return written;
+}
+
 export interface ThickLineOptions {
   readonly color: string;
   /** Width in CSS px, the same at any device pixel ratio. */
@@ -118,6 +149,19 @@ export class ThickLine {
     }
     this.geometry.instanceCount = Math.max(n - 1, 0);
     this.upload(Math.max(n - 1, 0));
+  }
+
+  /**
+   * Like setPoints, but a point that cannot be drawn (NaN, ±Infinity, beyond ±1e30) breaks the line:
+   * the segments touching it are left out (see writeSegmentsSkippingGaps). Returns the segments drawn.
+   */
+  setPointsWithGaps(src: ArrayLike<number>, count: number, dim: 2 | 3 = 2): number {
+    const n = Math.max(0, Math.floor(count));
+    if (n > this.room) this.grow(n);
+    const segments = writeSegmentsSkippingGaps(this.segments, src, n, dim);
+    this.geometry.instanceCount = segments;
+    this.upload(segments);
+    return segments;
   }
 
   /** Upload only the segments in use, not the whole capacity. */

@@ -19,7 +19,12 @@ export type Field =
       readonly digits?: number;
     }
   | { readonly kind: 'bool'; readonly default: boolean }
-  | { readonly kind: 'choice'; readonly values: readonly string[]; readonly default: string };
+  | { readonly kind: 'choice'; readonly values: readonly string[]; readonly default: string }
+  /**
+   * Free text of at most maxLength characters (no control characters), e.g. a typed formula. The codec
+   * checks only length and characters; what the text means (does it parse?) is the widget's to check.
+   */
+  | { readonly kind: 'text'; readonly default: string; readonly maxLength: number };
 
 export type Schema = Readonly<Record<string, Field>>;
 
@@ -40,6 +45,7 @@ export type NumberField = Extract<Field, { kind: 'number' }>;
 export type BoolField = Extract<Field, { kind: 'bool' }>;
 export type ChoiceField = Extract<Field, { kind: 'choice' }>;
 export type PointsField = Extract<Field, { kind: 'points' }>;
+export type TextField = Extract<Field, { kind: 'text' }>;
 
 export const vec2 = (x: number, y: number, range?: { min?: number; max?: number; digits?: number }): VecField => ({ kind: 'vec', dim: 2, default: [x, y], ...range });
 export const vec3 = (x: number, y: number, z: number, range?: { min?: number; max?: number; digits?: number }): VecField => ({ kind: 'vec', dim: 3, default: [x, y, z], ...range });
@@ -53,6 +59,11 @@ export const points2 = (list: readonly (readonly number[])[], options: PointsOpt
 export const points3 = (list: readonly (readonly number[])[], options: PointsOptions): PointsField => ({ kind: 'points', dim: 3, default: list, ...options });
 export const bool = (value: boolean): BoolField => ({ kind: 'bool', default: value });
 export const choice = (values: readonly string[], value: string): ChoiceField => ({ kind: 'choice', values, default: value });
+/** Free text (a formula, a label) of at most maxLength characters. */
+export const text = (value: string, maxLength: number): TextField => ({ kind: 'text', default: value, maxLength });
+
+/** Control characters (C0, DEL, C1): never part of a text field. */
+const CONTROL = /[\u0000-\u001f\u007f-\u009f]/;
 
 export function defaults<S extends Schema>(schema: S): StateOf<S> {
   const out: Record<string, unknown> = {};
@@ -125,6 +136,10 @@ function parseField(key: string, f: Field, raw: string): FieldParse {
     case 'choice':
       if (f.values.includes(raw)) return { ok: true, value: raw };
       return bad(`“${key}=${shown}” should be one of ${f.values.join(', ')}; using ${f.default}.`);
+    case 'text':
+      if (raw.length > f.maxLength) return bad(`“${key}=${shown}” is longer than ${f.maxLength} characters; using “${f.default}”.`);
+      if (CONTROL.test(raw)) return bad(`“${key}” contains control characters; using “${f.default}”.`);
+      return { ok: true, value: raw };
   }
 }
 
@@ -187,6 +202,7 @@ export function serializeState<S extends Schema>(schema: S, state: StateOf<S>): 
         out.push([key, v ? '1' : '0']);
         break;
       case 'choice':
+      case 'text':
         out.push([key, String(v)]);
         break;
     }

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { splitAlpha, writeFan } from '../../src/render/fill';
+import { writeSegmentsSkippingGaps } from '../../src/render/thick-line';
 
 describe('ConvexFill helpers', () => {
   it('splitAlpha separates the alpha of rgba() and leaves other colours alone', () => {
@@ -29,5 +30,23 @@ describe('ConvexFill helpers', () => {
     expect(Array.from(out)).toEqual([5, 5, 5, 5, 5, 5, 5, 5, 5]);
     expect(writeFan(out, [0, 0, 1, 1, 0, 2, 0, 1, 3], 3, 3)).toBe(3);
     expect(Array.from(out)).toEqual([0, 0, 1, 1, 0, 2, 0, 1, 3]);
+  });
+});
+
+describe('ThickLine gaps', () => {
+  it('writeSegmentsSkippingGaps leaves out every segment touching NaN, ±Infinity or a huge coordinate', () => {
+    const src = [0, 0, 1, 0, NaN, 5, 2, 0, 3, 1, Infinity, 0, 4, 4, 5, 5, 6, 1e31, 7, 7];
+    const out = new Float32Array(6 * 10).fill(-9);
+    // Points 0–1 drawn, 2 is NaN, 3–4 drawn, 5 is infinite, 6–7 drawn, 8 is huge, 9 alone.
+    expect(writeSegmentsSkippingGaps(out, src, 10, 2)).toBe(3);
+    expect(Array.from(out.subarray(0, 18))).toEqual([0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 1, 0, 4, 4, 0, 5, 5, 0]);
+    expect(out[18]).toBe(-9);
+    expect(Array.from(out.subarray(0, 18)).every(Number.isFinite)).toBe(true);
+  });
+
+  it('keeps z of 3D input and writes a whole polyline when every point is finite', () => {
+    const out = new Float32Array(12);
+    expect(writeSegmentsSkippingGaps(out, [0, 0, 1, 1, 1, 2, 2, 2, 3], 3, 3)).toBe(2);
+    expect(Array.from(out)).toEqual([0, 0, 1, 1, 1, 2, 1, 1, 2, 2, 2, 3]);
   });
 });

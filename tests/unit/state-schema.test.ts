@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { prop } from './property';
-import { bool, choice, defaults, num, parseState, serializeState, vec2 } from '../../src/widgets/schema';
+import { bool, choice, defaults, num, parseState, serializeState, text, vec2 } from '../../src/widgets/schema';
 
 const schema = {
   p0: vec2(-4, -1.5, { min: -50, max: 50 }),
@@ -56,4 +56,20 @@ describe('URL state codec', () => {
       expect(back.state.bezier).toBe(b);
     },
   );
+
+  it('text fields keep any printable text, through a real URL, and refuse long text and control characters', () => {
+    const formula = { x: text('cos(t)', 40) };
+    for (const value of ['0.15 t cos(t) + 2^-t', 'a&b=c#d?e%f+g', 'π × t ÷ 2 − 1', '']) {
+      const url = new URLSearchParams(serializeState(formula, { x: value }));
+      const back = parseState(formula, (k) => new URLSearchParams(url.toString()).get(k));
+      expect(back.problems).toEqual([]);
+      expect(back.state.x).toBe(value);
+    }
+    const long = parseState(formula, from({ x: 'x'.repeat(41) }));
+    expect(long.state.x).toBe('cos(t)');
+    expect(long.problems[0]).toContain('longer than 40');
+    const control = parseState(formula, from({ x: 'cos(t)\u0000' }));
+    expect(control.state.x).toBe('cos(t)');
+    expect(control.problems[0]).toContain('control characters');
+  });
 });
