@@ -191,7 +191,8 @@ export class Plot {
   setSeriesVisible(i: number, visible: boolean): void {
     this.lines[i].style.display = visible ? '' : 'none';
     this.dots[i].style.visibility = visible ? '' : 'hidden';
-    if (this.items[i]) this.items[i].hidden = !visible;
+    // style.display, not `hidden`: the legend items are inline-flex, which would override [hidden].
+    if (this.items[i]) this.items[i].style.display = visible ? '' : 'none';
   }
 
   /** Vertical marker lines at these x values (key frames, knots, joints). */
