@@ -10,6 +10,7 @@ import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
 import { STRINGS as SCENE_GRAPH } from './scene-graph/strings';
 import { STRINGS as LINEAR } from './linear/strings';
+import { STRINGS as PARAMETRIC } from './parametric/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
 
@@ -51,6 +52,7 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'arm', chapter: 'hierarchy', strings: ARM, load: lazy(() => import('./arm/index')) },
   { id: 'scene-graph', chapter: 'scene-graph', strings: SCENE_GRAPH, load: lazy(() => import('./scene-graph/index')) },
   { id: 'linear', chapter: 'keyframing', strings: LINEAR, load: lazy(() => import('./linear/index')) },
+  { id: 'parametric', chapter: 'parametric', strings: PARAMETRIC, load: lazy(() => import('./parametric/index')) },
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
   { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },
