@@ -7,6 +7,7 @@ import { STRINGS as BEZIER } from './bezier/strings';
 import { STRINGS as BSPLINE } from './bspline/strings';
 import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
 import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
+import { STRINGS as CUBIC } from './cubic/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
 import { STRINGS as SCENE_GRAPH } from './scene-graph/strings';
 import { STRINGS as LINEAR } from './linear/strings';
@@ -53,6 +54,7 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'scene-graph', chapter: 'scene-graph', strings: SCENE_GRAPH, load: lazy(() => import('./scene-graph/index')) },
   { id: 'linear', chapter: 'keyframing', strings: LINEAR, load: lazy(() => import('./linear/index')) },
   { id: 'parametric', chapter: 'parametric', strings: PARAMETRIC, load: lazy(() => import('./parametric/index')) },
+  { id: 'cubic', chapter: 'cubic', strings: CUBIC, load: lazy(() => import('./cubic/index')) },
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
   { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
   { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },
