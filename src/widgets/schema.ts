@@ -138,7 +138,7 @@ function parseField(key: string, f: Field, raw: string): FieldParse {
       return bad(`“${key}=${shown}” should be one of ${f.values.join(', ')}; using ${f.default}.`);
     case 'text':
       if (raw.length > f.maxLength) return bad(`“${key}=${shown}” is longer than ${f.maxLength} characters; using “${f.default}”.`);
-      if (CONTROL.test(raw)) return bad(`“${key}” contains control characters; using “${f.default}”.`);
+      if (CONTROL.test(raw)) return bad(`“${key}=${shown.replace(/[\u0000-\u001f\u007f-\u009f]/g, '\uFFFD')}” contains control characters; using “${f.default}”.`);
       return { ok: true, value: raw };
   }
 }

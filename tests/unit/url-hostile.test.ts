@@ -33,7 +33,7 @@ const HOSTILE = [
 ];
 
 function satisfies(f: Field, v: unknown): boolean {
-  const inRange = (x: number) => Number.isFinite(x) && (f.kind === 'bool' || f.kind === 'choice' || ((f.min === undefined || x >= f.min) && (f.max === undefined || x <= f.max)));
+  const inRange = (x: number) => Number.isFinite(x) && (f.kind === 'bool' || f.kind === 'choice' || f.kind === 'text' || ((f.min === undefined || x >= f.min) && (f.max === undefined || x <= f.max)));
   switch (f.kind) {
     case 'vec':
       return Array.isArray(v) && v.length === f.dim && v.every((x) => typeof x === 'number' && inRange(x));
@@ -45,6 +45,9 @@ function satisfies(f: Field, v: unknown): boolean {
       return typeof v === 'boolean';
     case 'choice':
       return typeof v === 'string' && f.values.includes(v);
+    case 'text':
+      // At most maxLength characters, none of them a control character (C0, DEL, C1).
+      return typeof v === 'string' && v.length <= f.maxLength && ![...v].some((c) => c.charCodeAt(0) < 0x20 || (c.charCodeAt(0) >= 0x7f && c.charCodeAt(0) <= 0x9f));
   }
 }
 
