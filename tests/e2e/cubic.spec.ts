@@ -158,6 +158,8 @@ test.describe('cubic widget (embed mode)', () => {
     const section = page.locator('section.ib-chapter#ch-cubic section.ib-widget-section#cubic');
     await expect(section.locator('> h3')).toHaveText('Cubic curves: four constraints determine a cubic');
     await section.scrollIntoViewIfNeeded();
+    // The page mounts widgets as they scroll into view: on a busy machine that can take longer than an expect.
+    await expect(section.locator('.ib-view-host').first()).toBeVisible({ timeout: 60_000 });
     await waitForWidget(page, 'cubic');
     expect((await probe(page)).rank).toBe(2);
     expect(problems).toEqual([]);

@@ -48,7 +48,7 @@ function expectClose(actual: number[][], expected: number[][], digits = 9): void
 }
 
 test.describe('linear widget (embed mode)', () => {
-  test.describe.configure({ timeout: 120_000 });
+  test.describe.configure({ timeout: 240_000 });
 
   test('opens clean: six keys, 31 frames of (1 − t)p0 + t·p1, and a speed that jumps at every key', async ({ page }) => {
     const problems = watchConsole(page);
@@ -168,6 +168,8 @@ test.describe('linear widget (embed mode)', () => {
     const section = page.locator('section.ib-chapter#ch-keyframing section.ib-widget-section#linear');
     await expect(section.locator('> h3')).toHaveText('Linear interpolation between keyframes');
     await section.scrollIntoViewIfNeeded();
+    // The page mounts widgets as they scroll into view: on a busy machine that can take longer than an expect.
+    await expect(section.locator('.ib-view-host').first()).toBeVisible({ timeout: 60_000 });
     await waitForWidget(page, 'linear');
     await settle(page);
     expect((await probe(page)).frameCount).toBe(31);

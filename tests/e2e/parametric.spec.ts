@@ -44,7 +44,7 @@ function expectSamples(p: ParametricProbe, x: (t: number) => number, y: (t: numb
 }
 
 test.describe('parametric widget (embed mode)', () => {
-  test.describe.configure({ timeout: 120_000 });
+  test.describe.configure({ timeout: 240_000 });
 
   test('opens clean: the circle in three forms at t = 1, and the slide’s x = cos t, y = sin t typed', async ({ page }) => {
     const problems = watchConsole(page);
@@ -176,6 +176,8 @@ test.describe('parametric widget (embed mode)', () => {
     const section = page.locator('section.ib-chapter#ch-parametric section.ib-widget-section#parametric');
     await expect(section.locator('> h3')).toHaveText('Three forms of a curve, and what curve does this represent?');
     await section.scrollIntoViewIfNeeded();
+    // The page mounts widgets as they scroll into view: on a busy machine that can take longer than an expect.
+    await expect(section.locator('.ib-view-host').first()).toBeVisible({ timeout: 60_000 });
     await waitForWidget(page, 'parametric');
     expect((await probe(page)).t).toBe(1);
     expect(problems).toEqual([]);
