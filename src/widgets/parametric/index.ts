@@ -384,7 +384,17 @@ export default defineWidget({
     let gaps = 0;
     const customQ = [0, 0];
     function update(st: ParametricState, prev?: ParametricState): void {
-      // The circle in three forms at t.
+      // Only the parts whose inputs changed are redrawn (a drag of the probe touches the implicit view alone).
+      const circleChanged = !prev || prev.t !== st.t;
+      const probeChanged = !prev || prev.probe !== st.probe;
+      const textChanged = !prev || prev.x !== st.x || prev.y !== st.y || prev.from !== st.from || prev.to !== st.to;
+      if (circleChanged) updateCircle(st);
+      if (probeChanged) updateProbe(st);
+      if (textChanged || prev.u !== st.u) updateCustom(st, textChanged);
+      param.sync(st.t);
+    }
+    /** The circle in three forms at t. */
+    function updateCircle(st: ParametricState): void {
       q[0] = Math.cos(st.t);
       q[1] = Math.sin(st.t);
       parametricFormula.set('t', st.t);
@@ -407,17 +417,22 @@ export default defineWidget({
       const atVertical = Math.abs(q[1]) < VERTICAL;
       if (atVertical) explicitFormula.setText('slope', '∞');
       else explicitFormula.set('slope', -q[0] / q[1]);
-      setRichText(explicitNote, atVertical ? `${s.verticalNow} ${s.vertical}` : s.vertical);
-
+      setRichText(explicitNote, atVertical ? verticalNowText : s.vertical);
+      explicitView.invalidate();
+      parametricView.invalidate();
+    }
+    function updateProbe(st: ParametricState): void {
       const [px, py] = st.probe;
       const fv = f(px, py);
       implicitFormula.set('px2', px);
       implicitFormula.set('py2', py);
       implicitFormula.set('f', fv);
       setRichText(implicitNote, Math.abs(fv) < 5e-3 ? s.onCurve : fv < 0 ? s.inside : s.outside);
-
+      implicitView.invalidate();
+    }
+    function updateCustom(st: ParametricState, textChanged: boolean): void {
       // The typed curve, resampled only when its text changes.
-      if (!prev || prev.x !== st.x || prev.y !== st.y || prev.from !== st.from || prev.to !== st.to) {
+      if (textChanged) {
         const c = check(st);
         if (c.curve) curve = c.curve;
         gaps = sample(curve, samples);
@@ -446,9 +461,9 @@ export default defineWidget({
       }
       customFormula.set('t', st.u);
       customParam.sync(st.u);
-      param.sync(st.t);
-      for (const v of [explicitView, implicitView, parametricView, customView]) v.invalidate();
+      customView.invalidate();
     }
+    const verticalNowText = `${s.verticalNow} ${s.vertical}`;
     update(store.state);
     scope.onDispose(
       store.subscribe((st, prev) => {
