@@ -9,6 +9,7 @@ import { STRINGS as BSPLINE } from './bspline/strings';
 import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
 import { STRINGS as CONTINUITY } from './continuity/strings';
 import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
+import { STRINGS as CUBIC } from './cubic/strings';
 import { STRINGS as HERMITE } from './hermite/strings';
 import { STRINGS as ROBOT_HAMMER } from './robot-hammer/strings';
 import { STRINGS as KEYFRAMES } from './keyframes/strings';
@@ -18,6 +19,8 @@ import { STRINGS as FRENET } from './frenet/strings';
 import { STRINGS as PARALLEL_TRANSPORT } from './parallel-transport/strings';
 import { STRINGS as RIBBON } from './ribbon/strings';
 import { STRINGS as TRANSFORMS } from './transforms/strings';
+import { STRINGS as LINEAR } from './linear/strings';
+import { STRINGS as PARAMETRIC } from './parametric/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
 
@@ -61,6 +64,9 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'arm', chapter: 'hierarchy', strings: ARM, load: lazy(() => import('./arm/index')) },
   { id: 'scene-graph', chapter: 'scene-graph', strings: SCENE_GRAPH, load: lazy(() => import('./scene-graph/index')) },
   { id: 'keyframes', chapter: 'keyframing', strings: KEYFRAMES, load: lazy(() => import('./keyframes/index')) },
+  { id: 'linear', chapter: 'keyframing', strings: LINEAR, load: lazy(() => import('./linear/index')) },
+  { id: 'parametric', chapter: 'parametric', strings: PARAMETRIC, load: lazy(() => import('./parametric/index')) },
+  { id: 'cubic', chapter: 'cubic', strings: CUBIC, load: lazy(() => import('./cubic/index')) },
   { id: 'natural-cubic', chapter: 'cubic', strings: NATURAL_CUBIC, load: lazy(() => import('./natural-cubic/index')) },
   { id: 'continuity', chapter: 'continuity', strings: CONTINUITY, load: lazy(() => import('./continuity/index')) },
   { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },

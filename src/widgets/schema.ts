@@ -28,6 +28,11 @@ export type Field =
       readonly minCount: number;
       readonly maxCount: number;
     }
+  /**
+   * Free text of at most maxLength characters (no control characters), e.g. a typed formula. The codec
+   * checks only length and characters; what the text means (does it parse?) is the widget's to check.
+   */
+  | { readonly kind: 'text'; readonly default: string; readonly maxLength: number }
   | CodedField<any>;
 
 /**
@@ -68,6 +73,7 @@ export type BoolField = Extract<Field, { kind: 'bool' }>;
 export type ChoiceField = Extract<Field, { kind: 'choice' }>;
 export type PointsField = Extract<Field, { kind: 'points' }>;
 export type ChoicesField = Extract<Field, { kind: 'choices' }>;
+export type TextField = Extract<Field, { kind: 'text' }>;
 
 export const vec2 = (x: number, y: number, range?: { min?: number; max?: number; digits?: number }): VecField => ({ kind: 'vec', dim: 2, default: [x, y], ...range });
 export const vec3 = (x: number, y: number, z: number, range?: { min?: number; max?: number; digits?: number }): VecField => ({ kind: 'vec', dim: 3, default: [x, y, z], ...range });
@@ -90,6 +96,11 @@ export const choices = (values: readonly string[], list: readonly string[], opti
   default: list,
   ...options,
 });
+/** Free text (a formula, a label) of at most maxLength characters. */
+export const text = (value: string, maxLength: number): TextField => ({ kind: 'text', default: value, maxLength });
+
+/** Control characters (C0, DEL, C1): never part of a text field. */
+const CONTROL = /[\u0000-\u001f\u007f-\u009f]/;
 
 export function defaults<S extends Schema>(schema: S): StateOf<S> {
   const out: Record<string, unknown> = {};
@@ -177,6 +188,10 @@ function parseField(key: string, f: Field, raw: string): FieldParse {
       if ('value' in r) return { ok: true, value: r.value };
       return bad(`“${key}=${shown}”: ${r.problem}; using ${f.fallback}.`);
     }
+    case 'text':
+      if (raw.length > f.maxLength) return bad(`“${key}=${shown}” is longer than ${f.maxLength} characters; using “${f.default}”.`);
+      if (CONTROL.test(raw)) return bad(`“${key}=${shown.replace(/[\u0000-\u001f\u007f-\u009f]/g, '\uFFFD')}” contains control characters; using “${f.default}”.`);
+      return { ok: true, value: raw };
   }
 }
 
@@ -239,6 +254,7 @@ export function serializeState<S extends Schema>(schema: S, state: StateOf<S>): 
         out.push([key, v ? '1' : '0']);
         break;
       case 'choice':
+      case 'text':
         out.push([key, String(v)]);
         break;
       case 'choices':

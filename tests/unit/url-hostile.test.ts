@@ -33,7 +33,7 @@ const HOSTILE = [
 ];
 
 function satisfies(f: Field, v: unknown): boolean {
-  const inRange = (x: number) => Number.isFinite(x) && (f.kind === 'bool' || f.kind === 'choice' || f.kind === 'choices' || f.kind === 'coded' || ((f.min === undefined || x >= f.min) && (f.max === undefined || x <= f.max)));
+  const inRange = (x: number) => Number.isFinite(x) && (f.kind === 'bool' || f.kind === 'choice' || f.kind === 'choices' || f.kind === 'coded' || f.kind === 'text' || ((f.min === undefined || x >= f.min) && (f.max === undefined || x <= f.max)));
   switch (f.kind) {
     case 'vec':
       return Array.isArray(v) && v.length === f.dim && v.every((x) => typeof x === 'number' && inRange(x));
@@ -52,6 +52,9 @@ function satisfies(f: Field, v: unknown): boolean {
       const again = f.parse(f.format(v));
       return 'value' in again && f.format(again.value) === f.format(v);
     }
+    case 'text':
+      // At most maxLength characters, none of them a control character (C0, DEL, C1).
+      return typeof v === 'string' && v.length <= f.maxLength && ![...v].some((c) => c.charCodeAt(0) < 0x20 || (c.charCodeAt(0) >= 0x7f && c.charCodeAt(0) <= 0x9f));
   }
 }
 
