@@ -1,6 +1,5 @@
 import './widget-bar.css';
 import type { Stage } from '../render/stage';
-import { renderViewPixels, viewToSvg } from '../render/snapshot';
 import type { View } from '../render/view';
 
 /**
@@ -55,6 +54,8 @@ const FONT = "'DejaVu Sans', Arial, sans-serif";
 export async function viewPng(stage: Stage, view: View): Promise<Blob> {
   const renderer = stage.renderer;
   if (!renderer) throw new Error('WebGL is not available');
+  // The exporters load on first use: they are not part of what a page needs to start.
+  const { renderViewPixels } = await import('../render/snapshot');
   const { width, height, data } = renderViewPixels(renderer, view, EXPORT_SCALE);
   const canvas = document.createElement('canvas');
   canvas.width = width;
@@ -74,7 +75,8 @@ export async function viewPng(stage: Stage, view: View): Promise<Blob> {
 const escapeXml = (s: string) => s.replace(/[<>&"]/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;' })[c]!);
 
 /** A 2D view as a standalone SVG document, with its ticks and labels as text. */
-export function viewSvg(view: View): string {
+export async function viewSvg(view: View): Promise<string> {
+  const { viewToSvg } = await import('../render/snapshot');
   const texts = overlayTexts(view)
     .map((t) => `<text x="${t.x.toFixed(1)}" y="${(t.y + t.height / 2).toFixed(1)}" dominant-baseline="central" fill="${t.color}" font-family="${FONT.replace(/"/g, '')}" font-size="${t.fontSize}" font-style="${t.fontStyle}" font-weight="${t.fontWeight}">${escapeXml(t.text)}</text>`)
     .join('');

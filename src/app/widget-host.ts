@@ -5,7 +5,7 @@ import { titleOf, type WidgetEntry } from '../widgets/registry';
 import type { WidgetInstance, WidgetModule } from '../widgets/types';
 import type { Lang } from '../ui/i18n';
 import type { ActionName } from '../ui/shortcuts';
-import { seededRandom } from '../core';
+import { seededRandom } from '../core/random';
 import { parsePatch, parseState, serializeState, type Schema } from '../widgets/schema';
 import { APP_STRINGS } from './strings';
 import { embedUrl, PAGE_PARAMS, paramNames, readParam, writeWidgetParams } from './url';
@@ -374,9 +374,14 @@ export class WidgetHost {
     }
   }
 
-  private exportSvg(): void {
+  private async exportSvg(): Promise<void> {
     const view = figureView(this.options.stage, this.body, '2d');
-    if (view) download(`${this.entry.id}.svg`, new Blob([viewSvg(view)], { type: 'image/svg+xml' }));
+    if (!view) return;
+    try {
+      download(`${this.entry.id}.svg`, new Blob([await viewSvg(view)], { type: 'image/svg+xml' }));
+    } catch (err) {
+      this.showProblems([fill(this.s.exportFailed, { message: err instanceof Error ? err.message : String(err) })], 'widget');
+    }
   }
 
   private async toggleFullscreen(): Promise<void> {

@@ -1,26 +1,6 @@
 import type { Lang, StringTable } from '../ui/i18n';
 import type { ChapterId } from './chapters';
-import { STRINGS as ARM } from './arm/strings';
-import { STRINGS as FIXTURE_3D } from './fixture-3d/strings';
-import { STRINGS as FIXTURE_PARTS } from './fixture-parts/strings';
-import { STRINGS as FIXTURE_FAIL } from './fixture-fail/strings';
-import { STRINGS as BEZIER } from './bezier/strings';
-import { STRINGS as BSPLINE } from './bspline/strings';
-import { STRINGS as CATMULL_ROM } from './catmull-rom/strings';
-import { STRINGS as CONTINUITY } from './continuity/strings';
-import { STRINGS as CUBIC_COMPARE } from './cubic-compare/strings';
-import { STRINGS as CUBIC } from './cubic/strings';
-import { STRINGS as HERMITE } from './hermite/strings';
-import { STRINGS as ROBOT_HAMMER } from './robot-hammer/strings';
-import { STRINGS as KEYFRAMES } from './keyframes/strings';
-import { STRINGS as NATURAL_CUBIC } from './natural-cubic/strings';
-import { STRINGS as SCENE_GRAPH } from './scene-graph/strings';
-import { STRINGS as FRENET } from './frenet/strings';
-import { STRINGS as PARALLEL_TRANSPORT } from './parallel-transport/strings';
-import { STRINGS as RIBBON } from './ribbon/strings';
-import { STRINGS as TRANSFORMS } from './transforms/strings';
-import { STRINGS as LINEAR } from './linear/strings';
-import { STRINGS as PARAMETRIC } from './parametric/strings';
+import { ENTRY_STRINGS } from './entry-strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
 
@@ -59,27 +39,27 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
 
 /** Every widget, in lecture order. Each loader is its own code chunk. */
 const ALL: readonly WidgetEntry[] = [
-  { id: 'transforms', chapter: 'modeling', strings: TRANSFORMS, load: lazy(() => import('./transforms/index')) },
-  { id: 'robot-hammer', chapter: 'model-world', strings: ROBOT_HAMMER, load: lazy(() => import('./robot-hammer/index')) },
-  { id: 'arm', chapter: 'hierarchy', strings: ARM, load: lazy(() => import('./arm/index')) },
-  { id: 'scene-graph', chapter: 'scene-graph', strings: SCENE_GRAPH, load: lazy(() => import('./scene-graph/index')) },
-  { id: 'keyframes', chapter: 'keyframing', strings: KEYFRAMES, load: lazy(() => import('./keyframes/index')) },
-  { id: 'linear', chapter: 'keyframing', strings: LINEAR, load: lazy(() => import('./linear/index')) },
-  { id: 'parametric', chapter: 'parametric', strings: PARAMETRIC, load: lazy(() => import('./parametric/index')) },
-  { id: 'cubic', chapter: 'cubic', strings: CUBIC, load: lazy(() => import('./cubic/index')) },
-  { id: 'natural-cubic', chapter: 'cubic', strings: NATURAL_CUBIC, load: lazy(() => import('./natural-cubic/index')) },
-  { id: 'continuity', chapter: 'continuity', strings: CONTINUITY, load: lazy(() => import('./continuity/index')) },
-  { id: 'hermite', chapter: 'hermite', strings: HERMITE, load: lazy(() => import('./hermite/index')) },
-  { id: 'bezier', chapter: 'bezier', strings: BEZIER, load: lazy(() => import('./bezier/index')) },
-  { id: 'bspline', chapter: 'bspline', strings: BSPLINE, load: lazy(() => import('./bspline/index')) },
-  { id: 'catmull-rom', chapter: 'catmull-rom', strings: CATMULL_ROM, load: lazy(() => import('./catmull-rom/index')) },
-  { id: 'cubic-compare', chapter: 'cubic-compare', strings: CUBIC_COMPARE, load: lazy(() => import('./cubic-compare/index')) },
-  { id: 'frenet', chapter: 'framing', strings: FRENET, load: lazy(() => import('./frenet/index')) },
-  { id: 'parallel-transport', chapter: 'framing', strings: PARALLEL_TRANSPORT, load: lazy(() => import('./parallel-transport/index')) },
-  { id: 'ribbon', chapter: 'framing', strings: RIBBON, load: lazy(() => import('./ribbon/index')) },
-  { id: 'fixture-3d', chapter: 'surfaces', strings: FIXTURE_3D, load: lazy(() => import('./fixture-3d/index')), testOnly: true },
-  { id: 'fixture-fail', chapter: 'hierarchy', strings: FIXTURE_FAIL, load: lazy(() => import('./fixture-fail/index')), testOnly: true },
-  { id: 'fixture-parts', chapter: 'bezier', strings: FIXTURE_PARTS, load: lazy(() => import('./fixture-parts/index')), testOnly: true },
+  { id: 'transforms', chapter: 'modeling', strings: ENTRY_STRINGS['transforms'], load: lazy(() => import('./transforms/index')) },
+  { id: 'robot-hammer', chapter: 'model-world', strings: ENTRY_STRINGS['robot-hammer'], load: lazy(() => import('./robot-hammer/index')) },
+  { id: 'arm', chapter: 'hierarchy', strings: ENTRY_STRINGS['arm'], load: lazy(() => import('./arm/index')) },
+  { id: 'scene-graph', chapter: 'scene-graph', strings: ENTRY_STRINGS['scene-graph'], load: lazy(() => import('./scene-graph/index')) },
+  { id: 'keyframes', chapter: 'keyframing', strings: ENTRY_STRINGS['keyframes'], load: lazy(() => import('./keyframes/index')) },
+  { id: 'linear', chapter: 'keyframing', strings: ENTRY_STRINGS['linear'], load: lazy(() => import('./linear/index')) },
+  { id: 'parametric', chapter: 'parametric', strings: ENTRY_STRINGS['parametric'], load: lazy(() => import('./parametric/index')) },
+  { id: 'cubic', chapter: 'cubic', strings: ENTRY_STRINGS['cubic'], load: lazy(() => import('./cubic/index')) },
+  { id: 'natural-cubic', chapter: 'cubic', strings: ENTRY_STRINGS['natural-cubic'], load: lazy(() => import('./natural-cubic/index')) },
+  { id: 'continuity', chapter: 'continuity', strings: ENTRY_STRINGS['continuity'], load: lazy(() => import('./continuity/index')) },
+  { id: 'hermite', chapter: 'hermite', strings: ENTRY_STRINGS['hermite'], load: lazy(() => import('./hermite/index')) },
+  { id: 'bezier', chapter: 'bezier', strings: ENTRY_STRINGS['bezier'], load: lazy(() => import('./bezier/index')) },
+  { id: 'bspline', chapter: 'bspline', strings: ENTRY_STRINGS['bspline'], load: lazy(() => import('./bspline/index')) },
+  { id: 'catmull-rom', chapter: 'catmull-rom', strings: ENTRY_STRINGS['catmull-rom'], load: lazy(() => import('./catmull-rom/index')) },
+  { id: 'cubic-compare', chapter: 'cubic-compare', strings: ENTRY_STRINGS['cubic-compare'], load: lazy(() => import('./cubic-compare/index')) },
+  { id: 'frenet', chapter: 'framing', strings: ENTRY_STRINGS['frenet'], load: lazy(() => import('./frenet/index')) },
+  { id: 'parallel-transport', chapter: 'framing', strings: ENTRY_STRINGS['parallel-transport'], load: lazy(() => import('./parallel-transport/index')) },
+  { id: 'ribbon', chapter: 'framing', strings: ENTRY_STRINGS['ribbon'], load: lazy(() => import('./ribbon/index')) },
+  { id: 'fixture-3d', chapter: 'surfaces', strings: ENTRY_STRINGS['fixture-3d'], load: lazy(() => import('./fixture-3d/index')), testOnly: true },
+  { id: 'fixture-fail', chapter: 'hierarchy', strings: ENTRY_STRINGS['fixture-fail'], load: lazy(() => import('./fixture-fail/index')), testOnly: true },
+  { id: 'fixture-parts', chapter: 'bezier', strings: ENTRY_STRINGS['fixture-parts'], load: lazy(() => import('./fixture-parts/index')), testOnly: true },
 ];
 
 /** The widgets of this page: test-only fixtures appear in test mode only. */

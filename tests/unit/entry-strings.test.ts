@@ -1,0 +1,27 @@
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { entryStringsSource, ENTRY_KEYS } from '../../scripts/entry-strings';
+import { ENTRY_STRINGS } from '../../src/widgets/entry-strings';
+import { widgets } from '../../src/widgets/registry';
+
+// The registry's four strings per widget are generated from each widget's own table (so the page entry
+// does not carry every widget's full strings): the generated file must be current.
+describe('entry strings', () => {
+  const dir = resolve(__dirname, '../../src/widgets');
+  it('src/widgets/entry-strings.ts is what `npm run gen:entry-strings` writes now', async () => {
+    expect(readFileSync(resolve(dir, 'entry-strings.ts'), 'utf8')).toBe(await entryStringsSource(dir));
+  });
+  it('every registered widget has its four strings in both languages, equal to its own table', async () => {
+    for (const w of widgets(true)) {
+      const own = ((await import(`../../src/widgets/${w.id}/strings.ts`)) as { STRINGS: Record<string, Record<string, string>> }).STRINGS;
+      for (const lang of ['en', 'pl'] as const) {
+        for (const k of ENTRY_KEYS) {
+          expect(w.strings[lang][k], `${w.id} ${lang} ${k}`).toBe(own[lang][k]);
+          expect(w.strings[lang][k].length, `${w.id} ${lang} ${k}`).toBeGreaterThan(3);
+        }
+      }
+      expect(ENTRY_STRINGS).toHaveProperty(w.id);
+    }
+  });
+});
