@@ -169,6 +169,11 @@ export class Plot {
 
   /** Change the axes' ranges (redraws axes, series and cursor). */
   setDomain(xDomain: readonly [number, number] | null, yDomain: readonly [number, number] | null): void {
+    // A range computed from degenerate input (coincident keys: an infinite speed) keeps the last good one:
+    // an SVG coordinate must stay finite.
+    const usable = (d: readonly [number, number] | null) => (d && Number.isFinite(d[0]) && Number.isFinite(d[1]) ? d : null);
+    xDomain = usable(xDomain);
+    yDomain = usable(yDomain);
     const same = (!xDomain || (xDomain[0] === this.xDomain[0] && xDomain[1] === this.xDomain[1])) && (!yDomain || (yDomain[0] === this.yDomain[0] && yDomain[1] === this.yDomain[1]));
     if (same) return;
     if (xDomain) this.xDomain = [xDomain[0], xDomain[1]];

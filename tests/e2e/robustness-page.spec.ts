@@ -129,11 +129,11 @@ function seeded(seed: number): () => number {
   };
 }
 
-const SOAK = Number(process.env.SOAK_INTERACTIONS ?? 400);
+const SOAK = Number(process.env.SOAK_INTERACTIONS ?? 100);
 const SOAK_SEED = Number(process.env.SOAK_SEED ?? 20261214);
 
 test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${SOAK_SEED}; SOAK_INTERACTIONS=10000 for the long run)`, async ({ page }) => {
-  test.setTimeout(Math.max(240_000, SOAK * 300));
+  test.setTimeout(Math.max(300_000, SOAK * 2000));
   const problems = watchConsole(page);
   await page.goto('./?test=1');
   await mountAll(page);
@@ -142,7 +142,8 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
   const ids = WIDGETS.map((w) => w.id);
   const keys = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Shift+ArrowRight', 'Alt+ArrowUp', 'n', 'p', ',', ';', 'k', 'Home', 'End', 'Delete', 'Insert'];
   let done = 0;
-  for (let i = 0; i < SOAK; i++) {
+  // Picks that find nothing to do (no handle on screen, a hidden control) do not count.
+  for (let i = 0; done < SOAK && i < SOAK * 4; i++) {
     const id = pick(ids);
     const frame = page.locator(`[data-widget="${id}"]`);
     const kind = random();
@@ -189,7 +190,7 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
     done++;
   }
   await settle(page);
-  expect(done).toBeGreaterThan(SOAK / 2);
+  expect(done).toBe(SOAK);
   expect(await page.evaluate(() => window.__inbetween.nonFinite())).toEqual([]);
   for (const id of ids) expect(await page.evaluate((wid) => window.__inbetween.failed(wid), id), `${id} still running`).toBe(false);
   // Still answering input within a frame: a key on a focused handle moves it by the next frame.

@@ -275,7 +275,7 @@ export default defineWidget({
 
     return {
       getState: () => store.state,
-      setState: (patch) => store.set(patch),
+      setState: (patch) => store.set(editor.acceptPatch(patch)),
       actions: {
         ...param.actions,
         resetView: () => view.resetView(),

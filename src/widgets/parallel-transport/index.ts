@@ -397,7 +397,7 @@ export default defineWidget({
 
     return {
       getState: () => store.state,
-      setState: (patch) => store.set(patch),
+      setState: (patch) => store.set(editor.acceptPatch(patch)),
       // The player is rebuilt when N changes: the actions go to the current one.
       actions: {
         next: () => player?.next(),

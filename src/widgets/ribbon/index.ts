@@ -470,7 +470,7 @@ export default defineWidget({
     const triple = (b: Float64Array, i: number) => [b[3 * i], b[3 * i + 1], b[3 * i + 2]].map((x) => Math.round(x * 1e6) / 1e6);
     return {
       getState: () => store.state,
-      setState: (patch) => store.set(patch),
+      setState: (patch) => store.set(editor.acceptPatch(patch)),
       actions: {
         ...param.actions,
         resetView: () => view.resetView(),
