@@ -3,6 +3,7 @@ import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { seededRandom } from '../../src/core/random';
 import { WIDGETS } from '../../src/widgets/registry';
 import { differingPixels, settle, waitForWidget, watchConsole } from './helpers';
 
@@ -117,18 +118,6 @@ test('the lecture page draws the same picture after its WebGL context is lost an
   expect(problems.filter((p) => !/CONTEXT_LOST_WEBGL|context lost/i.test(p))).toEqual([]);
 });
 
-/** mulberry32: a small seeded generator, so a failing soak can be replayed with its seed. */
-function seeded(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 const SOAK = Number(process.env.SOAK_INTERACTIONS ?? 100);
 const SOAK_SEED = Number(process.env.SOAK_SEED ?? 20261214);
 
@@ -137,7 +126,8 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
   const problems = watchConsole(page);
   await page.goto('./?test=1');
   await mountAll(page);
-  const random = seeded(SOAK_SEED);
+  // The core's seeded generator, so a failing soak can be replayed with its seed.
+  const random = seededRandom(SOAK_SEED);
   const pick = <T,>(list: readonly T[]): T => list[Math.floor(random() * list.length)];
   const ids = WIDGETS.map((w) => w.id);
   const keys = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Shift+ArrowRight', 'Alt+ArrowUp', 'n', 'p', ',', ';', 'k', 'Home', 'End', 'Delete', 'Insert'];
