@@ -123,8 +123,10 @@ export class Arrow {
     color: string,
     width: number,
     private readonly headPx = 13,
+    /** onTop: the shaft is not hidden by nearer surfaces either (the head never is), e.g. a derivative that points into a surface. */
+    options: { readonly onTop?: boolean } = {},
   ) {
-    this.shaft = new ThickLine(view, 2, { color, width, renderOrder: 5 });
+    this.shaft = new ThickLine(view, 2, { color, width, renderOrder: options.onTop ? 7 : 5, depthTest: !options.onTop });
     const geometry = new BufferGeometry();
     geometry.setAttribute('position', new BufferAttribute(this.headPositions, 3));
     this.head = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(color), depthTest: false, side: DoubleSide }));

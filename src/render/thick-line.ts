@@ -42,6 +42,8 @@ export interface ThickLineOptions {
   readonly opacity?: number;
   /** Draw order among transparent/overlapping objects (higher is on top). */
   readonly renderOrder?: number;
+  /** Hidden behind nearer surfaces (default true); false draws it over everything (a 3D mark that must stay readable). */
+  readonly depthTest?: boolean;
 }
 
 /**
@@ -73,6 +75,7 @@ export class ThickLine {
       linewidth: options.width,
       transparent: (options.opacity ?? 1) < 1,
       opacity: options.opacity ?? 1,
+      depthTest: options.depthTest ?? true,
     });
     this.object = new Line2(this.geometry, this.material);
     // The bounding sphere would need recomputing per drag; these lines are always near the view anyway.
