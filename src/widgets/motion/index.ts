@@ -1,0 +1,357 @@
+import { EASINGS, arcLength, bezierPath, catmullRom, niceStep, pathTiming, type ArcLength, type EasingName, type PathTiming, type Spline, type TimingKind } from '../../core';
+import type { Scope } from '../../render/scope';
+import { Dots } from '../../render/dots';
+import { OrientedGlyph } from '../../render/glyph';
+import { Grid2D } from '../../render/grid';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { button, checkbox, choice, setRichText } from '../../ui/controls';
+import { Formula } from '../../ui/formula';
+import { HandleLayer } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
+import { ParameterControl } from '../../ui/parameter';
+import { Plot } from '../../ui/plot';
+import { PointList } from '../../ui/point-list';
+import { Store } from '../../ui/store';
+import { texCell } from '../../ui/tex';
+import { bool, choice as choiceField, num, points2, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+/** The animation: 4 s at 30 frames per second. */
+const SECONDS = 4;
+const FPS = 30;
+const FRAMES = SECONDS * FPS;
+/** A dot every 4 frames (7.5 per second): 31 dots from frame 0 to frame 120. */
+const DOT_EVERY = 4;
+const DOTS = FRAMES / DOT_EVERY + 1;
+const MAX_POINTS = 12;
+/** Curve samples per segment (the most segments: Catmull-Rom through 12 points has 11). */
+const PER_SEGMENT = 48;
+const MAX_SAMPLES = PER_SEGMENT * (MAX_POINTS - 1) + 1;
+const PLOT_SAMPLES = 161;
+const TIMINGS = ['t', 'arc', 'ease'] as const;
+type TimingId = (typeof TIMINGS)[number];
+const KIND: Record<TimingId, TimingKind> = { t: 'parameter', arc: 'arc-length', ease: 'eased' };
+const PROFILES = ['smoothstep', 'cubic', 'sine'] as const satisfies readonly EasingName[];
+/** The profiles as the core writes them (src/core/easing.ts). */
+const EASE_TEX: Record<EasingName, string> = {
+  linear: '\\tau',
+  smoothstep: '3\\tau^2 - 2\\tau^3',
+  cubic: '\\begin{cases} 4\\tau^3 & \\tau < \\frac12 \\\\ 1 - 4(1 - \\tau)^3 & \\tau \\ge \\frac12 \\end{cases}',
+  sine: '\\tfrac12 (1 - \\cos \\pi\\tau)',
+};
+
+/**
+ * An object moving along a path Q(t) through (Catmull-Rom) or controlled by (Bezier) the points; the
+ * timing that maps the animation's time to the curve parameter, the ease profile, the time in seconds.
+ */
+const schema = {
+  points: points2(
+    [
+      [-5.4, -2.4],
+      [-3.9, 1.5],
+      [-2.9, 2.2],
+      [-2, 1.6],
+      [1.2, -1.9],
+      [5.2, 0.6],
+    ],
+    { minCount: 2, maxCount: MAX_POINTS, min: -50, max: 50 },
+  ),
+  curve: choiceField(['catmull-rom', 'bezier'], 'catmull-rom'),
+  timing: choiceField(TIMINGS, 't'),
+  ease: choiceField(PROFILES, 'smoothstep'),
+  time: num(1.7, { min: 0, max: SECONDS }),
+  loop: bool(true),
+};
+
+type MotionState = StateOf<typeof schema>;
+
+export default defineWidget({
+  id: 'motion',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    const initial = ctx.initial;
+    const store = new Store<MotionState>(initial);
+    const areas = widgetLayout(scope, host, 'motion', ['controls', 'main', 'side', 'formula', 'caption']);
+    /** One colour per timing: the dots, the plot's series and the formula's highlight. */
+    const timingColor: Record<TimingId, string> = { t: theme.symbol.q, arc: theme.symbol.p0, ease: theme.symbol.v1 };
+    const timingLabel: Record<TimingId, string> = { t: s.timingT, arc: s.timingArc, ease: s.timingEase };
+    const easeLabel: Record<EasingName, string> = { linear: '', smoothstep: s.easeSmoothstep, cubic: s.easeCubic, sine: s.easeSine };
+    const seriesTex: Record<TimingId, string> = { t: s.seriesT, arc: s.seriesArc, ease: s.seriesEase };
+    const seriesLabel: Record<TimingId, string> = { t: s.seriesLabelT, arc: s.seriesLabelArc, ease: s.seriesLabelEase };
+    const formulaLabel: Record<TimingId, string> = { t: s.formulaT, arc: s.formulaArc, ease: s.formulaEase };
+
+    // ---- Path view --------------------------------------------------------------------------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '2d',
+      label: s.viewLabel,
+      bounds: { xmin: -6.5, xmax: 6.5, ymin: -3.4, ymax: 3.4 },
+      panZoom: true,
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    new Grid2D(view, theme);
+    const polygon = new ThickLine(view, MAX_POINTS, { color: theme.symbol.ghost, width: theme.auxWidth - 0.5, renderOrder: 1 });
+    const path = new ThickLine(view, MAX_SAMPLES, { color: theme.curve, width: theme.curveWidth, renderOrder: 2 });
+    const dots = new Dots(view, DOTS, { radius: theme.handleRadius * 0.5, color: timingColor.t, renderOrder: 9 });
+    const glyph = new OrientedGlyph(view, theme.symbol.q, 34);
+    const pointLabels = Array.from({ length: MAX_POINTS }, (_, i) => new Label(view, `P_{${i}}`, { color: theme.controlPoints[i % theme.controlPoints.length], offset: [12, -14] }));
+
+    // ---- State derived from the points (rebuilt per drag; the queries allocate nothing) ---------------
+    let spline: Spline = catmullRom(store.state.points);
+    let arc: ArcLength = arcLength(spline);
+    const timings = {} as Record<TimingId, PathTiming>;
+    const samples = new Float64Array(MAX_SAMPLES * 2);
+    const dotU = new Float64Array(DOTS);
+    const q = [0, 0];
+    const dq = [0, 0];
+    const ahead = [0, 0];
+    let heading = 0;
+    let sampleCount = 0;
+
+    // ---- Controls -----------------------------------------------------------------------------------
+    const param = new ParameterControl(scope, areas.controls, {
+      tex: '\\text{time}',
+      label: s.timeLabel,
+      playLabel: s.play,
+      min: 0,
+      max: SECONDS,
+      step: 1 / FPS,
+      digits: 2,
+      duration: SECONDS, // real time: one second of animation per second
+      keyStep: 1 / FPS, // ',' and ';' step one frame
+      deckStep: DOT_EVERY / FPS,
+      nudgeSteps: { normal: 1 / FPS, coarse: 10 / FPS, fine: 1 / FPS },
+      get loop() {
+        return store.state.loop;
+      },
+      get: () => store.state.time,
+      set: (time) => store.set({ time }),
+      testMode: ctx.testMode,
+      lang: ctx.lang,
+    });
+    const frameOut = scope.element(areas.controls, 'output', 'ib-motion-frame');
+    const loopToggle = checkbox(scope, areas.controls, s.loop, store.state.loop, (loop) => store.set({ loop }));
+    const timingChoice = choice(scope, areas.controls, s.timingLegend, TIMINGS.map((value) => ({ value, label: timingLabel[value] })), store.state.timing, (timing) => store.set({ timing }));
+    const easeChoice = choice(scope, areas.controls, s.easeLegend, PROFILES.map((value) => ({ value, label: easeLabel[value] })), store.state.ease, (ease) => store.set({ ease }));
+    const curveChoice = choice(scope, areas.controls, s.curveLegend, [{ value: 'catmull-rom', label: s.catmullRom }, { value: 'bezier', label: s.bezier }], store.state.curve, (curve) => store.set({ curve }));
+    const handles = new HandleLayer(view, theme);
+    const list = new PointList(view, handles, {
+      name: 'P',
+      label: (i) => fill(s.point, { i }),
+      color: (i) => theme.controlPoints[i % theme.controlPoints.length],
+      minCount: 2,
+      maxCount: MAX_POINTS,
+      insert: 'nearest',
+      get: () => store.state.points,
+      set: (points) => store.set({ points }),
+      buttonHost: areas.controls,
+      lang: ctx.lang,
+    });
+    button(scope, areas.controls, s.reset, () => store.set(initial), s.resetLabel);
+
+    // ---- Speed plot ---------------------------------------------------------------------------------
+    viewTitle(areas.side, s.plotTitle);
+    const plot = new Plot(scope, areas.side, {
+      label: s.plotLabel,
+      xTex: s.plotAxis,
+      xDomain: [0, SECONDS],
+      yDomain: [0, 10],
+      series: TIMINGS.map((id) => ({ tex: seriesTex[id], label: seriesLabel[id], color: timingColor[id] })),
+      onScrub: (time) => param.setValue(time),
+      lineWidth: theme.auxWidth + 0.5,
+      digits: 2,
+    });
+    const speedBuffer = new Float64Array(PLOT_SAMPLES);
+    const cursorSpeeds = new Float64Array(3);
+
+    // ---- Formula (typeset per timing, numbers live) ---------------------------------------------------
+    const formulaHost = scope.element(areas.formula, 'div', 'ib-motion-formula');
+    let formulaScope: Scope = scope.child();
+    let formula!: Formula;
+    /** The live cells of the current timing's line (the others have none of L, e or n). */
+    let cells = new Set<string>();
+    const put = (name: string, value: number, digits = 2) => {
+      if (cells.has(name)) formula.set(name, value, digits);
+    };
+    function buildFormula(timing: TimingId, ease: EasingName): void {
+      formulaScope.dispose();
+      formulaScope = scope.child();
+      const frame = `\\tau = f / ${FRAMES} = ${texCell('f', 0, 0)} / ${FRAMES} = ${texCell('tau', 0, 3)}`;
+      const point = `\\mathbf{Q}(t) = \\begin{bmatrix} ${texCell('qx')} & ${texCell('qy')} \\end{bmatrix}`;
+      let tex: string;
+      let names: string[];
+      if (timing === 't') {
+        tex = `${frame} \\qquad t = n\\,\\tau = ${texCell('n', 0, 0)} \\cdot \\tau = ${texCell('t', 0, 3)} \\qquad s(t) = ${texCell('s')} \\qquad ${point}`;
+        names = ['f', 'tau', 'n', 't', 's', 'qx', 'qy'];
+      } else if (timing === 'arc') {
+        tex = `${frame} \\qquad s = L\\,\\tau = ${texCell('L')} \\cdot \\tau = ${texCell('s')} \\qquad t = s^{-1}(s) = ${texCell('t', 0, 3)} \\qquad ${point}`;
+        names = ['f', 'tau', 'L', 's', 't', 'qx', 'qy'];
+      } else {
+        tex = `\\begin{gathered} ${frame} \\qquad e(\\tau) = ${EASE_TEX[ease]} = ${texCell('e', 0, 3)} \\\\[3pt] s = L\\,e(\\tau) = ${texCell('L')} \\cdot e(\\tau) = ${texCell('s')} \\qquad t = s^{-1}(s) = ${texCell('t', 0, 3)} \\qquad ${point} \\end{gathered}`;
+        names = ['f', 'tau', 'e', 'L', 's', 't', 'qx', 'qy'];
+      }
+      formula = new Formula(formulaScope, formulaHost, tex, names, { label: formulaLabel[timing] });
+      cells = new Set(names);
+    }
+
+    const { warning } = caption(areas.caption, s.caption);
+
+    // ---- Update ---------------------------------------------------------------------------------------
+    function rebuildPath(st: MotionState): void {
+      spline = st.curve === 'bezier' ? bezierPath(st.points) : catmullRom(st.points);
+      arc = arcLength(spline);
+      const easing = EASINGS[st.ease as EasingName];
+      for (const id of TIMINGS) timings[id] = pathTiming(spline, KIND[id], { arcLength: arc, easing });
+      sampleCount = PER_SEGMENT * spline.segmentCount + 1;
+      spline.sampleInto(samples, sampleCount);
+      path.setPoints(samples, sampleCount, 2);
+    }
+
+    function drawSpeeds(st: MotionState): void {
+      let top = 0;
+      TIMINGS.forEach((id, i) => {
+        const timing = timings[id];
+        for (let k = 0; k < PLOT_SAMPLES; k++) {
+          speedBuffer[k] = timing.speedAt(k / (PLOT_SAMPLES - 1)) / SECONDS;
+          if (speedBuffer[k] > top) top = speedBuffer[k];
+        }
+        plot.setSeriesData(i, null, speedBuffer, PLOT_SAMPLES);
+      });
+      // A nice ceiling, so the axis does not creep with every pixel of a drag.
+      const step = niceStep(Math.max(top, 1e-6) / 4);
+      plot.setDomain(null, [0, Math.ceil((top * 1.08) / step) * step]);
+      plot.emphasize(TIMINGS.indexOf(st.timing as TimingId));
+      // Under t as time every segment takes the same time: the joints are at equal times.
+      const n = spline.segmentCount;
+      plot.setMarkers(st.timing === 't' ? Array.from({ length: n - 1 }, (_, i) => ((i + 1) * SECONDS) / n) : []);
+    }
+
+    function placeDots(st: MotionState): void {
+      const timing = timings[st.timing as TimingId];
+      for (let k = 0; k < DOTS; k++) {
+        const u = timing.parameterAt(k / (DOTS - 1));
+        dotU[k] = u;
+        spline.point(u, q);
+        dots.setXYZ(k, q[0], q[1]);
+      }
+      dots.setCount(DOTS);
+    }
+
+    /** Heading along Q'(u); where the curve stops (a zero tangent) the chord to a point just ahead, else the last heading. */
+    function headingAt(u: number): number {
+      spline.derivative(u, 1, dq);
+      if (Math.hypot(dq[0], dq[1]) > 1e-9) return Math.atan2(dq[1], dq[0]);
+      const n = spline.segmentCount;
+      const h = u + 1e-3 <= n ? 1e-3 : -1e-3;
+      spline.point(u + h, ahead);
+      const dx = (ahead[0] - q[0]) * Math.sign(h), dy = (ahead[1] - q[1]) * Math.sign(h);
+      return Math.hypot(dx, dy) > 1e-12 ? Math.atan2(dy, dx) : heading;
+    }
+
+    let shownUsed = '';
+    function update(st: MotionState, prev?: MotionState): void {
+      const pathChanged = !prev || prev.points !== st.points || prev.curve !== st.curve || prev.ease !== st.ease;
+      const timingChanged = !prev || prev.timing !== st.timing;
+      list.sync();
+      if (pathChanged) {
+        rebuildPath(st);
+        const bezier = st.curve === 'bezier';
+        polygon.visible = bezier;
+        if (bezier) {
+          for (let i = 0; i < st.points.length; i++) samples.set(st.points[i], 2 * i);
+          polygon.setPoints(samples, st.points.length, 2);
+          spline.sampleInto(samples, sampleCount); // the samples buffer is the path's again
+        }
+        for (let i = 0; i < MAX_POINTS; i++) {
+          pointLabels[i].visible = i < st.points.length;
+          if (i < st.points.length) pointLabels[i].setPosition(st.points[i]);
+        }
+      }
+      if (pathChanged || timingChanged) {
+        drawSpeeds(st);
+        placeDots(st);
+        if (timingChanged) {
+          const c = timingColor[st.timing as TimingId];
+          for (let k = 0; k < DOTS; k++) dots.setColor(k, c);
+        }
+      }
+      if (!prev || timingChanged || prev.ease !== st.ease) buildFormula(st.timing as TimingId, st.ease as EasingName);
+      easeChoice.element.hidden = st.timing !== 'ease';
+
+      // The object at the current time.
+      const tau = st.time / SECONDS;
+      const timing = timings[st.timing as TimingId];
+      const u = timing.parameterAt(tau);
+      spline.point(u, q);
+      heading = headingAt(u);
+      glyph.setPose(q, heading);
+      const frame = Math.round(st.time * FPS);
+      const frameText = fill(s.frame, { f: frame, n: FRAMES });
+      if (frameOut.textContent !== frameText) frameOut.textContent = frameText;
+      TIMINGS.forEach((id, i) => (cursorSpeeds[i] = timings[id].speedAt(tau) / SECONDS));
+      plot.setCursor(st.time, cursorSpeeds);
+      put('f', frame, 0);
+      put('tau', tau, 3);
+      put('n', spline.segmentCount, 0);
+      put('L', arc.length);
+      put('e', EASINGS[st.ease as EasingName].value(tau), 3);
+      put('s', timing.distanceAt(tau));
+      put('t', u, 3);
+      put('qx', q[0]);
+      put('qy', q[1]);
+
+      param.sync(st.time);
+      loopToggle.set(st.loop);
+      timingChoice.set(st.timing as TimingId);
+      easeChoice.set(st.ease as EasingName);
+      curveChoice.set(st.curve as 'catmull-rom' | 'bezier');
+      const used = arc.length < 1e-9 ? s.noLength : st.curve === 'bezier' && (st.points.length - 1) % 3 !== 0 ? fill(s.shortLast, { k: (st.points.length - 1) % 3 === 1 ? s.line : s.quadratic }) : '';
+      if (used !== shownUsed) {
+        shownUsed = used;
+        setRichText(warning, used);
+      }
+      view.invalidate();
+    }
+    update(store.state);
+    scope.onDispose(store.subscribe((st, prev) => {
+      update(st, prev);
+      ctx.changed();
+    }));
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        ...param.actions,
+        goto: (frame: number) => param.setValue(frame / FPS),
+        resetView: () => view.resetView(),
+        resetState: () => store.set(initial),
+      },
+      probe: () => {
+        // Test mode only: the drawn path densely at equal steps of u, and where the dots sit.
+        const count = 256 * spline.segmentCount + 1;
+        const dense = new Float64Array(2 * count);
+        spline.sampleInto(dense, count);
+        const dotPositions: number[][] = [];
+        for (let k = 0; k < DOTS; k++) dotPositions.push(spline.point(dotU[k]));
+        return {
+          segments: spline.segmentCount,
+          length: arc.length,
+          path: Array.from(dense),
+          dotParameters: Array.from(dotU),
+          dots: dotPositions,
+          object: { position: [...q], heading, u: timings[store.state.timing as TimingId].parameterAt(store.state.time / SECONDS) },
+          frame: Math.round(store.state.time * FPS),
+          dotCount: dots.drawn,
+        };
+      },
+    };
+  },
+});
