@@ -22,6 +22,7 @@ import { STRINGS as TRANSFORMS } from './transforms/strings';
 import { STRINGS as LINEAR } from './linear/strings';
 import { STRINGS as PARAMETRIC } from './parametric/strings';
 import { STRINGS as MOTION } from './motion/strings';
+import { STRINGS as SURFACE } from './surface/strings';
 import type { Schema } from './schema';
 import type { WidgetModule } from './types';
 
@@ -79,6 +80,7 @@ const ALL: readonly WidgetEntry[] = [
   { id: 'parallel-transport', chapter: 'framing', strings: PARALLEL_TRANSPORT, load: lazy(() => import('./parallel-transport/index')) },
   { id: 'ribbon', chapter: 'framing', strings: RIBBON, load: lazy(() => import('./ribbon/index')) },
   { id: 'motion', chapter: 'animation-paths', strings: MOTION, load: lazy(() => import('./motion/index')) },
+  { id: 'surface', chapter: 'surfaces', strings: SURFACE, load: lazy(() => import('./surface/index')) },
   { id: 'fixture-3d', chapter: 'surfaces', strings: FIXTURE_3D, load: lazy(() => import('./fixture-3d/index')), testOnly: true },
   { id: 'fixture-fail', chapter: 'hierarchy', strings: FIXTURE_FAIL, load: lazy(() => import('./fixture-fail/index')), testOnly: true },
   { id: 'fixture-parts', chapter: 'bezier', strings: FIXTURE_PARTS, load: lazy(() => import('./fixture-parts/index')), testOnly: true },

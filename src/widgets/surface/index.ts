@@ -1,0 +1,449 @@
+import { BEZIER, B_SPLINE, c1SeamRow, patchDerivative, patchGridInto, patchNormal, patchPoint, patchSeam, type Matrix4 } from '../../core';
+import type { Scope } from '../../render/scope';
+import { GroundGrid } from '../../render/ground';
+import { addStudioLights } from '../../render/parts';
+import { Arrow } from '../../render/marks';
+import { SurfaceMesh } from '../../render/surface-mesh';
+import { ThickLine } from '../../render/thick-line';
+import { View } from '../../render/view';
+import { button, checkbox, choice, setRichText } from '../../ui/controls';
+import { Formula } from '../../ui/formula';
+import { HandleLayer, type Handle, type KeyStep } from '../../ui/handles';
+import { fill, pick } from '../../ui/i18n';
+import { Label } from '../../ui/labels';
+import { caption, viewHost, widgetLayout } from '../../ui/layout';
+import { Slider } from '../../ui/slider';
+import { Store } from '../../ui/store';
+import { texCell, texMatrix } from '../../ui/tex';
+import { bool, choice as choiceField, num, points3, type StateOf } from '../schema';
+import { defineWidget } from '../types';
+import { STRINGS } from './strings';
+import './style.css';
+
+/** Grid of the shaded surface: 33 × 33 vertices, iso-lines every 8 (u, v = 0, ¼, ½, ¾, 1). */
+const GRID = 33;
+const ISO_EVERY = 8;
+const ISO_COUNT = (GRID - 1) / ISO_EVERY + 1;
+/** Tangent arrows at a third of ∂Q/∂u, ∂Q/∂v: at a Bezier corner they reach the next control point. */
+const TANGENT_SCALE = 1 / 3;
+const NORMAL_LENGTH = 1.4;
+/** How far the camera pans along x to frame both patches (the second one lies at x = 3…9). */
+const FRAME_SHIFT = 3;
+/** … and how much further back it steps. */
+const FRAME_ZOOM = 1.45;
+const KEY_STEPS: Readonly<Record<KeyStep, number>> = { normal: 0.01, coarse: 0.1, fine: 0.001 };
+
+/** Heights y of the default nets; x runs along u (rows i), z against v (columns j), so ∂Q/∂u × ∂Q/∂v points up. */
+const HEIGHTS_A = [
+  [0.0, 0.5, 0.6, 0.1],
+  [0.5, 2.6, 1.6, 0.4],
+  [0.4, 1.4, 2.4, 0.6],
+  [0.3, 1.0, 1.2, 0.4],
+];
+/** Rows 4…6: the second patch's own rows (its row 0 is row 3 of the first). Row 4 rises: a crease at the seam. */
+const HEIGHTS_B = [
+  [0.8, 2.0, 2.1, 0.9],
+  [1.0, 2.2, 1.8, 0.8],
+  [0.3, 0.9, 1.0, 0.2],
+];
+const netRows = (heights: number[][], firstRow: number) =>
+  heights.flatMap((row, r) => row.map((y, j) => [-3 + 2 * (firstRow + r), y, 3 - 2 * j]));
+
+/**
+ * A bicubic patch with its 4×4 control net P_ij (row-major: net[4i + j]); the second patch's rows 4…6 (its
+ * row 0 is the first patch's row 3, the shared edge); the basis; the (u, v) cursor; toggles.
+ */
+const schema = {
+  net: points3(netRows(HEIGHTS_A, 0), { minCount: 16, maxCount: 16, min: -20, max: 20 }),
+  net2: points3(netRows(HEIGHTS_B, 4), { minCount: 12, maxCount: 12, min: -20, max: 20 }),
+  basis: choiceField(['bezier', 'bspline'], 'bezier'),
+  u: num(0.4, { min: 0, max: 1 }),
+  v: num(0.55, { min: 0, max: 1 }),
+  controlNet: bool(true),
+  second: bool(false),
+  c1: bool(false),
+};
+
+type SurfaceState = StateOf<typeof schema>;
+
+/** The second patch's full net: the shared row (row 3 of the first), then its rows 4…6. */
+function secondNet(st: Pick<SurfaceState, 'net' | 'net2'>): number[][] {
+  return [...st.net.slice(12, 16), ...st.net2];
+}
+
+/**
+ * The C¹ constraint across the seam (core's c1SeamRow), applied in place after point k of the joined net
+ * moved (rows 0…6, k = 4i + j; null: just enforce it): rows 2, 3, 4 of every column stay collinear and
+ * equally spaced. Moving a point of row 4 moves its mirror image in row 2; otherwise row 4 follows row 2;
+ * and a moved seam point (row 3) carries its row-2 neighbour along, so the row-4 one follows too.
+ */
+function constrainC1(net: number[][], net2: number[][], moved: number | null, before: readonly (readonly number[])[] | null): void {
+  const row2 = net.slice(8, 12), row3 = net.slice(12, 16), row4 = net2.slice(0, 4);
+  const row = moved === null ? -1 : Math.floor(moved / 4);
+  if (row === 3 && before && moved !== null) {
+    const j = moved % 4;
+    for (let c = 0; c < 3; c++) row2[j][c] += row3[j][c] - before[12 + j][c];
+  }
+  if (row === 4) c1SeamRow(row4, row3, row2);
+  else c1SeamRow(row2, row3, row4);
+}
+
+/** A state with the C¹ constraint enforced when it is on (a URL may carry nets that break it). */
+function constrained(st: SurfaceState): SurfaceState {
+  if (!st.c1 || !st.second) return st;
+  const net = st.net.map((p) => [...p]);
+  const net2 = st.net2.map((p) => [...p]);
+  constrainC1(net, net2, null, null);
+  return { ...st, net, net2 };
+}
+
+export default defineWidget({
+  id: 'surface',
+  schema,
+  mount(host, ctx) {
+    const { theme, scope } = ctx;
+    const s = pick(ctx.lang, STRINGS);
+    const initial = constrained(ctx.initial);
+    const store = new Store<SurfaceState>(initial);
+    const areas = widgetLayout(scope, host, 'surface', ['controls', 'main', 'side', 'caption']);
+    const uColor = theme.symbol.v0;
+    const vColor = theme.symbol.v1;
+    const seamColor = theme.cursor;
+
+    // ---- 3D view ------------------------------------------------------------------------------------
+    const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
+      kind: '3d',
+      label: s.viewLabel,
+      position: initial.second ? [FRAME_SHIFT + 6.5 * FRAME_ZOOM, 0.8 + 6.7 * FRAME_ZOOM, 9.5 * FRAME_ZOOM] : [6.5, 7.5, 9.5],
+      target: [FRAME_SHIFT * Number(initial.second), 0.8, 0],
+      wheelZoom: ctx.embed,
+      background: theme.background,
+    });
+    addStudioLights(view);
+    new GroundGrid(view, theme, 20, 1);
+
+    /** Everything drawn for one patch. */
+    interface PatchParts {
+      mesh: SurfaceMesh;
+      isoU: ThickLine[];
+      isoV: ThickLine[];
+      netLines: ThickLine[];
+    }
+    const isoWidth = theme.auxWidth - 0.5;
+    const makePatch = (color: string, rows: number): PatchParts => ({
+      mesh: new SurfaceMesh(view, { nu: GRID, nv: GRID, color }),
+      // Curves along u (v fixed) in u's colour, along v (u fixed) in v's.
+      isoU: Array.from({ length: ISO_COUNT }, () => new ThickLine(view, GRID, { color: uColor, width: isoWidth, opacity: 0.85, renderOrder: 3 })),
+      isoV: Array.from({ length: ISO_COUNT }, () => new ThickLine(view, GRID, { color: vColor, width: isoWidth, opacity: 0.85, renderOrder: 3 })),
+      netLines: Array.from({ length: rows + 4 }, () => new ThickLine(view, 4, { color: theme.symbol.control, width: 1.5, opacity: 0.9, renderOrder: 4 })),
+    });
+    const patchA = makePatch('#a9c8ea', 4);
+    const patchB = makePatch('#c9d8a8', 3);
+    const seamLine = new ThickLine(view, GRID, { color: seamColor, width: theme.curveWidth, renderOrder: 6 });
+    const isoCursorU = new ThickLine(view, GRID, { color: uColor, width: theme.curveWidth - 0.5, renderOrder: 5 });
+    const isoCursorV = new ThickLine(view, GRID, { color: vColor, width: theme.curveWidth - 0.5, renderOrder: 5 });
+    const arrowU = new Arrow(view, uColor, theme.auxWidth + 1);
+    const arrowV = new Arrow(view, vColor, theme.auxWidth + 1);
+    const arrowN = new Arrow(view, theme.symbol.N, theme.auxWidth + 1);
+    // The one-sided derivatives across the seam may point into the other patch: drawn over it.
+    const seamArrowA = new Arrow(view, uColor, theme.auxWidth + 1, 13, { onTop: true });
+    const seamArrowB = new Arrow(view, seamColor, theme.auxWidth + 1, 13, { onTop: true });
+    const labelU = new Label(view, '\\tfrac13 \\partial\\mathbf{Q}/\\partial u', { color: uColor, offset: [10, -12] });
+    const labelV = new Label(view, '\\tfrac13 \\partial\\mathbf{Q}/\\partial v', { color: vColor, offset: [10, -12] });
+    const labelN = new Label(view, '\\mathbf{n}', { color: theme.symbol.N, offset: [10, -10] });
+    const labelQ = new Label(view, '\\mathbf{Q}(u, v)', { color: theme.symbol.q, offset: [-16, 20], className: 'ib-label-end' });
+
+    // ---- Buffers and scratch (allocated once) ---------------------------------------------------------
+    const column = new Float32Array(3 * GRID);
+    const isoBuffer = new Float32Array(3 * GRID);
+    const netBuffer = new Float32Array(12);
+    const q = [0, 0, 0];
+    const du = [0, 0, 0];
+    const dv = [0, 0, 0];
+    const n = [0, 0, 1];
+    const tip = [0, 0, 0];
+    const seamA = [0, 0, 0];
+    const seamB = [0, 0, 0];
+    const seamDA = [0, 0, 0];
+    const seamDB = [0, 0, 0];
+    const cursor = [0, 0];
+    let seamReport = { position: 0, derivative: 0 };
+    let degenerate = 0;
+
+    // ---- Controls -----------------------------------------------------------------------------------
+    const basisChoice = choice(scope, areas.controls, s.basisLegend, [{ value: 'bezier', label: s.bezier }, { value: 'bspline', label: s.bspline }], store.state.basis, (basis) => store.set({ basis }));
+    const sliderU = new Slider(scope, areas.controls, { tex: 'u', label: s.uLabel, min: 0, max: 1, step: 0.001, value: store.state.u, digits: 3, onInput: (u) => store.set({ u }) });
+    const sliderV = new Slider(scope, areas.controls, { tex: 'v', label: s.vLabel, min: 0, max: 1, step: 0.001, value: store.state.v, digits: 3, onInput: (v) => store.set({ v }) });
+    const netToggle = checkbox(scope, areas.controls, s.controlNet, store.state.controlNet, (controlNet) => store.set({ controlNet }));
+    const secondToggle = checkbox(scope, areas.controls, s.second, store.state.second, (second) => setSecond(second));
+    const c1Toggle = checkbox(scope, areas.controls, s.c1, store.state.c1, (c1) => setC1(c1));
+    button(scope, areas.controls, s.reset, () => store.set(initial), s.resetLabel);
+    const { warning } = caption(areas.caption, s.caption);
+
+    /** The second patch on or off (with C¹ enforced if it is on). */
+    function setSecond(second: boolean): void {
+      const next = constrained({ ...store.state, second });
+      store.set({ second, net: next.net, net2: next.net2 });
+    }
+
+    function setC1(c1: boolean): void {
+      const next = constrained({ ...store.state, c1 });
+      store.set({ c1, net: next.net, net2: next.net2 });
+    }
+
+    // ---- Handles: P00…P33, then P40…P63, then the cursor --------------------------------------------
+    const handles = new HandleLayer(view, theme);
+    const netHandles: Handle[] = [];
+    /** Move point k of the joined net (0…15 the first patch, 16…27 rows 4…6), keeping C¹ when it is on. */
+    function movePoint(k: number, p: number[]): void {
+      const st = store.state;
+      const net = st.net.map((x) => [...x]);
+      const net2 = st.net2.map((x) => [...x]);
+      if (k < 16) net[k] = p;
+      else net2[k - 16] = p;
+      if (st.c1 && st.second) constrainC1(net, net2, k, st.net);
+      store.set(k < 16 && !(st.c1 && st.second) ? { net } : { net, net2 });
+    }
+    for (let k = 0; k < 28; k++) {
+      const i = Math.floor(k / 4), j = k % 4;
+      netHandles.push(
+        handles.add({
+          name: `P${i}${j}`,
+          label: fill(s.point, { i, j }),
+          color: theme.controlPoints[i % theme.controlPoints.length],
+          get: () => (k < 16 ? store.state.net[k] : store.state.net2[k - 16]),
+          set: (p) => movePoint(k, p),
+        }),
+      );
+    }
+    const nudgeCursor = (dx: number, dy: number, step: KeyStep) => {
+      const d = KEY_STEPS[step];
+      const clamp = (x: number) => Math.min(1, Math.max(0, Number(x.toFixed(3))));
+      store.set({ u: clamp(store.state.u + dx * d), v: clamp(store.state.v + dy * d) });
+    };
+    handles.add({
+      name: 'uv',
+      label: s.cursor,
+      color: theme.symbol.q,
+      layer: 3,
+      get: () => q,
+      // The dragged point lies on the ray from the camera through the pointer: the surface under it gives (u, v).
+      set: (p) => {
+        if (patchA.mesh.pick(p, cursor)) store.set({ u: Number(cursor[0].toFixed(4)), v: Number(cursor[1].toFixed(4)) });
+      },
+      nudge: nudgeCursor,
+    });
+
+    // ---- Side panel: the formula with live numbers ------------------------------------------------------
+    let formulaScope: Scope = scope.child();
+    let formula!: Formula;
+    const formulaHost = scope.element(areas.side, 'div', 'ib-surface-formula');
+    const seamHost = scope.element(areas.side, 'div', 'ib-surface-seam');
+    const vec = (name: string) => `\\begin{bmatrix} ${texCell(`${name}x`)} & ${texCell(`${name}y`)} & ${texCell(`${name}z`)} \\end{bmatrix}`;
+    const CELLS = ['u', 'v', ...['q', 'du', 'dv', 'n'].flatMap((c) => [`${c}x`, `${c}y`, `${c}z`])];
+    function buildFormula(basis: string): void {
+      formulaScope.dispose();
+      formulaScope = scope.child();
+      const M = basis === 'bezier' ? BEZIER : B_SPLINE;
+      const name = basis === 'bezier' ? 'M_B' : 'M_{BS}';
+      formula = new Formula(
+        formulaScope,
+        formulaHost,
+        [
+          '\\begin{aligned}',
+          `\\mathbf{Q}(u, v) &= U \\cdot ${name} \\cdot G \\cdot ${name}^T \\cdot V^T, \\quad G = [P_{ij}]_{i, j = 0}^{3} \\\\[2pt]`,
+          `U &= \\begin{bmatrix} u^3 & u^2 & u & 1 \\end{bmatrix}, \\quad V = \\begin{bmatrix} v^3 & v^2 & v & 1 \\end{bmatrix} \\\\[2pt]`,
+          `${name} &= ${texMatrix(M)} \\\\[4pt]`,
+          `u &= ${texCell('u', 0, 3)}, \\quad v = ${texCell('v', 0, 3)} \\\\[2pt]`,
+          `\\mathbf{Q}(u, v) &= ${vec('q')} \\\\[2pt]`,
+          `\\partial\\mathbf{Q}/\\partial u &= \\tfrac{dU}{du} \\cdot ${name} \\cdot G \\cdot ${name}^T \\cdot V^T = ${vec('du')} \\\\[2pt]`,
+          `\\partial\\mathbf{Q}/\\partial v &= U \\cdot ${name} \\cdot G \\cdot ${name}^T \\cdot \\tfrac{dV^T}{dv} = ${vec('dv')} \\\\[2pt]`,
+          `\\mathbf{n} &= \\frac{\\partial\\mathbf{Q}/\\partial u \\times \\partial\\mathbf{Q}/\\partial v}{\\left|\\partial\\mathbf{Q}/\\partial u \\times \\partial\\mathbf{Q}/\\partial v\\right|} = ${vec('n')}`,
+          '\\end{aligned}',
+        ].join(' '),
+        CELLS,
+        { label: s.formulaLabel },
+      );
+    }
+    const seamFormula = new Formula(
+      scope,
+      seamHost,
+      `\\begin{aligned} \\max_v \\left|\\mathbf{Q}_1(1, v) - \\mathbf{Q}_2(0, v)\\right| &= ${texCell('gap', 0, 3)} \\\\ \\max_v \\left|\\tfrac{\\partial\\mathbf{Q}_1}{\\partial u}(1, v) - \\tfrac{\\partial\\mathbf{Q}_2}{\\partial u}(0, v)\\right| &= ${texCell('kink', 0, 3)} \\end{aligned}`,
+      ['gap', 'kink'],
+      { label: s.seamLabel },
+    );
+
+    // ---- Drawing ------------------------------------------------------------------------------------
+    function drawPatch(parts: PatchParts, M: Matrix4, net: readonly (readonly number[])[], firstRow: number): number {
+      const { mesh } = parts;
+      const bad = patchGridInto(mesh.positions, mesh.normals, M, net, GRID, GRID);
+      mesh.update();
+      const pos = mesh.positions;
+      for (let l = 0; l < ISO_COUNT; l++) {
+        const a = l * ISO_EVERY;
+        // u = a/32 fixed: a run of GRID vertices (a curve along v).
+        parts.isoV[l].setPoints(pos.subarray(3 * a * GRID, 3 * (a + 1) * GRID), GRID, 3);
+        // v fixed: every GRID-th vertex (a curve along u).
+        for (let r = 0; r < GRID; r++) for (let c = 0; c < 3; c++) column[3 * r + c] = pos[3 * (r * GRID + a) + c];
+        parts.isoU[l].setPoints(column, GRID, 3);
+      }
+      // The control net: the rows of this patch (in its own row order), then its columns.
+      const first = firstRow === 0 ? 0 : 1; // the second patch's row 0 is drawn with the first patch
+      let line = 0;
+      for (let i = first; i < 4; i++) {
+        for (let j = 0; j < 4; j++) netBuffer.set(net[4 * i + j], 3 * j);
+        parts.netLines[line++].setPoints(netBuffer, 4, 3);
+      }
+      for (let j = 0; j < 4; j++) {
+        for (let i = 0; i < 4; i++) netBuffer.set(net[4 * i + j], 3 * i);
+        parts.netLines[line++].setPoints(netBuffer, 4, 3);
+      }
+      return bad;
+    }
+
+    function setPatchVisible(parts: PatchParts, visible: boolean, controlNet: boolean): void {
+      parts.mesh.visible = visible;
+      for (const l of [...parts.isoU, ...parts.isoV]) l.visible = visible;
+      for (const l of parts.netLines) l.visible = visible && controlNet;
+    }
+
+    let shownWarning = '';
+    function update(st: SurfaceState, prev?: SurfaceState): void {
+      const M = st.basis === 'bezier' ? BEZIER : B_SPLINE;
+      const basisChanged = !prev || prev.basis !== st.basis;
+      const netChanged = !prev || prev.net !== st.net || basisChanged;
+      const net2Changed = !prev || prev.net2 !== st.net2 || netChanged || prev.second !== st.second;
+      if (basisChanged) buildFormula(st.basis);
+      const orbit = view.orbit;
+      if (prev && orbit && prev.second !== st.second) {
+        // Pan (and step back) to frame what is shown, keeping the orbit angle.
+        const cam = view.camera.position;
+        const k = st.second ? FRAME_ZOOM : 1 / FRAME_ZOOM;
+        const dx = st.second ? FRAME_SHIFT : -FRAME_SHIFT;
+        cam.set(orbit.target.x + dx + (cam.x - orbit.target.x) * k, orbit.target.y + (cam.y - orbit.target.y) * k, orbit.target.z + (cam.z - orbit.target.z) * k);
+        orbit.target.x += dx;
+        orbit.update();
+      }
+      const net2 = st.second ? secondNet(st) : null;
+      if (netChanged) degenerate = drawPatch(patchA, M, st.net, 0);
+      if (net2 && net2Changed) {
+        degenerate += drawPatch(patchB, M, net2, 4);
+        // The seam: the first patch's edge u = 1 (the last run of grid vertices).
+        seamLine.setPoints(patchA.mesh.positions.subarray(3 * (GRID - 1) * GRID), GRID, 3);
+        seamReport = patchSeam(M, st.net, net2);
+        seamFormula.set('gap', seamReport.position, 3);
+        seamFormula.set('kink', seamReport.derivative, 3);
+      }
+      setPatchVisible(patchA, true, st.controlNet);
+      setPatchVisible(patchB, st.second, st.controlNet);
+      for (let k = 16; k < 28; k++) netHandles[k].visible = st.second;
+      seamLine.visible = st.second;
+      seamHost.hidden = !st.second;
+
+      // The cursor: Q(u, v), its tangents and normal, and the two iso-curves through it.
+      patchPoint(M, st.net, st.u, st.v, q);
+      patchDerivative(M, st.net, st.u, st.v, 'u', du);
+      patchDerivative(M, st.net, st.u, st.v, 'v', dv);
+      const hasNormal = patchNormal(M, st.net, st.u, st.v, n) !== null;
+      for (let c = 0; c < 3; c++) tip[c] = q[c] + du[c] * TANGENT_SCALE;
+      arrowU.set(q, tip);
+      labelU.setPosition(tip);
+      for (let c = 0; c < 3; c++) tip[c] = q[c] + dv[c] * TANGENT_SCALE;
+      arrowV.set(q, tip);
+      labelV.setPosition(tip);
+      for (let c = 0; c < 3; c++) tip[c] = q[c] + n[c] * NORMAL_LENGTH;
+      arrowN.set(q, tip);
+      arrowN.visible = hasNormal;
+      labelN.visible = hasNormal;
+      labelN.setPosition(tip);
+      labelQ.setPosition(q);
+      for (let k = 0; k < GRID; k++) {
+        patchPoint(M, st.net, k / (GRID - 1), st.v, tip);
+        isoBuffer.set(tip, 3 * k);
+      }
+      isoCursorU.setPoints(isoBuffer, GRID, 3);
+      for (let k = 0; k < GRID; k++) {
+        patchPoint(M, st.net, st.u, k / (GRID - 1), tip);
+        isoBuffer.set(tip, 3 * k);
+      }
+      isoCursorV.setPoints(isoBuffer, GRID, 3);
+
+      // Across the seam at the cursor's v: both one-sided derivatives ∂Q/∂u (equal when C¹).
+      seamArrowA.visible = st.second;
+      seamArrowB.visible = st.second;
+      if (net2) {
+        patchPoint(M, st.net, 1, st.v, seamA);
+        patchPoint(M, net2, 0, st.v, seamB);
+        patchDerivative(M, st.net, 1, st.v, 'u', seamDA);
+        patchDerivative(M, net2, 0, st.v, 'u', seamDB);
+        for (let c = 0; c < 3; c++) tip[c] = seamA[c] + seamDA[c] * TANGENT_SCALE;
+        seamArrowA.set(seamA, tip);
+        for (let c = 0; c < 3; c++) tip[c] = seamB[c] + seamDB[c] * TANGENT_SCALE;
+        seamArrowB.set(seamB, tip);
+      }
+
+      formula.set('u', st.u, 3);
+      formula.set('v', st.v, 3);
+      const cells = [['q', q], ['du', du], ['dv', dv], ['n', n]] as const;
+      for (const [name, value] of cells) {
+        formula.set(`${name}x`, value[0]);
+        formula.set(`${name}y`, value[1]);
+        formula.set(`${name}z`, value[2]);
+      }
+      if (!hasNormal) for (const c of ['nx', 'ny', 'nz']) formula.setText(c, '—');
+
+      basisChoice.set(st.basis as 'bezier' | 'bspline');
+      sliderU.set(st.u);
+      sliderV.set(st.v);
+      netToggle.set(st.controlNet);
+      secondToggle.set(st.second);
+      c1Toggle.set(st.c1);
+      c1Toggle.input.disabled = !st.second;
+      const notes = [
+        !hasNormal ? s.noNormal : degenerate > 0 ? s.degenerate : '',
+        st.second && st.basis === 'bspline' ? s.bsplineSeam : st.second ? (st.c1 ? s.seamC1 : s.seamC0) : st.basis === 'bspline' ? s.bsplineSingle : '',
+      ].filter(Boolean);
+      const text = notes.join(' ');
+      if (text !== shownWarning) {
+        shownWarning = text;
+        setRichText(warning, text);
+      }
+      view.invalidate();
+    }
+    update(store.state);
+    scope.onDispose(store.subscribe((st, prev) => {
+      update(st, prev);
+      ctx.changed();
+    }));
+
+    return {
+      getState: () => store.state,
+      setState: (patch) => store.set(patch),
+      actions: {
+        resetState: () => store.set(initial),
+      },
+      probe: () => {
+        // Test mode: the surface on a 9 × 9 grid of (u, v), as the core evaluates it, and what is drawn.
+        const st = store.state;
+        const M = st.basis === 'bezier' ? BEZIER : B_SPLINE;
+        const sample = (net: readonly (readonly number[])[]) => {
+          const out: number[][] = [];
+          for (let a = 0; a <= 8; a++) for (let b = 0; b <= 8; b++) out.push(patchPoint(M, net, a / 8, b / 8));
+          return out;
+        };
+        const mesh = patchA.mesh.positions;
+        return {
+          camera: view.camera.position.toArray(),
+          surface: sample(st.net),
+          surface2: st.second ? sample(secondNet(st)) : null,
+          // Corner vertices of the drawn mesh (from its position buffer).
+          meshCorners: [0, GRID - 1, (GRID - 1) * GRID, GRID * GRID - 1].map((k) => Array.from(mesh.subarray(3 * k, 3 * k + 3))),
+          cursor: { u: st.u, v: st.v, point: [...q], du: [...du], dv: [...dv], normal: [...n] },
+          seam: st.second ? seamReport : null,
+          seamDerivatives: st.second ? { first: [...seamDA], second: [...seamDB] } : null,
+          degenerate,
+        };
+      },
+    };
+  },
+});

@@ -1,0 +1,68 @@
+import { defineStrings } from '../../ui/i18n';
+
+export const STRINGS = defineStrings({
+  en: {
+    title: 'Spline surfaces: a bicubic patch',
+    summary: 'A bicubic Bezier patch Q(u, v) over a draggable 4×4 control net in 3D, with iso-parameter lines, the tangents ∂Q/∂u, ∂Q/∂v and the normal at (u, v); the uniform B-spline patch over the same net; a second patch sharing an edge, joined C⁰ or C¹.',
+    intro:
+      '3D modeling with spline surfaces: a bicubic patch is a curve of curves. Each row of the 4×4 control net $G = [P_{ij}]$ is the control polygon of a cubic in $v$, and as $u$ runs those curves sweep the surface $\\mathbf{Q}(u, v) = [u^3\\ u^2\\ u\\ 1] \\cdot M \\cdot G \\cdot M^T \\cdot [v^3\\ v^2\\ v\\ 1]^T$. With the Bezier matrix $M_B$ the patch passes through its four corner points and its edges are the Bezier curves of the net’s boundary; with the B-spline matrix it only approximates the net.',
+    description:
+      'A shaded bicubic patch in an orbit view with its control net of 16 draggable points, iso-parameter lines in u and v, and at the cursor point Q(u, v) the tangent arrows ∂Q/∂u and ∂Q/∂v and the unit normal; optionally a second patch sharing an edge, with the seam and both one-sided derivatives across it; the matrix form with the current numbers.',
+    viewTitle: 'Patch $\\mathbf{Q}(u, v)$ — drag the control points; drag empty space to orbit',
+    viewLabel: 'Spline surface view: drag the control points of the net and the point Q(u, v) on the surface; drag empty space to orbit',
+    basisLegend: 'Basis',
+    bezier: 'Bezier',
+    bspline: 'uniform B-spline',
+    uLabel: 'u, the first surface parameter, from 0 to 1',
+    vLabel: 'v, the second surface parameter, from 0 to 1',
+    controlNet: 'Control net',
+    second: 'Second patch',
+    c1: '$C^1$ across the seam',
+    reset: 'Reset',
+    resetLabel: 'Reset the patches to their starting configuration',
+    caption:
+      'Iso-parameter lines: $u$ fixed in violet (curves along $v$), $v$ fixed in teal (curves along $u$); the thick ones pass through $\\mathbf{Q}(u, v)$. The tangents are drawn at a third: at a Bezier corner $\\tfrac13\\,\\partial\\mathbf{Q}/\\partial u$ reaches the next point of the net.',
+    point: 'P{i}{j}',
+    cursor: 'Q(u, v), the point on the surface: drag it over the surface, or arrow keys: left and right change u, up and down change v',
+    formulaLabel: 'Q of u and v equals the row u cubed, u squared, u, 1, times M, times the control net G, times M transposed, times the column v cubed, v squared, v, 1; with the point, both partial derivatives and the unit normal at the current u and v',
+    seamLabel: 'The largest gap and the largest jump of the derivative in u along the seam between the two patches',
+    noNormal: 'Here $\\partial\\mathbf{Q}/\\partial u \\times \\partial\\mathbf{Q}/\\partial v = 0$ and no direction nearby either: the surface has no tangent plane at this point.',
+    degenerate: 'Somewhere the tangents are parallel (a collapsed edge): the normal drawn there is the limit from inside the patch.',
+    seamC0: 'The patches share the edge (row 3 of the net, $C^0$), but $\\partial\\mathbf{Q}/\\partial u$ jumps across it: a crease. Turn on $C^1$.',
+    seamC1: '$C^1$: in every column $P_{2j}, P_{3j}, P_{4j}$ are collinear and equally spaced, so both one-sided derivatives across the seam agree. Drag any of them: the others follow.',
+    bsplineSingle: 'One 4×4 net gives a uniform B-spline patch a single span: it lies over the middle of the net, near $P_{11}, P_{12}, P_{21}, P_{22}$, and passes through none of the points.',
+    bsplineSeam: 'B-spline patches do not pass through their boundary rows, so two of them with one shared row do not meet. Neighbouring B-spline patches share three rows of the net instead — and then join with $C^2$ continuity, no constraint needed.',
+  },
+  pl: {
+    title: 'Powierzchnie splajnowe: płat bikubiczny',
+    summary: 'Bikubiczny płat Béziera Q(u, v) nad przeciągalną siatką kontrolną 4×4 w 3D, z liniami izoparametrycznymi, stycznymi ∂Q/∂u, ∂Q/∂v i normalną w (u, v); jednorodny płat B-splajnowy nad tą samą siatką; drugi płat o wspólnej krawędzi, połączony w klasie C⁰ lub C¹.',
+    intro:
+      'Modelowanie 3D powierzchniami splajnowymi: płat bikubiczny to krzywa krzywych. Każdy wiersz siatki kontrolnej 4×4 $G = [P_{ij}]$ jest wielokątem kontrolnym krzywej sześciennej względem $v$, a gdy $u$ się zmienia, te krzywe zakreślają powierzchnię $\\mathbf{Q}(u, v) = [u^3\\ u^2\\ u\\ 1] \\cdot M \\cdot G \\cdot M^T \\cdot [v^3\\ v^2\\ v\\ 1]^T$. Z macierzą Béziera $M_B$ płat przechodzi przez cztery narożne punkty, a jego brzegi to krzywe Béziera brzegu siatki; z macierzą B-splajnu tylko przybliża siatkę.',
+    description:
+      'Cieniowany płat bikubiczny w widoku z obrotem kamery, z siatką kontrolną 16 przeciągalnych punktów, liniami izoparametrycznymi względem u i v, a w punkcie Q(u, v) strzałkami stycznych ∂Q/∂u i ∂Q/∂v oraz normalną jednostkową; opcjonalnie drugi płat o wspólnej krawędzi ze szwem i obiema jednostronnymi pochodnymi w poprzek niego; postać macierzowa z bieżącymi liczbami.',
+    viewTitle: 'Płat $\\mathbf{Q}(u, v)$ — przeciągaj punkty kontrolne; przeciągnij puste miejsce, by obrócić widok',
+    viewLabel: 'Widok powierzchni splajnowej: przeciągaj punkty siatki kontrolnej i punkt Q(u, v) na powierzchni; przeciągnij puste miejsce, by obrócić widok',
+    basisLegend: 'Baza',
+    bezier: 'Bézier',
+    bspline: 'jednorodny B-splajn',
+    uLabel: 'u, pierwszy parametr powierzchni, od 0 do 1',
+    vLabel: 'v, drugi parametr powierzchni, od 0 do 1',
+    controlNet: 'Siatka kontrolna',
+    second: 'Drugi płat',
+    c1: '$C^1$ na szwie',
+    reset: 'Resetuj',
+    resetLabel: 'Przywróć początkowy kształt płatów',
+    caption:
+      'Linie izoparametryczne: stałe $u$ fioletowe (krzywe wzdłuż $v$), stałe $v$ morskie (krzywe wzdłuż $u$); grube przechodzą przez $\\mathbf{Q}(u, v)$. Styczne mają jedną trzecią długości: w narożniku płata Béziera $\\tfrac13\\,\\partial\\mathbf{Q}/\\partial u$ sięga następnego punktu siatki.',
+    point: 'P{i}{j}',
+    cursor: 'Q(u, v), punkt na powierzchni: przeciągaj go po powierzchni albo użyj strzałek: w lewo i w prawo zmienia się u, w górę i w dół v',
+    formulaLabel: 'Q od u i v równa się wiersz u do sześcianu, u do kwadratu, u, 1, razy M, razy siatka kontrolna G, razy M transponowane, razy kolumna v do sześcianu, v do kwadratu, v, 1; z punktem, obiema pochodnymi cząstkowymi i normalną jednostkową przy bieżących u i v',
+    seamLabel: 'Największa szczelina i największy skok pochodnej względem u wzdłuż szwu między płatami',
+    noNormal: 'Tu $\\partial\\mathbf{Q}/\\partial u \\times \\partial\\mathbf{Q}/\\partial v = 0$ i w pobliżu też nie ma kierunku: powierzchnia nie ma w tym punkcie płaszczyzny stycznej.',
+    degenerate: 'Gdzieś styczne są równoległe (zdegenerowana krawędź): narysowana tam normalna jest granicą od wnętrza płata.',
+    seamC0: 'Płaty mają wspólną krawędź (wiersz 3 siatki, $C^0$), ale $\\partial\\mathbf{Q}/\\partial u$ skacze na niej: powstaje załamanie. Włącz $C^1$.',
+    seamC1: '$C^1$: w każdej kolumnie $P_{2j}, P_{3j}, P_{4j}$ są współliniowe i równo odległe, więc obie jednostronne pochodne w poprzek szwu są równe. Przeciągnij którykolwiek z nich: pozostałe podążą za nim.',
+    bsplineSingle: 'Jedna siatka 4×4 daje jednorodnemu płatowi B-splajnowemu tylko jeden fragment: leży nad środkiem siatki, w pobliżu $P_{11}, P_{12}, P_{21}, P_{22}$, i nie przechodzi przez żaden z punktów.',
+    bsplineSeam: 'Płaty B-splajnowe nie przechodzą przez brzegowe wiersze siatki, więc dwa płaty z jednym wspólnym wierszem się nie stykają. Sąsiednie płaty B-splajnowe mają zamiast tego trzy wspólne wiersze siatki — i wtedy łączą się w klasie $C^2$, bez dodatkowych warunków.',
+  },
+});
