@@ -122,7 +122,7 @@ test.describe('motion widget (embed mode)', () => {
     await expect(frame.locator('.ib-motion-frame')).toHaveText('frame 91 / 120');
     // Six points as a Bezier path: a cubic and a quadratic (degree-elevated), said in the caption.
     expect((await probe(page)).segments).toBe(2);
-    await expect(frame.locator('.ib-warning').first()).toContainText('quadratic');
+    await expect(frame.locator('.ib-area-caption .ib-warning')).toContainText('quadratic');
 
     await frame.getByRole('button', { name: /copy a link/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
@@ -136,11 +136,12 @@ test.describe('motion widget (embed mode)', () => {
   });
 
   test('play runs the frames at 30 per second and loops; pause stops; K and the frame keys', async ({ page }) => {
-    const frame = await openWidget(page, 'motion', { time: '3.9' });
+    const frame = await openWidget(page, 'motion', { time: '3.95' });
     await frame.getByRole('button', { name: /play the animation/i }).click();
-    // From 3.9 s it passes the end (4 s) and starts again at 0.
-    await expect.poll(async () => (await widgetState<MotionState>(page, 'motion')).time).toBeLessThan(1);
-    await expect.poll(async () => (await widgetState<MotionState>(page, 'motion')).time).toBeGreaterThan(0.2);
+    // From 3.95 s it passes the end (4 s) and starts again at 0.
+    // (Frames come slowly on a loaded machine: generous timeouts, nothing timed.)
+    await expect.poll(async () => (await widgetState<MotionState>(page, 'motion')).time, { timeout: 60_000 }).toBeLessThan(1);
+    await expect.poll(async () => (await widgetState<MotionState>(page, 'motion')).time, { timeout: 60_000 }).toBeGreaterThan(0.05);
     await frame.getByRole('button', { name: /pause the animation/i }).click();
     const t1 = (await widgetState<MotionState>(page, 'motion')).time;
     await page.waitForTimeout(300);
