@@ -32,7 +32,7 @@ export const STRINGS = defineStrings({
     plotAxis: 'time (s)',
     seriesT: '\\text{$t$ as time}',
     seriesArc: '\\text{arc length}',
-    seriesEase: '\\text{eased}',
+    seriesEase: '\\text{ease in–out}',
     seriesLabelT: 'speed with t as time',
     seriesLabelArc: 'speed by arc length',
     seriesLabelEase: 'speed eased in and out',
