@@ -167,6 +167,8 @@ export default defineWidget({
     const seamDA = [0, 0, 0];
     const seamDB = [0, 0, 0];
     const cursor = [0, 0];
+    /** The formula's live vectors by cell prefix (built once: update runs per drag move). */
+    const liveVectors = [['q', q], ['du', du], ['dv', dv], ['n', n]] as const;
     let seamReport = { position: 0, derivative: 0 };
     let degenerate = 0;
 
@@ -303,7 +305,8 @@ export default defineWidget({
 
     function setPatchVisible(parts: PatchParts, visible: boolean, controlNet: boolean): void {
       parts.mesh.visible = visible;
-      for (const l of [...parts.isoU, ...parts.isoV]) l.visible = visible;
+      for (const l of parts.isoU) l.visible = visible;
+      for (const l of parts.isoV) l.visible = visible;
       for (const l of parts.netLines) l.visible = visible && controlNet;
     }
 
@@ -384,8 +387,7 @@ export default defineWidget({
 
       formula.set('u', st.u, 3);
       formula.set('v', st.v, 3);
-      const cells = [['q', q], ['du', du], ['dv', dv], ['n', n]] as const;
-      for (const [name, value] of cells) {
+      for (const [name, value] of liveVectors) {
         formula.set(`${name}x`, value[0]);
         formula.set(`${name}y`, value[1]);
         formula.set(`${name}z`, value[2]);
