@@ -24,6 +24,8 @@ const WU = new Float64Array(4);
 const DU = new Float64Array(4);
 const WV = new Float64Array(4);
 const DV = new Float64Array(4);
+/** patchGridInto's weights of every grid column, [w₀…w₃ d₀…d₃] per column: grown, never shrunk (no per-call allocation). */
+let columnWeights = new Float64Array(8 * 64);
 
 /** w = [t³ t² t 1]⁽ᵒʳᵈᵉʳ⁾ · M, written into w[0..3]. */
 function blend(M: Matrix4, t: number, order: number, w: Float64Array): void {
@@ -195,6 +197,17 @@ export function patchGridInto(positions: Float32Array, normals: Float32Array, M:
   assertBuffer('normals', normals, 3 * nu * nv);
   const zero = zeroCross(net);
   let degenerate = 0;
+  // The v weights are the same in every row: formed once per column.
+  if (columnWeights.length < 8 * nv) columnWeights = new Float64Array(8 * nv);
+  const CW = columnWeights;
+  for (let b = 0; b < nv; b++) {
+    blend(M, b / (nv - 1), 0, WV);
+    blend(M, b / (nv - 1), 1, DV);
+    for (let k = 0; k < 4; k++) {
+      CW[8 * b + k] = WV[k];
+      CW[8 * b + 4 + k] = DV[k];
+    }
+  }
   for (let a = 0; a < nu; a++) {
     const u = a / (nu - 1);
     blend(M, u, 0, WU);
@@ -206,26 +219,27 @@ export function patchGridInto(positions: Float32Array, normals: Float32Array, M:
       }
     }
     for (let b = 0; b < nv; b++) {
-      const v = b / (nv - 1);
-      blend(M, v, 0, WV);
-      blend(M, v, 1, DV);
+      const w = 8 * b;
+      const w0 = CW[w], w1 = CW[w + 1], w2 = CW[w + 2], w3 = CW[w + 3];
+      const d0 = CW[w + 4], d1 = CW[w + 5], d2 = CW[w + 6], d3 = CW[w + 7];
       const k = 3 * (a * nv + b);
       for (let c = 0; c < 3; c++) {
-        P[c] = WV[0] * CU[c] + WV[1] * CU[3 + c] + WV[2] * CU[6 + c] + WV[3] * CU[9 + c];
-        TU[c] = WV[0] * CD[c] + WV[1] * CD[3 + c] + WV[2] * CD[6 + c] + WV[3] * CD[9 + c];
-        TV[c] = DV[0] * CU[c] + DV[1] * CU[3 + c] + DV[2] * CU[6 + c] + DV[3] * CU[9 + c];
+        P[c] = w0 * CU[c] + w1 * CU[3 + c] + w2 * CU[6 + c] + w3 * CU[9 + c];
+        TU[c] = w0 * CD[c] + w1 * CD[3 + c] + w2 * CD[6 + c] + w3 * CD[9 + c];
+        TV[c] = d0 * CU[c] + d1 * CU[3 + c] + d2 * CU[6 + c] + d3 * CU[9 + c];
         positions[k + c] = P[c];
       }
       N[0] = TU[1] * TV[2] - TU[2] * TV[1];
       N[1] = TU[2] * TV[0] - TU[0] * TV[2];
       N[2] = TU[0] * TV[1] - TU[1] * TV[0];
-      let len = Math.hypot(N[0], N[1], N[2]);
+      // sqrt of the sum, not Math.hypot: this runs per vertex per drag move, and hypot is several times slower.
+      let len = Math.sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
       if (!(len > zero)) {
         degenerate++;
-        // normalAt overwrites the weight scratch: harmless, the next vertex recomputes WV and DV, and CU, CD
-        // (all this row needs of u) are formed already.
-        if (!normalAt(M, net, u, v, zero, N, TU, TV)) fallbackNormal(net, N);
-        len = Math.hypot(N[0], N[1], N[2]);
+        // normalAt overwrites the weight scratch: harmless, CU and CD (all this row needs of u) and the
+        // column weights are formed already.
+        if (!normalAt(M, net, u, b / (nv - 1), zero, N, TU, TV)) fallbackNormal(net, N);
+        len = Math.sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
       }
       normals[k] = N[0] / len;
       normals[k + 1] = N[1] / len;

@@ -167,6 +167,35 @@ export class ThickLine {
     return segments;
   }
 
+  /**
+   * Several polylines in one line object (one draw call instead of one each, e.g. a surface's iso-parameter
+   * lines): `lines` polylines of `perLine` points each, stored one after another in src (`dim` per point);
+   * their ends are not joined. Capacity is counted as for setPoints: lines·(perLine − 1) + 1 points.
+   */
+  setPolylines(src: ArrayLike<number>, lines: number, perLine: number, dim: 2 | 3 = 2): void {
+    const l = Math.max(0, Math.floor(lines));
+    const m = Math.max(0, Math.floor(perLine));
+    const segments = m > 1 ? l * (m - 1) : 0;
+    if (segments + 1 > this.room) this.grow(segments + 1);
+    const seg = this.segments;
+    let o = 0;
+    for (let line = 0; line < l; line++) {
+      for (let i = 0; i + 1 < m; i++) {
+        const a = (line * m + i) * dim;
+        const b = a + dim;
+        seg[o] = src[a];
+        seg[o + 1] = src[a + 1];
+        seg[o + 2] = dim === 3 ? src[a + 2] : 0;
+        seg[o + 3] = src[b];
+        seg[o + 4] = src[b + 1];
+        seg[o + 5] = dim === 3 ? src[b + 2] : 0;
+        o += 6;
+      }
+    }
+    this.geometry.instanceCount = segments;
+    this.upload(segments);
+  }
+
   /** Upload only the segments in use, not the whole capacity. */
   private upload(segments: number): void {
     this.buffer.clearUpdateRanges();

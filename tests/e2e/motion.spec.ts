@@ -53,6 +53,8 @@ function gapsAlongPath(p: MotionProbe): number[] {
 }
 
 test.describe('motion widget (embed mode)', () => {
+  // The shared machine can be very busy: a page load with fonts and KaTeX can take most of a minute.
+  test.describe.configure({ timeout: 180_000 });
   test('t as time spaces the dots unevenly; arc length makes equal-time dots equidistant within 1 %; easing bunches them at the ends', async ({ page }) => {
     const problems = watchConsole(page);
     const frame = await openWidget(page, 'motion');

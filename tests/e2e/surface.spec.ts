@@ -31,6 +31,8 @@ const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2
 const bernstein = (t: number) => [(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3];
 
 test.describe('surface widget (embed mode)', () => {
+  // The shared machine can be very busy: a page load with fonts and KaTeX can take most of a minute.
+  test.describe.configure({ timeout: 180_000 });
   test('Bezier patch: corners and edges from the net, the normal ⟂ both tangents; drag, keys in x, y and (Ctrl) z, orbit', async ({ page }) => {
     const problems = watchConsole(page);
     const frame = await openWidget(page, 'surface');

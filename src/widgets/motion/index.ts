@@ -228,10 +228,16 @@ export default defineWidget({
       const step = niceStep(Math.max(top, 1e-6) / 4);
       plot.setDomain(null, [0, Math.ceil((top * 1.08) / step) * step]);
       plot.emphasize(TIMINGS.indexOf(st.timing as TimingId));
-      // Under t as time every segment takes the same time: the joints are at equal times.
+      // Under t as time every segment takes the same time: the joints are at equal times (redrawn only
+      // when they change, not per drag move).
       const n = spline.segmentCount;
-      plot.setMarkers(st.timing === 't' ? Array.from({ length: n - 1 }, (_, i) => ((i + 1) * SECONDS) / n) : []);
+      const markers = st.timing === 't' ? n : 0;
+      if (markers !== shownMarkers) {
+        shownMarkers = markers;
+        plot.setMarkers(Array.from({ length: Math.max(markers - 1, 0) }, (_, i) => ((i + 1) * SECONDS) / n));
+      }
     }
+    let shownMarkers = -1;
 
     function placeDots(st: MotionState): void {
       const timing = timings[st.timing as TimingId];

@@ -125,17 +125,21 @@ export default defineWidget({
     /** Everything drawn for one patch. */
     interface PatchParts {
       mesh: SurfaceMesh;
-      isoU: ThickLine[];
-      isoV: ThickLine[];
-      netLines: ThickLine[];
+      /** All iso-lines along u in one line object, all along v in another, the net's polylines in a third (three draw calls). */
+      isoU: ThickLine;
+      isoV: ThickLine;
+      netLines: ThickLine;
+      /** Its net polylines: rows + 4 columns of 4 points. */
+      netPolylines: number;
     }
     const isoWidth = theme.auxWidth - 0.5;
     const makePatch = (color: string, rows: number): PatchParts => ({
       mesh: new SurfaceMesh(view, { nu: GRID, nv: GRID, color }),
       // Curves along u (v fixed) in u's colour, along v (u fixed) in v's.
-      isoU: Array.from({ length: ISO_COUNT }, () => new ThickLine(view, GRID, { color: uColor, width: isoWidth, opacity: 0.85, renderOrder: 3 })),
-      isoV: Array.from({ length: ISO_COUNT }, () => new ThickLine(view, GRID, { color: vColor, width: isoWidth, opacity: 0.85, renderOrder: 3 })),
-      netLines: Array.from({ length: rows + 4 }, () => new ThickLine(view, 4, { color: theme.symbol.control, width: 1.5, opacity: 0.9, renderOrder: 4 })),
+      isoU: new ThickLine(view, ISO_COUNT * (GRID - 1) + 1, { color: uColor, width: isoWidth, opacity: 0.85, renderOrder: 3 }),
+      isoV: new ThickLine(view, ISO_COUNT * (GRID - 1) + 1, { color: vColor, width: isoWidth, opacity: 0.85, renderOrder: 3 }),
+      netLines: new ThickLine(view, (rows + 4) * 3 + 1, { color: theme.symbol.control, width: 1.5, opacity: 0.9, renderOrder: 4 }),
+      netPolylines: rows + 4,
     });
     const patchA = makePatch('#a9c8ea', 4);
     const patchB = makePatch('#c9d8a8', 3);
@@ -154,9 +158,9 @@ export default defineWidget({
     const labelQ = new Label(view, '\\mathbf{Q}(u, v)', { color: theme.symbol.q, offset: [-16, 20], className: 'ib-label-end' });
 
     // ---- Buffers and scratch (allocated once) ---------------------------------------------------------
-    const column = new Float32Array(3 * GRID);
+    const isoLines = new Float32Array(3 * GRID * ISO_COUNT);
     const isoBuffer = new Float32Array(3 * GRID);
-    const netBuffer = new Float32Array(12);
+    const netBuffer = new Float32Array(3 * 4 * 8);
     const q = [0, 0, 0];
     const du = [0, 0, 0];
     const dv = [0, 0, 0];
@@ -281,33 +285,29 @@ export default defineWidget({
       const bad = patchGridInto(mesh.positions, mesh.normals, M, net, GRID, GRID);
       mesh.update();
       const pos = mesh.positions;
+      // u = a/32 fixed: a run of GRID vertices (a curve along v).
+      for (let l = 0; l < ISO_COUNT; l++) isoLines.set(pos.subarray(3 * l * ISO_EVERY * GRID, 3 * (l * ISO_EVERY + 1) * GRID), 3 * l * GRID);
+      parts.isoV.setPolylines(isoLines, ISO_COUNT, GRID, 3);
+      // v fixed: every GRID-th vertex (a curve along u).
       for (let l = 0; l < ISO_COUNT; l++) {
-        const a = l * ISO_EVERY;
-        // u = a/32 fixed: a run of GRID vertices (a curve along v).
-        parts.isoV[l].setPoints(pos.subarray(3 * a * GRID, 3 * (a + 1) * GRID), GRID, 3);
-        // v fixed: every GRID-th vertex (a curve along u).
-        for (let r = 0; r < GRID; r++) for (let c = 0; c < 3; c++) column[3 * r + c] = pos[3 * (r * GRID + a) + c];
-        parts.isoU[l].setPoints(column, GRID, 3);
+        const b = l * ISO_EVERY;
+        for (let r = 0; r < GRID; r++) for (let c = 0; c < 3; c++) isoLines[3 * (l * GRID + r) + c] = pos[3 * (r * GRID + b) + c];
       }
+      parts.isoU.setPolylines(isoLines, ISO_COUNT, GRID, 3);
       // The control net: the rows of this patch (in its own row order), then its columns.
       const first = firstRow === 0 ? 0 : 1; // the second patch's row 0 is drawn with the first patch
-      let line = 0;
-      for (let i = first; i < 4; i++) {
-        for (let j = 0; j < 4; j++) netBuffer.set(net[4 * i + j], 3 * j);
-        parts.netLines[line++].setPoints(netBuffer, 4, 3);
-      }
-      for (let j = 0; j < 4; j++) {
-        for (let i = 0; i < 4; i++) netBuffer.set(net[4 * i + j], 3 * i);
-        parts.netLines[line++].setPoints(netBuffer, 4, 3);
-      }
+      let o = 0;
+      for (let i = first; i < 4; i++) for (let j = 0; j < 4; j++, o += 3) netBuffer.set(net[4 * i + j], o);
+      for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++, o += 3) netBuffer.set(net[4 * i + j], o);
+      parts.netLines.setPolylines(netBuffer, parts.netPolylines, 4, 3);
       return bad;
     }
 
     function setPatchVisible(parts: PatchParts, visible: boolean, controlNet: boolean): void {
       parts.mesh.visible = visible;
-      for (const l of parts.isoU) l.visible = visible;
-      for (const l of parts.isoV) l.visible = visible;
-      for (const l of parts.netLines) l.visible = visible && controlNet;
+      parts.isoU.visible = visible;
+      parts.isoV.visible = visible;
+      parts.netLines.visible = visible && controlNet;
     }
 
     let shownWarning = '';
