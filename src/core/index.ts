@@ -137,7 +137,7 @@ export type { CubicConstraint, CubicConstraintKind } from './cubic-constraints';
 export { EXPRESSION_LIMITS, expressionToTex, knownNames, parseExpression } from './expression';
 export type { ExprNode, ExpressionError, ExpressionErrorCode, FunctionName, ParseOptions, ParsedExpression } from './expression';
 export { bezierPath } from './bezier-path';
-export { NET_SIZE, patchPoint, patchDerivative, patchNormal, patchGridInto, gridIndices, c1SeamRow, patchSeam } from './patch';
+export { NET_SIZE, patchPoint, patchDerivative, patchNormal, patchGridInto, patchIsoCurveInto, gridIndices, c1SeamRow, patchSeam } from './patch';
 export type { SeamReport } from './patch';
 export { EASINGS, easing } from './easing';
 export type { Easing, EasingName } from './easing';

@@ -24,8 +24,30 @@ const WU = new Float64Array(4);
 const DU = new Float64Array(4);
 const WV = new Float64Array(4);
 const DV = new Float64Array(4);
-/** patchGridInto's weights of every grid column, [w₀…w₃ d₀…d₃] per column: grown, never shrunk (no per-call allocation). */
-let columnWeights = new Float64Array(8 * 64);
+/**
+ * Basis tables of evenly spaced parameters: for t = k/(count − 1), [w₀…w₃ w₀'…w₃'] at 8k. The grid's
+ * parameters never change, so neither do these weights: patchGridInto and patchIsoCurveInto look them up
+ * (a drag is then a small matrix product per vertex). A few (M, count) pairs are kept (u and v grids,
+ * two bases); built once each, so a drag allocates nothing.
+ */
+const basisTables: { M: Matrix4; count: number; table: Float64Array }[] = [];
+const MAX_TABLES = 8;
+function basisTable(M: Matrix4, count: number): Float64Array {
+  for (const t of basisTables) if (t.M === M && t.count === count) return t.table;
+  const table = new Float64Array(8 * count);
+  for (let k = 0; k < count; k++) {
+    blend(M, k / (count - 1), 0, WV);
+    blend(M, k / (count - 1), 1, DV);
+    for (let c = 0; c < 4; c++) {
+      table[8 * k + c] = WV[c];
+      table[8 * k + 4 + c] = DV[c];
+    }
+  }
+  // M is compared by identity: a caller that builds a fresh matrix per call must not grow this without end.
+  if (basisTables.length >= MAX_TABLES) basisTables.shift();
+  basisTables.push({ M, count, table });
+  return table;
+}
 
 /** w = [t³ t² t 1]⁽ᵒʳᵈᵉʳ⁾ · M, written into w[0..3]. */
 function blend(M: Matrix4, t: number, order: number, w: Float64Array): void {
@@ -197,25 +219,19 @@ export function patchGridInto(positions: Float32Array, normals: Float32Array, M:
   assertBuffer('normals', normals, 3 * nu * nv);
   const zero = zeroCross(net);
   let degenerate = 0;
-  // The v weights are the same in every row: formed once per column.
-  if (columnWeights.length < 8 * nv) columnWeights = new Float64Array(8 * nv);
-  const CW = columnWeights;
-  for (let b = 0; b < nv; b++) {
-    blend(M, b / (nv - 1), 0, WV);
-    blend(M, b / (nv - 1), 1, DV);
-    for (let k = 0; k < 4; k++) {
-      CW[8 * b + k] = WV[k];
-      CW[8 * b + 4 + k] = DV[k];
-    }
-  }
+  // The weights of every grid u and v are constant (tables built once per basis and grid size).
+  const UW = basisTable(M, nu);
+  const CW = basisTable(M, nv);
   for (let a = 0; a < nu; a++) {
     const u = a / (nu - 1);
-    blend(M, u, 0, WU);
-    blend(M, u, 1, DU);
+    const t = 8 * a;
+    const u0 = UW[t], u1 = UW[t + 1], u2 = UW[t + 2], u3 = UW[t + 3];
+    const e0 = UW[t + 4], e1 = UW[t + 5], e2 = UW[t + 6], e3 = UW[t + 7];
     for (let j = 0; j < 4; j++) {
+      const p0 = net[j], p1 = net[4 + j], p2 = net[8 + j], p3 = net[12 + j];
       for (let c = 0; c < 3; c++) {
-        CU[3 * j + c] = WU[0] * net[j][c] + WU[1] * net[4 + j][c] + WU[2] * net[8 + j][c] + WU[3] * net[12 + j][c];
-        CD[3 * j + c] = DU[0] * net[j][c] + DU[1] * net[4 + j][c] + DU[2] * net[8 + j][c] + DU[3] * net[12 + j][c];
+        CU[3 * j + c] = u0 * p0[c] + u1 * p1[c] + u2 * p2[c] + u3 * p3[c];
+        CD[3 * j + c] = e0 * p0[c] + e1 * p1[c] + e2 * p2[c] + e3 * p3[c];
       }
     }
     for (let b = 0; b < nv; b++) {
@@ -236,8 +252,7 @@ export function patchGridInto(positions: Float32Array, normals: Float32Array, M:
       let len = Math.sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
       if (!(len > zero)) {
         degenerate++;
-        // normalAt overwrites the weight scratch: harmless, CU and CD (all this row needs of u) and the
-        // column weights are formed already.
+        // normalAt overwrites the weight scratch: harmless, the tables and CU, CD are not scratch.
         if (!normalAt(M, net, u, b / (nv - 1), zero, N, TU, TV)) fallbackNormal(net, N);
         len = Math.sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
       }
@@ -247,6 +262,40 @@ export function patchGridInto(positions: Float32Array, normals: Float32Array, M:
     }
   }
   return degenerate;
+}
+
+/**
+ * The iso-curve of a 3D patch through the parameter `at` ∈ [0, 1] (clamped), sampled at `count` ≥ 2 evenly
+ * spaced values of the other parameter: direction 'u' is the curve along u (v = at fixed), Q(k/(count − 1),
+ * at); 'v' the curve along v (u = at), Q(at, k/(count − 1)). Point k is written at out[3k … 3k + 2]; returns
+ * out. Allocates nothing (the cursor's iso-curves, per drag move): the fixed parameter's 4 weights collapse
+ * the net to the curve's 4 control points once, then each sample is one table row. out is a number buffer
+ * and the net an array of points, so they cannot alias.
+ */
+export function patchIsoCurveInto<T extends Float32Array | Float64Array>(out: T, M: Matrix4, net: readonly ReadonlyVec[], direction: 'u' | 'v', at: number, count: number): T {
+  assertMatrix4('M', M);
+  checkNet('net', net, 3);
+  if (direction !== 'u' && direction !== 'v') throw new RangeError(`direction must be 'u' or 'v', got ${String(direction)}`);
+  assertFinite('at', at);
+  assertInteger('count', count, 2, 1 << 20);
+  assertBuffer('out', out, 3 * count);
+  blend(M, clamp01(at), 0, WU);
+  const w0 = WU[0], w1 = WU[1], w2 = WU[2], w3 = WU[3];
+  // The curve's control points C_k: along u (v fixed) C_i = Σⱼ wⱼ(v) P_ij; along v C_j = Σᵢ wᵢ(u) P_ij.
+  for (let k = 0; k < 4; k++) {
+    const p0 = direction === 'u' ? net[4 * k] : net[k];
+    const p1 = direction === 'u' ? net[4 * k + 1] : net[4 + k];
+    const p2 = direction === 'u' ? net[4 * k + 2] : net[8 + k];
+    const p3 = direction === 'u' ? net[4 * k + 3] : net[12 + k];
+    for (let c = 0; c < 3; c++) CU[3 * k + c] = w0 * p0[c] + w1 * p1[c] + w2 * p2[c] + w3 * p3[c];
+  }
+  const T = basisTable(M, count);
+  for (let k = 0; k < count; k++) {
+    const t = 8 * k;
+    const a0 = T[t], a1 = T[t + 1], a2 = T[t + 2], a3 = T[t + 3];
+    for (let c = 0; c < 3; c++) out[3 * k + c] = a0 * CU[c] + a1 * CU[3 + c] + a2 * CU[6 + c] + a3 * CU[9 + c];
+  }
+  return out;
 }
 
 /**

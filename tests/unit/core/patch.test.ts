@@ -12,6 +12,7 @@ import {
   gridIndices,
   patchDerivative,
   patchGridInto,
+  patchIsoCurveInto,
   patchNormal,
   patchPoint,
   patchSeam,
@@ -169,6 +170,48 @@ describe('partial derivatives and normals', () => {
         expect(fn(aliased, aliased[k])).toBeVec(expected, 1e-12);
       }
     }
+  });
+});
+
+describe('patchIsoCurveInto', () => {
+  it('samples the iso-curves v = const (along u) and u = const (along v) as patchPoint does', () => {
+    prop([net3], (net) => {
+      for (const M of [BEZIER, B_SPLINE]) {
+        for (const at of [0, 0.37, 1]) {
+          const count = 6;
+          const alongU = patchIsoCurveInto(new Float64Array(3 * count), M, net, 'u', at, count);
+          const alongV = patchIsoCurveInto(new Float64Array(3 * count), M, net, 'v', at, count);
+          for (let k = 0; k < count; k++) {
+            const s = k / (count - 1);
+            expect(Array.from(alongU.subarray(3 * k, 3 * k + 3))).toBeVec(patchPoint(M, net, s, at), 1e-9);
+            expect(Array.from(alongV.subarray(3 * k, 3 * k + 3))).toBeVec(patchPoint(M, net, at, s), 1e-9);
+          }
+        }
+      }
+    });
+  });
+
+  it('matches the grid rows and columns of patchGridInto (the same tables) and clamps the fixed parameter', () => {
+    const net = wavyNet();
+    const n = 9;
+    const positions = new Float32Array(3 * n * n);
+    patchGridInto(positions, new Float32Array(3 * n * n), BEZIER, net, n, n);
+    const alongV = patchIsoCurveInto(new Float32Array(3 * n), BEZIER, net, 'v', 3 / 8, n);
+    const alongU = patchIsoCurveInto(new Float32Array(3 * n), BEZIER, net, 'u', 5 / 8, n);
+    for (let k = 0; k < n; k++) {
+      expect(Array.from(alongV.subarray(3 * k, 3 * k + 3))).toBeVec(Array.from(positions.subarray(3 * (3 * n + k), 3 * (3 * n + k) + 3)), 1e-5);
+      expect(Array.from(alongU.subarray(3 * k, 3 * k + 3))).toBeVec(Array.from(positions.subarray(3 * (k * n + 5), 3 * (k * n + 5) + 3)), 1e-5);
+    }
+    const clamped = patchIsoCurveInto(new Float64Array(3 * n), BEZIER, net, 'u', 1.5, n);
+    expect(Array.from(clamped.subarray(0, 3))).toBeVec(net[3], 1e-12);
+  });
+
+  it('rejects a short buffer, a bad direction and a single sample, naming the argument', () => {
+    const net = wavyNet();
+    expect(() => patchIsoCurveInto(new Float32Array(5), BEZIER, net, 'u', 0.5, 4)).toThrow(/^out/);
+    expect(() => patchIsoCurveInto(new Float32Array(30), BEZIER, net, 'w' as 'u', 0.5, 4)).toThrow(/^direction/);
+    expect(() => patchIsoCurveInto(new Float32Array(30), BEZIER, net, 'u', 0.5, 1)).toThrow(/^count/);
+    expect(() => patchIsoCurveInto(new Float32Array(30), BEZIER, net, 'u', NaN, 4)).toThrow(/^at/);
   });
 });
 
