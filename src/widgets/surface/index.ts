@@ -1,4 +1,4 @@
-import { BEZIER, B_SPLINE, c1SeamRow, patchDerivative, patchGridInto, patchNormal, patchPoint, patchSeam, type Matrix4 } from '../../core';
+import { BEZIER, B_SPLINE, c1SeamRow, patchDerivative, patchGridInto, patchIsoCurveInto, patchNormal, patchPoint, patchSeam, type Matrix4 } from '../../core';
 import type { Scope } from '../../render/scope';
 import { GroundGrid } from '../../render/ground';
 import { addStudioLights } from '../../render/parts';
@@ -88,6 +88,13 @@ function constrainC1(net: number[][], net2: number[][], moved: number | null, be
   else c1SeamRow(row2, row3, row4);
 }
 
+/** Whether points from…to − 1 of two nets are equal (the arrays are replaced on every move, the values not). */
+function sameRows(a: readonly (readonly number[])[], b: readonly (readonly number[])[], from: number, to: number): boolean {
+  if (a === b) return true;
+  for (let k = from; k < to; k++) for (let c = 0; c < 3; c++) if (a[k][c] !== b[k][c]) return false;
+  return true;
+}
+
 /** A state with the C¹ constraint enforced when it is on (a URL may carry nets that break it). */
 function constrained(st: SurfaceState): SurfaceState {
   if (!st.c1 || !st.second) return st;
@@ -174,6 +181,9 @@ export default defineWidget({
     /** The formula's live vectors by cell prefix (built once: update runs per drag move). */
     const liveVectors = [['q', q], ['du', du], ['dv', dv], ['n', n]] as const;
     let seamReport = { position: 0, derivative: 0 };
+    /** Vertices without a tangent plane of their own, per patch (each patch is redrawn only when its net changes). */
+    let degenerateA = 0;
+    let degenerateB = 0;
     let degenerate = 0;
 
     // ---- Controls -----------------------------------------------------------------------------------
@@ -315,7 +325,8 @@ export default defineWidget({
       const M = st.basis === 'bezier' ? BEZIER : B_SPLINE;
       const basisChanged = !prev || prev.basis !== st.basis;
       const netChanged = !prev || prev.net !== st.net || basisChanged;
-      const net2Changed = !prev || prev.net2 !== st.net2 || netChanged || prev.second !== st.second;
+      // The second patch shares only row 3 of the first: a moved point of rows 0…2 leaves it as it is.
+      const net2Changed = !prev || basisChanged || prev.second !== st.second || prev.net2 !== st.net2 || !sameRows(prev.net, st.net, 12, 16);
       if (basisChanged) buildFormula(st.basis);
       const orbit = view.orbit;
       if (prev && orbit && prev.second !== st.second) {
@@ -328,15 +339,17 @@ export default defineWidget({
         orbit.update();
       }
       const net2 = st.second ? secondNet(st) : null;
-      if (netChanged) degenerate = drawPatch(patchA, M, st.net, 0);
-      if (net2 && net2Changed) {
-        degenerate += drawPatch(patchB, M, net2, 4);
+      if (netChanged) degenerateA = drawPatch(patchA, M, st.net, 0);
+      if (net2 && net2Changed) degenerateB = drawPatch(patchB, M, net2, 4);
+      // The seam depends on both patches (its cross derivative on rows 2 and 3 of the first, or 1…3 for B-splines).
+      if (net2 && (net2Changed || netChanged)) {
         // The seam: the first patch's edge u = 1 (the last run of grid vertices).
         seamLine.setPoints(patchA.mesh.positions.subarray(3 * (GRID - 1) * GRID), GRID, 3);
         seamReport = patchSeam(M, st.net, net2);
         seamFormula.set('gap', seamReport.position, 3);
         seamFormula.set('kink', seamReport.derivative, 3);
       }
+      degenerate = degenerateA + (st.second ? degenerateB : 0);
       setPatchVisible(patchA, true, st.controlNet);
       setPatchVisible(patchB, st.second, st.controlNet);
       for (let k = 16; k < 28; k++) netHandles[k].visible = st.second;
@@ -360,16 +373,8 @@ export default defineWidget({
       labelN.visible = hasNormal;
       labelN.setPosition(tip);
       labelQ.setPosition(q);
-      for (let k = 0; k < GRID; k++) {
-        patchPoint(M, st.net, k / (GRID - 1), st.v, tip);
-        isoBuffer.set(tip, 3 * k);
-      }
-      isoCursorU.setPoints(isoBuffer, GRID, 3);
-      for (let k = 0; k < GRID; k++) {
-        patchPoint(M, st.net, st.u, k / (GRID - 1), tip);
-        isoBuffer.set(tip, 3 * k);
-      }
-      isoCursorV.setPoints(isoBuffer, GRID, 3);
+      isoCursorU.setPoints(patchIsoCurveInto(isoBuffer, M, st.net, 'u', st.v, GRID), GRID, 3);
+      isoCursorV.setPoints(patchIsoCurveInto(isoBuffer, M, st.net, 'v', st.u, GRID), GRID, 3);
 
       // Across the seam at the cursor's v: both one-sided derivatives ∂Q/∂u (equal when C¹).
       seamArrowA.visible = st.second;

@@ -174,8 +174,8 @@ describe('partial derivatives and normals', () => {
 });
 
 describe('patchIsoCurveInto', () => {
-  it('samples the iso-curves v = const (along u) and u = const (along v) as patchPoint does', () => {
-    prop([net3], (net) => {
+  prop([net3])('samples the iso-curves v = const (along u) and u = const (along v) as patchPoint does', (net) => {
+    {
       for (const M of [BEZIER, B_SPLINE]) {
         for (const at of [0, 0.37, 1]) {
           const count = 6;
@@ -188,7 +188,7 @@ describe('patchIsoCurveInto', () => {
           }
         }
       }
-    });
+    }
   });
 
   it('matches the grid rows and columns of patchGridInto (the same tables) and clamps the fixed parameter', () => {
