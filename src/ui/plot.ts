@@ -75,6 +75,8 @@ export class Plot {
   /** What the cursor and the dots show now (skip writes that change nothing). */
   private cursorPx = '';
   private readonly dotKeys: string[] = [];
+  /** The path last written per series: an unchanged one is not written again (a rewrite repaints). */
+  private readonly shownPoints: string[] = [];
   private readonly ro: ResizeObserver;
 
   constructor(
@@ -291,6 +293,8 @@ export class Plot {
       d += `${pen}${this.sx(x).toFixed(1)},${this.sy(ys[k]).toFixed(1)} `;
       pen = 'L';
     }
+    if (d === this.shownPoints[i]) return;
+    this.shownPoints[i] = d;
     this.lines[i].setAttribute('d', d);
   }
 

@@ -168,7 +168,11 @@ export default defineWidget({
       lineWidth: theme.auxWidth + 0.5,
       digits: 2,
     });
-    const speedBuffer = new Float64Array(PLOT_SAMPLES);
+    /** The speed series, computed per update and drawn once per frame at most (flushSpeeds). */
+    const speedSeries = TIMINGS.map(() => new Float64Array(PLOT_SAMPLES));
+    let speedTop = 0;
+    let speedFrame = 0;
+    scope.onDispose(() => cancelAnimationFrame(speedFrame));
     const cursorSpeeds = new Float64Array(3);
 
     // ---- Formula (typeset per timing, numbers live) ---------------------------------------------------
@@ -214,19 +218,31 @@ export default defineWidget({
       path.setPoints(samples, sampleCount, 2);
     }
 
+    /** The speed plot's SVG from the latest series: rewriting three 161-point paths is the plot's cost, so once per frame. */
+    function flushSpeeds(): void {
+      speedFrame = 0;
+      for (let i = 0; i < TIMINGS.length; i++) plot.setSeriesData(i, null, speedSeries[i], PLOT_SAMPLES);
+      // A nice ceiling, so the axis does not creep with every pixel of a drag.
+      const step = niceStep(Math.max(speedTop, 1e-6) / 4);
+      plot.setDomain(null, [0, Math.ceil((speedTop * 1.08) / step) * step]);
+    }
+
     function drawSpeeds(st: MotionState): void {
       let top = 0;
-      TIMINGS.forEach((id, i) => {
-        const timing = timings[id];
+      for (let i = 0; i < TIMINGS.length; i++) {
+        const timing = timings[TIMINGS[i]];
+        const ys = speedSeries[i];
         for (let k = 0; k < PLOT_SAMPLES; k++) {
-          speedBuffer[k] = timing.speedAt(k / (PLOT_SAMPLES - 1)) / SECONDS;
-          if (speedBuffer[k] > top) top = speedBuffer[k];
+          ys[k] = timing.speedAt(k / (PLOT_SAMPLES - 1)) / SECONDS;
+          if (ys[k] > top) top = ys[k];
         }
-        plot.setSeriesData(i, null, speedBuffer, PLOT_SAMPLES);
-      });
-      // A nice ceiling, so the axis does not creep with every pixel of a drag.
-      const step = niceStep(Math.max(top, 1e-6) / 4);
-      plot.setDomain(null, [0, Math.ceil((top * 1.08) / step) * step]);
+      }
+      speedTop = top;
+      // The first drawing is immediate (the widget opens complete); later ones are coalesced to the next frame.
+      if (!plotDrawn) {
+        plotDrawn = true;
+        flushSpeeds();
+      } else if (speedFrame === 0) speedFrame = requestAnimationFrame(flushSpeeds);
       plot.emphasize(TIMINGS.indexOf(st.timing as TimingId));
       // Under t as time every segment takes the same time: the joints are at equal times (redrawn only
       // when they change, not per drag move).
@@ -238,6 +254,7 @@ export default defineWidget({
       }
     }
     let shownMarkers = -1;
+    let plotDrawn = false;
 
     function placeDots(st: MotionState): void {
       const timing = timings[st.timing as TimingId];
@@ -301,7 +318,7 @@ export default defineWidget({
       const frame = Math.round(st.time * FPS);
       const frameText = fill(s.frame, { f: frame, n: FRAMES });
       if (frameOut.textContent !== frameText) frameOut.textContent = frameText;
-      TIMINGS.forEach((id, i) => (cursorSpeeds[i] = timings[id].speedAt(tau) / SECONDS));
+      for (let i = 0; i < TIMINGS.length; i++) cursorSpeeds[i] = timings[TIMINGS[i]].speedAt(tau) / SECONDS;
       plot.setCursor(st.time, cursorSpeeds);
       put('f', frame, 0);
       put('tau', tau, 3);
