@@ -129,27 +129,33 @@ export default defineWidget({
     addStudioLights(view);
     new GroundGrid(view, theme, 20, 1);
 
-    /** Everything drawn for one patch. */
+    /**
+     * One patch: its shaded mesh, and where its polylines sit in the shared line buffers. The iso-lines along u
+     * of both patches are one line object, along v another, both nets a third: three draw calls for the
+     * lines whether one patch is shown or two (each polyline set has the same points per polyline).
+     */
     interface PatchParts {
       mesh: SurfaceMesh;
-      /** All iso-lines along u in one line object, all along v in another, the net's polylines in a third (three draw calls). */
-      isoU: ThickLine;
-      isoV: ThickLine;
-      netLines: ThickLine;
+      /** First number of this patch's iso-lines in isoUBuffer / isoVBuffer, of its net in netBuffer. */
+      isoAt: number;
+      netAt: number;
       /** Its net polylines: rows + 4 columns of 4 points. */
       netPolylines: number;
     }
     const isoWidth = theme.auxWidth - 0.5;
-    const makePatch = (color: string, rows: number): PatchParts => ({
+    const ISO_NUMBERS = 3 * GRID * ISO_COUNT;
+    const makePatch = (color: string, rows: number, index: number): PatchParts => ({
       mesh: new SurfaceMesh(view, { nu: GRID, nv: GRID, color }),
-      // Curves along u (v fixed) in u's colour, along v (u fixed) in v's.
-      isoU: new ThickLine(view, ISO_COUNT * (GRID - 1) + 1, { color: uColor, width: isoWidth, opacity: 0.85, renderOrder: 3 }),
-      isoV: new ThickLine(view, ISO_COUNT * (GRID - 1) + 1, { color: vColor, width: isoWidth, opacity: 0.85, renderOrder: 3 }),
-      netLines: new ThickLine(view, (rows + 4) * 3 + 1, { color: theme.symbol.control, width: 1.5, opacity: 0.9, renderOrder: 4 }),
+      isoAt: index * ISO_NUMBERS,
+      netAt: index * 3 * 4 * 8,
       netPolylines: rows + 4,
     });
-    const patchA = makePatch('#a9c8ea', 4);
-    const patchB = makePatch('#c9d8a8', 3);
+    const patchA = makePatch('#a9c8ea', 4, 0);
+    const patchB = makePatch('#c9d8a8', 3, 1);
+    // Curves along u (v fixed) in u's colour, along v (u fixed) in v's.
+    const isoU = new ThickLine(view, 2 * ISO_COUNT * (GRID - 1) + 1, { color: uColor, width: isoWidth, opacity: 0.85, renderOrder: 3 });
+    const isoV = new ThickLine(view, 2 * ISO_COUNT * (GRID - 1) + 1, { color: vColor, width: isoWidth, opacity: 0.85, renderOrder: 3 });
+    const netLines = new ThickLine(view, 15 * 3 + 1, { color: theme.symbol.control, width: 1.5, opacity: 0.9, renderOrder: 4 });
     const seamLine = new ThickLine(view, GRID, { color: seamColor, width: theme.curveWidth, renderOrder: 6 });
     const isoCursorU = new ThickLine(view, GRID, { color: uColor, width: theme.curveWidth - 0.5, renderOrder: 5 });
     const isoCursorV = new ThickLine(view, GRID, { color: vColor, width: theme.curveWidth - 0.5, renderOrder: 5 });
@@ -165,9 +171,10 @@ export default defineWidget({
     const labelQ = new Label(view, '\\mathbf{Q}(u, v)', { color: theme.symbol.q, offset: [-16, 20], className: 'ib-label-end' });
 
     // ---- Buffers and scratch (allocated once) ---------------------------------------------------------
-    const isoLines = new Float32Array(3 * GRID * ISO_COUNT);
+    const isoUBuffer = new Float32Array(2 * 3 * GRID * ISO_COUNT);
+    const isoVBuffer = new Float32Array(2 * 3 * GRID * ISO_COUNT);
     const isoBuffer = new Float32Array(3 * GRID);
-    const netBuffer = new Float32Array(3 * 4 * 8);
+    const netBuffer = new Float32Array(3 * 4 * (8 + 7));
     const q = [0, 0, 0];
     const du = [0, 0, 0];
     const dv = [0, 0, 0];
@@ -290,34 +297,34 @@ export default defineWidget({
     );
 
     // ---- Drawing ------------------------------------------------------------------------------------
+    /** The patch's mesh, and its iso-lines and net into the shared line buffers (uploaded by drawLines). */
     function drawPatch(parts: PatchParts, M: Matrix4, net: readonly (readonly number[])[], firstRow: number): number {
-      const { mesh } = parts;
+      const { mesh, isoAt } = parts;
       const bad = patchGridInto(mesh.positions, mesh.normals, M, net, GRID, GRID);
       mesh.update();
       const pos = mesh.positions;
       // u = a/32 fixed: a run of GRID vertices (a curve along v).
-      for (let l = 0; l < ISO_COUNT; l++) isoLines.set(pos.subarray(3 * l * ISO_EVERY * GRID, 3 * (l * ISO_EVERY + 1) * GRID), 3 * l * GRID);
-      parts.isoV.setPolylines(isoLines, ISO_COUNT, GRID, 3);
+      for (let l = 0; l < ISO_COUNT; l++) isoVBuffer.set(pos.subarray(3 * l * ISO_EVERY * GRID, 3 * (l * ISO_EVERY + 1) * GRID), isoAt + 3 * l * GRID);
       // v fixed: every GRID-th vertex (a curve along u).
       for (let l = 0; l < ISO_COUNT; l++) {
         const b = l * ISO_EVERY;
-        for (let r = 0; r < GRID; r++) for (let c = 0; c < 3; c++) isoLines[3 * (l * GRID + r) + c] = pos[3 * (r * GRID + b) + c];
+        for (let r = 0; r < GRID; r++) for (let c = 0; c < 3; c++) isoUBuffer[isoAt + 3 * (l * GRID + r) + c] = pos[3 * (r * GRID + b) + c];
       }
-      parts.isoU.setPolylines(isoLines, ISO_COUNT, GRID, 3);
       // The control net: the rows of this patch (in its own row order), then its columns.
       const first = firstRow === 0 ? 0 : 1; // the second patch's row 0 is drawn with the first patch
-      let o = 0;
+      let o = parts.netAt;
       for (let i = first; i < 4; i++) for (let j = 0; j < 4; j++, o += 3) netBuffer.set(net[4 * i + j], o);
       for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++, o += 3) netBuffer.set(net[4 * i + j], o);
-      parts.netLines.setPolylines(netBuffer, parts.netPolylines, 4, 3);
       return bad;
     }
 
-    function setPatchVisible(parts: PatchParts, visible: boolean, controlNet: boolean): void {
-      parts.mesh.visible = visible;
-      parts.isoU.visible = visible;
-      parts.isoV.visible = visible;
-      parts.netLines.visible = visible && controlNet;
+    /** Upload the shared line buffers: the first patch's polylines, and the second's when it is shown. */
+    function drawLines(second: boolean, controlNet: boolean): void {
+      const patches = second ? 2 : 1;
+      isoU.setPolylines(isoUBuffer, patches * ISO_COUNT, GRID, 3);
+      isoV.setPolylines(isoVBuffer, patches * ISO_COUNT, GRID, 3);
+      netLines.setPolylines(netBuffer, patchA.netPolylines + (second ? patchB.netPolylines : 0), 4, 3);
+      netLines.visible = controlNet;
     }
 
     let shownWarning = '';
@@ -350,8 +357,9 @@ export default defineWidget({
         seamFormula.set('kink', seamReport.derivative, 3);
       }
       degenerate = degenerateA + (st.second ? degenerateB : 0);
-      setPatchVisible(patchA, true, st.controlNet);
-      setPatchVisible(patchB, st.second, st.controlNet);
+      if (netChanged || (st.second && net2Changed) || !prev || prev.second !== st.second) drawLines(st.second, st.controlNet);
+      netLines.visible = st.controlNet;
+      patchB.mesh.visible = st.second;
       for (let k = 16; k < 28; k++) netHandles[k].visible = st.second;
       seamLine.visible = st.second;
       seamHost.hidden = !st.second;
