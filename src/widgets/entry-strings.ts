@@ -200,6 +200,20 @@ export const ENTRY_STRINGS = {
       description: "Sześć punktów kluczowych ruchu połączonych odcinkami, z kropką dla każdej klatki pośredniej interpolacji liniowej i obiektem poruszającym się po nich; poniżej prędkość w czasie, funkcja schodkowa ze skokiem w każdym kluczu. Opcjonalnie gładki ruch Catmulla-Roma przez te same klucze i jego prędkość.",
     },
   },
+  "motion": {
+    en: {
+      title: "Animation along a path: time, arc length and easing",
+      summary: "An object moves along an editable Catmull-Rom or Bezier path Q(t) with t as time, at constant speed by arc length, or eased in and out; dots every 4 frames and the speed plot show the difference.",
+      intro: "Use the parameter $t$ of a curve $\\mathbf{Q}(t)$ to represent time in animation. Taken literally — $t$ grows evenly with time — the object speeds up where the control points lie far apart and slows down where they bunch up, because the speed $|\\mathbf{Q}'(t)|$ varies along the curve. Timing it by the arc length $s$ instead gives constant speed, and an ease-in/ease-out profile $e(\\tau)$ over the arc length starts and stops at rest.",
+      description: "A path through draggable control points with a dart-shaped object on it, turned along the tangent; dots where the object is every fourth frame; a plot of speed against time for the three timings; and the mapping from the frame to the curve parameter t with the current numbers.",
+    },
+    pl: {
+      title: "Animacja wzdłuż ścieżki: czas, długość łuku i łagodzenie",
+      summary: "Obiekt porusza się po edytowalnej ścieżce Catmulla-Roma lub Béziera Q(t) z t jako czasem, ze stałą prędkością według długości łuku albo z łagodnym ruszaniem i hamowaniem; kropki co 4 klatki i wykres prędkości pokazują różnicę.",
+      intro: "Parametr $t$ krzywej $\\mathbf{Q}(t)$ reprezentuje czas w animacji. Dosłownie — $t$ rośnie równomiernie z czasem — obiekt przyspiesza tam, gdzie punkty kontrolne leżą daleko od siebie, i zwalnia tam, gdzie się zagęszczają, bo prędkość $|\\mathbf{Q}'(t)|$ zmienia się wzdłuż krzywej. Odmierzanie czasu długością łuku $s$ daje stałą prędkość, a profil łagodnego ruszania i hamowania $e(\\tau)$ nałożony na długość łuku zaczyna i kończy ruch w spoczynku.",
+      description: "Ścieżka przez przeciągalne punkty kontrolne z obiektem w kształcie grotu, obróconym wzdłuż stycznej; kropki tam, gdzie obiekt jest co czwartą klatkę; wykres prędkości w czasie dla trzech sposobów odmierzania czasu; oraz przejście od klatki do parametru krzywej t z bieżącymi liczbami.",
+    },
+  },
   "natural-cubic": {
     en: {
       title: "Natural cubic curves and the natural cubic spline",
@@ -282,6 +296,20 @@ export const ENTRY_STRINGS = {
       summary: "Przejdź krok po kroku przez renderMesh na grafie sceny robota z młotkiem: push, draw, pop, ze stosem macierzy i wierszem kodu.",
       intro: "Graf sceny można modelować jako stos: w dół grafu to operacja push, w górę grafu — pop. Rekurencyjna funkcja $\\texttt{renderMesh}$ ze slajdu trzyma ten stos na stosie wywołań: rysuje siatkę z macierzą ze szczytu stosu, a potem wywołuje się dla każdej podsiatki z przekształceniem tej podsiatki złożonym z własnym. Przejdź przez nią na robocie z młotkiem (podstawa, dolne ramię, górne ramię, młotek).",
       description: "Robot z młotkiem w 3D obok swojego grafu sceny, stos macierzy jako rząd opisanych macierzy 4 na 4 z liczbami oraz kod renderMesh z podświetlonym wykonywanym wierszem; każdy krok wkłada macierz na stos, rysuje część (podświetla się w swoim położeniu w świecie) albo zdejmuje macierz ze stosu.",
+    },
+  },
+  "surface": {
+    en: {
+      title: "Spline surfaces: a bicubic patch",
+      summary: "A bicubic Bezier patch Q(u, v) over a draggable 4×4 control net in 3D, with iso-parameter lines, the tangents ∂Q/∂u, ∂Q/∂v and the normal at (u, v); the uniform B-spline patch over the same net; a second patch sharing an edge, joined C⁰ or C¹.",
+      intro: "3D modeling with spline surfaces: a bicubic patch is a curve of curves. Each row of the 4×4 control net $G = [P_{ij}]$ is the control polygon of a cubic in $v$, and as $u$ runs those curves sweep the surface $\\mathbf{Q}(u, v) = [u^3\\ u^2\\ u\\ 1] \\cdot M \\cdot G \\cdot M^T \\cdot [v^3\\ v^2\\ v\\ 1]^T$. With the Bezier matrix $M_B$ the patch passes through its four corner points and its edges are the Bezier curves of the net’s boundary; with the B-spline matrix it only approximates the net.",
+      description: "A shaded bicubic patch in an orbit view with its control net of 16 draggable points, iso-parameter lines in u and v, and at the cursor point Q(u, v) the tangent arrows ∂Q/∂u and ∂Q/∂v and the unit normal; optionally a second patch sharing an edge, with the seam and both one-sided derivatives across it; the matrix form with the current numbers.",
+    },
+    pl: {
+      title: "Powierzchnie splajnowe: płat bikubiczny",
+      summary: "Bikubiczny płat Béziera Q(u, v) nad przeciągalną siatką kontrolną 4×4 w 3D, z liniami izoparametrycznymi, stycznymi ∂Q/∂u, ∂Q/∂v i normalną w (u, v); jednorodny płat B-splajnowy nad tą samą siatką; drugi płat o wspólnej krawędzi, połączony w klasie C⁰ lub C¹.",
+      intro: "Modelowanie 3D powierzchniami splajnowymi: płat bikubiczny to krzywa krzywych. Każdy wiersz siatki kontrolnej 4×4 $G = [P_{ij}]$ jest wielokątem kontrolnym krzywej sześciennej względem $v$, a gdy $u$ się zmienia, te krzywe zakreślają powierzchnię $\\mathbf{Q}(u, v) = [u^3\\ u^2\\ u\\ 1] \\cdot M \\cdot G \\cdot M^T \\cdot [v^3\\ v^2\\ v\\ 1]^T$. Z macierzą Béziera $M_B$ płat przechodzi przez cztery narożne punkty, a jego brzegi to krzywe Béziera brzegu siatki; z macierzą B-splajnu tylko przybliża siatkę.",
+      description: "Cieniowany płat bikubiczny w widoku z obrotem kamery, z siatką kontrolną 16 przeciągalnych punktów, liniami izoparametrycznymi względem u i v, a w punkcie Q(u, v) strzałkami stycznych ∂Q/∂u i ∂Q/∂v oraz normalną jednostkową; opcjonalnie drugi płat o wspólnej krawędzi ze szwem i obiema jednostronnymi pochodnymi w poprzek niego; postać macierzowa z bieżącymi liczbami.",
     },
   },
   "transforms": {
