@@ -198,6 +198,7 @@ function start(): void {
 
   if (testMode) {
     // A small handle for the end-to-end tests; only in test mode.
+    const seenPrograms = new WeakSet<object>();
     (window as unknown as { __inbetween: unknown }).__inbetween = {
       stage,
       hosts: allHosts,
@@ -207,6 +208,16 @@ function start(): void {
       action: (id: string, name: ActionName) => hostById(id)?.action(name) ?? false,
       goto: (id: string, target: number) => hostById(id)?.goto(target) ?? false,
       memory: () => ({ ...(stage.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
+      /** Shader programs compiled since the last call (a widget mounted again compiles none: Stage.keepPrograms). */
+      newPrograms: () => {
+        let fresh = 0;
+        for (const program of stage.renderer?.info.programs ?? []) {
+          if (seenPrograms.has(program)) continue;
+          seenPrograms.add(program);
+          fresh++;
+        }
+        return fresh;
+      },
       frames: () => stage.frames,
       renderNow: () => stage.renderNow(),
       /** Vertex buffers holding NaN or Infinity, in every view ("object.attribute[index]"). */

@@ -5,6 +5,9 @@ export interface Disposable {
   dispose(): void;
 }
 
+/** userData key of an object whose geometry and material its owning part frees (see Scope.object). */
+export const DISPOSED_BY_OWNER = 'ibDisposedByOwner';
+
 /**
  * The owner of everything one widget (or one view) creates: three.js geometries, materials and textures,
  * DOM nodes, event listeners and child parts. Whatever is created is registered here at creation, so
@@ -63,13 +66,16 @@ export class Scope implements Disposable {
 
   /**
    * A three.js object: removed from its parent at disposal, and the geometries and materials of it and
-   * its descendants freed (each once, even when shared inside the subtree).
+   * its descendants freed (each once, even when shared inside the subtree), except those of descendants
+   * marked `userData[DISPOSED_BY_OWNER]`, whose part frees them.
    */
   object<T extends Object3D>(object: T): T {
     this.onDispose(() => {
       object.removeFromParent();
       const seen = new Set<{ dispose(): void }>();
       object.traverse((o) => {
+        // A part's own object inside the subtree (a ThickLine's line) is freed by that part's dispose.
+        if (o.userData[DISPOSED_BY_OWNER]) return;
         const m = o as Object3D & { geometry?: BufferGeometry; material?: Material | Material[] };
         if (m.geometry) seen.add(m.geometry);
         if (Array.isArray(m.material)) for (const x of m.material) seen.add(x);

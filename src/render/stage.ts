@@ -1,4 +1,4 @@
-import { WebGLRenderer, Color, Vector2 } from 'three';
+import { WebGLRenderer, Color, ShaderMaterial, Vector2, type Material } from 'three';
 import type { View } from './view';
 
 /**
@@ -29,6 +29,11 @@ export class Stage {
   private frameRequested = false;
   private contextLost = false;
   private frameCount = 0;
+  /** Shader programs held for the page's lifetime (see keepPrograms). */
+  private readonly keptPrograms = new WeakSet<object>();
+  private keptProgramCount = 0;
+  /** One compiled material per custom shader source, never disposed (see releaseMaterial). */
+  private readonly keptShaderMaterials = new Map<string, Material>();
   private readonly listeners: Array<() => void> = [];
   /** Whether the cached viewport size and view rectangles are current. */
   private layoutValid = false;
@@ -217,7 +222,44 @@ export class Stage {
       }
     }
     renderer.setScissorTest(false);
+    this.keepPrograms(renderer);
     this.frameCount++;
+  }
+
+  /**
+   * Dispose of a material a part no longer needs. three.js numbers a custom shader's source anew once no
+   * material uses it (and the number is part of the program's cache key), so the first compiled material
+   * of each custom shader (three's LineMaterial, for every thick line) is kept instead: the held programs
+   * of keepPrograms then match on every later mount.
+   */
+  releaseMaterial(material: Material): void {
+    const renderer = this.renderer;
+    if (renderer && material instanceof ShaderMaterial) {
+      const key = material.vertexShader + material.fragmentShader;
+      if (!this.keptShaderMaterials.has(key) && (renderer.properties.get(material) as { currentProgram?: unknown }).currentProgram !== undefined) {
+        this.keptShaderMaterials.set(key, material);
+        return;
+      }
+    }
+    material.dispose();
+  }
+
+  /**
+   * three.js deletes a shader program when the last material using it is disposed, so a widget mounted
+   * again (Restart, a deck resetting it, a test's mount/dispose cycles) compiled all its shaders again:
+   * 80–350 ms per mount under SwiftShader. The page has a few dozen distinct programs in all, so each is
+   * held once from its first use (one extra use count) and three reuses it on every later mount.
+   */
+  private keepPrograms(renderer: WebGLRenderer): void {
+    const programs = renderer.info.programs;
+    if (!programs || programs.length === this.keptProgramCount) return;
+    for (let i = 0; i < programs.length; i++) {
+      const program = programs[i];
+      if (this.keptPrograms.has(program)) continue;
+      this.keptPrograms.add(program);
+      program.usedTimes++;
+    }
+    this.keptProgramCount = programs.length;
   }
 
   dispose(): void {

@@ -3,6 +3,7 @@ import { Line2 } from 'three/examples/jsm/lines/Line2.js';
 import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import type { View } from './view';
+import { DISPOSED_BY_OWNER } from './scope';
 
 /** Beyond this a coordinate cannot be drawn usefully (Float32 positions; the shader's precision). */
 const DRAWABLE = 1e30;
@@ -78,6 +79,8 @@ export class ThickLine {
       depthTest: options.depthTest ?? true,
     });
     this.object = new Line2(this.geometry, this.material);
+    // dispose() below frees it, even inside a group a scope frees (the material goes back to the stage).
+    this.object.userData[DISPOSED_BY_OWNER] = true;
     // The bounding sphere would need recomputing per drag; these lines are always near the view anyway.
     this.object.frustumCulled = false;
     this.object.renderOrder = options.renderOrder ?? 0;
@@ -236,7 +239,7 @@ export class ThickLine {
     this.offLayout();
     this.object.removeFromParent();
     this.geometry.dispose();
-    this.material.dispose();
+    this.view.stage.releaseMaterial(this.material);
   }
 }
 

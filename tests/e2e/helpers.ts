@@ -11,6 +11,7 @@ interface InbetweenHook {
   goto(id: string, target: number): boolean;
   host(id: string): { unmount(): void; mountFromUrl(): void; setState(p: Record<string, unknown>): void; steps(): { current: number; count: number } | null } | null;
   memory(): { geometries: number; textures: number };
+  newPrograms(): number;
   frames(): number;
   renderNow(): void;
   /** Vertex buffers holding NaN or Infinity in any view ("object.attribute[index]"). */

@@ -68,7 +68,12 @@ test('one failing widget stops alone, says so in its frame, and restarts; the ot
   expect(await page.evaluate(() => window.__inbetween.action('fixture-fail', 'next'))).toBe(false);
   await expect(failing.locator('.ib-error')).toContainText('thrown by a deck action');
   await restartAs('drag');
-  const box = (await failing.locator('[data-handle="p"]').boundingBox())!;
+  // The handle must be on screen and placed by a drawn frame before the mouse can grab it.
+  const point = failing.locator('[data-handle="p"]');
+  await point.scrollIntoViewIfNeeded();
+  await settle(page);
+  await settle(page);
+  const box = (await point.boundingBox())!;
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.down();
   await page.mouse.move(box.x + 60, box.y + 20, { steps: 3 });

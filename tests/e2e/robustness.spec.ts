@@ -129,7 +129,10 @@ for (const { id } of WIDGETS) {
     await page.evaluate(() => window.__inbetween.renderNow());
     const start = await page.evaluate(() => window.__inbetween.memory());
     expect(await cycle(1)).toEqual(start);
+    // Mounted again, a widget reuses the shader programs it compiled (no compile per mount).
+    await page.evaluate(() => window.__inbetween.newPrograms());
     expect(await cycle(24)).toEqual(start);
+    expect(await page.evaluate(() => window.__inbetween.newPrograms()), 'shader programs compiled by 24 more mounts').toBe(0);
     const afterWarmUp = await heap();
     expect(await cycle(25)).toEqual(start);
     const afterAll = await heap();

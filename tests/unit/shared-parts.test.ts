@@ -4,7 +4,7 @@ import { BoxGeometry, Group, Mesh, MeshBasicMaterial } from 'three';
 import { describe, expect, it } from 'vitest';
 import { APP_STRINGS } from '../../src/app/strings';
 import { clampToRectInto } from '../../src/core/rect';
-import { Scope } from '../../src/render/scope';
+import { DISPOSED_BY_OWNER, Scope } from '../../src/render/scope';
 import { fill, LANGS, type StringTable } from '../../src/ui/i18n';
 import { nearestSegmentInsert } from '../../src/ui/point-list';
 import { int, parseState, points2, points3, serializeState } from '../../src/widgets/schema';
@@ -54,6 +54,20 @@ describe('Scope (automatic disposal)', () => {
     scope.dispose();
     expect(root.parent).toBeNull();
     expect(disposed.sort()).toEqual(['geometry', 'material']);
+  });
+  it('leaves an object its part frees (DISPOSED_BY_OWNER) to that part', () => {
+    const scope = new Scope();
+    const root = new Group();
+    const owned = new Mesh(new BoxGeometry(), new MeshBasicMaterial());
+    owned.userData[DISPOSED_BY_OWNER] = true;
+    const plain = new Mesh(new BoxGeometry(), new MeshBasicMaterial());
+    root.add(owned, plain);
+    scope.object(root);
+    const disposed: string[] = [];
+    owned.material.addEventListener('dispose', () => disposed.push('owned'));
+    plain.material.addEventListener('dispose', () => disposed.push('plain'));
+    scope.dispose();
+    expect(disposed).toEqual(['plain']);
   });
 });
 
