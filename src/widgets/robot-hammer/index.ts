@@ -18,6 +18,7 @@ import { PartMeshes, addStudioLights } from '../../render/parts';
 import { View } from '../../render/view';
 import { button, choice, numberField, setRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { HandleLayer } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { viewHost, viewTitle, widgetLayout } from '../../ui/layout';
@@ -233,6 +234,24 @@ export default defineWidget({
     const captionText = scope.element(areas.caption, 'p');
 
     // ---- Linking -------------------------------------------------------------------------------------
+    // Every part's L and W and the fields (style, layout and paint of 96 cells) follow a drag every third
+    // move and at its end; the 3D view follows every move.
+    const numbers = new GestureThrottle(() => {
+      for (const p of PARTS) {
+        const W = worlds.get(p)!;
+        const L = locals.get(p)!;
+        const f = formulas.get(p)!;
+        for (let r = 0; r < 3; r++) {
+          for (let c = 0; c < 4; c++) {
+            f.set(`${p}L${r}${c}`, L[r][c]);
+            f.set(`${p}W${r}${c}`, W[r][c]);
+          }
+        }
+      }
+      const t = store.state[tKey(store.state.part as Part)];
+      tFields.forEach((f, j) => f.set(t[j]));
+    });
+
     function update(st: HammerState, prev?: HammerState): void {
       const rel = st.rel as RelativeTo;
       for (const p of PARTS) {
@@ -258,13 +277,6 @@ export default defineWidget({
         const L = locals.get(p)!;
         if (parent) multiplyInto(L, invertInto(inverse, worlds.get(parent)!), W);
         else for (let r = 0; r < 4; r++) for (let c = 0; c < 4; c++) L[r][c] = W[r][c];
-        const f = formulas.get(p)!;
-        for (let r = 0; r < 3; r++) {
-          for (let c = 0; c < 4; c++) {
-            f.set(`${p}L${r}${c}`, L[r][c]);
-            f.set(`${p}W${r}${c}`, W[r][c]);
-          }
-        }
         if (differs(W, attached.get(p)!)) outOfPlace.push(p);
       }
       ghosts.visible = outOfPlace.length > 0;
@@ -282,9 +294,8 @@ export default defineWidget({
       }
       relChoice.set(st.rel as RelativeTo);
       partChoice.set(part);
-      const t = st[tKey(part)];
-      tFields.forEach((f, j) => f.set(t[j]));
       for (const { p, j, slider } of sliders) slider.set(st[aKey(p)][j]);
+      numbers.request();
       view.invalidate();
     }
     update(store.state);

@@ -18,6 +18,7 @@ import type { Scope } from '../../render/scope';
 import { View } from '../../render/view';
 import { button, choice, numberField, setRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { HandleLayer, type Handle } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { viewHost, viewTitle, widgetLayout } from '../../ui/layout';
@@ -299,6 +300,34 @@ export default defineWidget({
     const captionText = scope.element(areas.caption, 'p');
 
     // ---- Linking --------------------------------------------------------------------------------------
+    // The matrices' numbers and the fields (style, layout and paint of many cells) follow a drag every
+    // third move and at its end; the 3D view follows every move.
+    const numbers = new GestureThrottle(() => {
+      const st = store.state;
+      const sel = selected();
+      for (let i = 0; i < st.kinds.length; i++) {
+        const M = matrices[i];
+        const f = rows[i].formula;
+        for (let r = 0; r < 3; r++) for (let c = 0; c < 4; c++) f.set(`o${i}${r}${c}`, M[r][c]);
+      }
+      // The factors of the selected object.
+      const f = factors!;
+      const t = st.t[sel], sc = st.s[sel];
+      const r = st.r[sel];
+      angles[0] = r[0] * RAD;
+      angles[1] = r[1] * RAD;
+      angles[2] = r[2] * RAD;
+      transformMatrixInto(rotation, 'TRS', zero, angles, ones);
+      for (let j = 0; j < 3; j++) {
+        f.set(`t${j}`, t[j]);
+        f.set(`s${j}`, sc[j]);
+        for (let c = 0; c < 3; c++) f.set(`r${j}${c}`, rotation[j][c]);
+      }
+      const M = matrices[sel];
+      for (let rr = 0; rr < 3; rr++) for (let c = 0; c < 4; c++) f.set(`m${rr}${c}`, M[rr][c]);
+      for (const key3 of ['t', 'r', 's'] as const) fields[key3].forEach((field, j) => field.set(st[key3][sel][j]));
+    });
+
     function update(st: TransformsState, prev?: TransformsState): void {
       const order = st.order as TransformOrder;
       const other: TransformOrder = order === 'TRS' ? 'RTS' : 'TRS';
@@ -328,9 +357,6 @@ export default defineWidget({
         }
         centres[i].visible = here;
         if (!here) continue;
-        const M = matrices[i];
-        const f = rows[i].formula;
-        for (let r = 0; r < 3; r++) for (let c = 0; c < 4; c++) f.set(`o${i}${r}${c}`, M[r][c]);
         const pressed = String(i === sel);
         // Attribute writes, even of the same value, invalidate style: only on a change of selection.
         if (rows[i].row.getAttribute('aria-pressed') !== pressed) {
@@ -340,26 +366,10 @@ export default defineWidget({
       }
       solids.setHighlight(null);
       if (!prev || prev.sel !== st.sel || key !== prevKey) corner.setLabel(fill(s.corner, { kind: kindName(st.kinds[sel]), i: sel + 1 }));
-      // The factors of the selected object.
-      const f = factors!;
-      const t = st.t[sel], sc = st.s[sel];
-      const r = st.r[sel];
-      angles[0] = r[0] * RAD;
-      angles[1] = r[1] * RAD;
-      angles[2] = r[2] * RAD;
-      transformMatrixInto(rotation, 'TRS', zero, angles, ones);
-      for (let j = 0; j < 3; j++) {
-        f.set(`t${j}`, t[j]);
-        f.set(`s${j}`, sc[j]);
-        for (let c = 0; c < 3; c++) f.set(`r${j}${c}`, rotation[j][c]);
-      }
-      const M = matrices[sel];
-      for (let rr = 0; rr < 3; rr++) for (let c = 0; c < 4; c++) f.set(`m${rr}${c}`, M[rr][c]);
-
       orderChoice.set(order);
       kindChoice.set(st.kinds[sel] as Kind);
-      for (const key3 of ['t', 'r', 's'] as const) fields[key3].forEach((field, j) => field.set(st[key3][sel][j]));
       if (!prev || prev.order !== st.order) setRichText(captionText, order === 'TRS' ? s.captionTRS : s.captionRTS);
+      numbers.request();
       view.invalidate();
     }
     update(store.state);
