@@ -137,47 +137,57 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
   const ids = WIDGETS.map((w) => w.id);
   const keys = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Shift+ArrowRight', 'Alt+ArrowUp', 'n', 'p', ',', ';', 'k', 'Home', 'End', 'Delete', 'Insert'];
   let done = 0;
+  // What is on screen in a widget's frame, found in one round trip to the page (locators would take
+  // several per interaction): centres of visible on-screen elements matching `selector`.
+  const onScreen = (id: string, selector: string) =>
+    page.evaluate(
+      ({ wid, sel }) => {
+        const frame = document.querySelector(`[data-widget="${wid}"]`);
+        if (!frame) return [];
+        const out: Array<{ x: number; y: number; i: number }> = [];
+        frame.querySelectorAll<HTMLElement>(sel).forEach((el, i) => {
+          const b = el.getBoundingClientRect();
+          if (b.width === 0 || b.height === 0 || el.closest('[hidden]') || getComputedStyle(el).visibility === 'hidden') return;
+          const x = b.left + b.width / 2;
+          const y = b.top + b.height / 2;
+          if (y < 0 || y > innerHeight || x < 0 || x > innerWidth) return;
+          out.push({ x, y, i });
+        });
+        return out;
+      },
+      { wid: id, sel: selector },
+    );
   // Picks that find nothing to do (no handle on screen, a hidden control) do not count.
   for (let i = 0; done < SOAK && i < SOAK * 4; i++) {
     const id = pick(ids);
-    const frame = page.locator(`[data-widget="${id}"]`);
     const kind = random();
     if (i % 25 === 0) {
-      await frame.scrollIntoViewIfNeeded();
+      await page.locator(`[data-widget="${id}"]`).scrollIntoViewIfNeeded();
       await settle(page);
     }
     if (kind < 0.45) {
       // Drag a handle (by its proxy) a random distance.
-      const handles = frame.locator('[data-handle]');
-      const n = await handles.count();
-      if (n === 0) continue;
-      const h = handles.nth(Math.floor(random() * n));
-      const box = await h.boundingBox();
-      if (!box || box.width === 0 || box.y < 0 || box.y > 720) continue;
-      const x = box.x + box.width / 2;
-      const y = box.y + box.height / 2;
+      const handles = await onScreen(id, '[data-handle]');
+      if (handles.length === 0) continue;
+      const { x, y } = handles[Math.floor(random() * handles.length)];
       await page.mouse.move(x, y);
       await page.mouse.down();
       await page.mouse.move(x + (random() - 0.5) * 300, y + (random() - 0.5) * 300, { steps: 2 });
       await page.mouse.up();
     } else if (kind < 0.75) {
       // Keys on a focused handle or control of the widget.
-      const focusables = frame.locator('[data-handle], .ib-widget-body input, .ib-widget-body button, .ib-widget-body select');
-      const n = await focusables.count();
-      if (n === 0) continue;
-      const target = focusables.nth(Math.floor(random() * n));
-      if (!(await target.isVisible())) continue;
-      await target.focus();
+      const selector = '[data-handle], .ib-widget-body input, .ib-widget-body button, .ib-widget-body select';
+      const focusables = await onScreen(id, selector);
+      if (focusables.length === 0) continue;
+      const { i: index } = focusables[Math.floor(random() * focusables.length)];
+      await page.evaluate(({ wid, sel, index }) => document.querySelectorAll<HTMLElement>(`[data-widget="${wid}"] :is(${sel})`)[index]?.focus(), { wid: id, sel: selector, index });
       await page.keyboard.press(pick(keys));
     } else if (kind < 0.9) {
       // Click a control (toggles, buttons, choices): never the frame's link, embed or fullscreen buttons.
-      const controls = frame.locator('.ib-widget-body button:visible, .ib-widget-body input[type="checkbox"]:visible, .ib-widget-body input[type="radio"]:visible');
-      const n = await controls.count();
-      if (n === 0) continue;
-      const c = controls.nth(Math.floor(random() * n));
-      const box = await c.boundingBox();
-      if (!box || box.y < 0 || box.y > 720) continue;
-      await c.click({ timeout: 2000 }).catch(() => undefined);
+      const controls = await onScreen(id, '.ib-widget-body button, .ib-widget-body input[type="checkbox"], .ib-widget-body input[type="radio"]');
+      if (controls.length === 0) continue;
+      const { x, y } = controls[Math.floor(random() * controls.length)];
+      await page.mouse.click(x, y);
     } else {
       // Scrub: a deck's goto, or a step.
       await page.evaluate(({ wid, v }) => window.__inbetween.goto(wid, v), { wid: id, v: Math.floor(random() * 8) });
