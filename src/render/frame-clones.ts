@@ -9,6 +9,7 @@ import type { View } from './view';
  */
 export class FrameClones {
   private readonly meshes: InstancedMesh[] = [];
+  private readonly views: View[] = [];
   private readonly geometry: BufferGeometry;
   private readonly material: MeshLambertMaterial;
   private disposed = false;
@@ -46,11 +47,18 @@ export class FrameClones {
     mesh.frustumCulled = false;
     view.scene.add(mesh);
     this.meshes.push(mesh);
+    this.views.push(view);
+  }
+
+  /** The stage redraws only views that asked: changed clones ask for each view they are in. */
+  private invalidate(): void {
+    for (const v of this.views) v.invalidate();
   }
 
   /** How many clones are drawn (the first `n` set). */
   set count(n: number) {
     for (const m of this.meshes) m.count = Math.max(0, Math.min(n, this.capacity));
+    this.invalidate();
   }
 
   /**
@@ -78,10 +86,12 @@ export class FrameClones {
   /** After a batch of `set`s: upload the matrices. */
   commit(): void {
     for (const m of this.meshes) m.instanceMatrix.needsUpdate = true;
+    this.invalidate();
   }
 
   set visible(v: boolean) {
     for (const m of this.meshes) m.visible = v;
+    this.invalidate();
   }
 
   dispose(): void {

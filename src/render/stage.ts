@@ -42,12 +42,16 @@ export class Stage {
   private readonly rects = new Map<View, ViewRect>();
   private readonly resizeObserver: ResizeObserver | null = null;
   private paused = false;
+  /** Views to redraw in the next frame; everything when `fullFrame` (layout, size or the view set changed). */
+  private readonly dirty = new Set<View>();
+  private fullFrame = true;
 
   constructor(doc: Document = document) {
     const canvas = doc.createElement('canvas');
     canvas.className = 'ib-stage-canvas';
     canvas.setAttribute('aria-hidden', 'true');
-    const gl = canvas.getContext('webgl2', { antialias: true, alpha: true, premultipliedAlpha: true });
+    // preserveDrawingBuffer: a frame redraws only the views that changed; the others keep their pixels.
+    const gl = canvas.getContext('webgl2', { antialias: true, alpha: true, premultipliedAlpha: true, preserveDrawingBuffer: true });
     if (!gl) {
       this.canvas = null;
       this.renderer = null;
@@ -78,6 +82,7 @@ export class Stage {
     });
     this.on(canvas, 'webglcontextrestored', () => {
       this.contextLost = false;
+      this.fullFrame = true;
       this.requestRender();
     });
     this.watchPixelRatio(win);
@@ -122,7 +127,10 @@ export class Stage {
     return () => {
       this.views.delete(view);
       this.rects.delete(view);
+      this.dirty.delete(view);
       this.resizeObserver?.unobserve(view.element);
+      // Its rectangle must be cleared.
+      this.fullFrame = true;
       this.requestRender();
     };
   }
@@ -135,6 +143,7 @@ export class Stage {
   /** Element boxes may have moved: read them again before the next frame (and draw one). */
   invalidateLayout(): void {
     this.layoutValid = false;
+    this.fullFrame = true;
     this.requestRender();
   }
 
@@ -169,17 +178,29 @@ export class Stage {
     return this.paused;
   }
 
-  requestRender(): void {
+  /**
+   * Schedule a frame that redraws `view` (a view's content changed), or every view (no argument). A
+   * drag in one view of a widget with four then draws one, not four.
+   */
+  requestRender(view?: View): void {
+    if (view) this.dirty.add(view);
+    else this.fullFrame = true;
     if (this.paused || this.frameRequested || !this.renderer) return;
     this.frameRequested = true;
     requestAnimationFrame(() => {
       this.frameRequested = false;
-      this.renderNow();
+      this.draw();
     });
   }
 
   /** Draw every on-screen view now (synchronously). */
   renderNow(): void {
+    this.fullFrame = true;
+    this.draw();
+  }
+
+  /** Draw the changed views (every on-screen view after a layout, size or view-set change). */
+  private draw(): void {
     const renderer = this.renderer;
     const canvas = this.canvas;
     if (!renderer || !canvas || this.contextLost) return;
@@ -188,15 +209,25 @@ export class Stage {
     const width = this.viewportWidth;
     const height = this.viewportHeight;
     const dpr = win.devicePixelRatio || 1;
-    if (renderer.getPixelRatio() !== dpr) renderer.setPixelRatio(dpr);
+    if (renderer.getPixelRatio() !== dpr) {
+      renderer.setPixelRatio(dpr);
+      this.fullFrame = true;
+    }
     const size = renderer.getSize(SIZE);
-    if (size.x !== width || size.y !== height) renderer.setSize(width, height, false);
-
-    renderer.setScissorTest(false);
-    renderer.setClearColor(TRANSPARENT, 0); // outside the views the page shows through
-    renderer.clear(true, true, true);
+    // A new drawing-buffer size (or pixel ratio) starts from an empty buffer.
+    if (size.x !== width || size.y !== height) {
+      renderer.setSize(width, height, false);
+      this.fullFrame = true;
+    }
+    const full = this.fullFrame;
+    this.fullFrame = false;
+    if (full) {
+      renderer.setScissorTest(false);
+      renderer.setClearColor(TRANSPARENT, 0); // outside the views the page shows through
+      renderer.clear(true, true, true);
+    }
     renderer.setScissorTest(true);
-    for (const view of this.views) {
+    for (const view of full ? this.views : this.dirty) {
       const rect = this.rects.get(view);
       if (!rect) continue;
       if (rect.width < 1 || rect.height < 1) continue;
@@ -221,6 +252,7 @@ export class Stage {
         view.element.dispatchEvent(new CustomEvent(WIDGET_ERROR_EVENT, { bubbles: true, detail: err }));
       }
     }
+    this.dirty.clear();
     renderer.setScissorTest(false);
     this.keepPrograms(renderer);
     this.frameCount++;

@@ -124,14 +124,18 @@ export class ThickLine {
 
   setColor(color: string): void {
     this.material.color.set(color);
+    this.view.invalidate();
   }
 
   setWidth(width: number): void {
     this.material.linewidth = width;
+    this.view.invalidate();
   }
 
   set visible(v: boolean) {
+    if (v === this.object.visible) return;
     this.object.visible = v;
+    this.view.invalidate();
   }
 
   /**
@@ -204,6 +208,8 @@ export class ThickLine {
     this.buffer.clearUpdateRanges();
     this.buffer.addUpdateRange(0, Math.max(segments, 1) * 6);
     this.buffer.needsUpdate = true;
+    // The stage redraws only views that asked: a changed line asks for its own.
+    this.view.invalidate();
   }
 
   /**

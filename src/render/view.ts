@@ -157,9 +157,9 @@ export class View {
     this.emptyDoubleClick = fn;
   }
 
-  /** Ask the stage for a frame. */
+  /** Ask the stage for a frame that redraws this view. */
   invalidate(): void {
-    this.stage.requestRender();
+    this.stage.requestRender(this);
   }
 
   onLayout(fn: (view: View) => void): () => void {

@@ -18,7 +18,7 @@ export class Label {
   private placedY = NaN;
 
   constructor(
-    view: View,
+    private readonly view: View,
     tex: string,
     options: { color?: string; offset?: readonly [number, number]; className?: string } = {},
   ) {
@@ -51,13 +51,19 @@ export class Label {
       this.element.style.transform = `translate(${px}px, ${py}px) translate(0, -50%)`;
     });
     view.scope.add(this);
+    view.invalidate();
   }
 
   setPosition(p: ArrayLike<number>): void {
-    this.anchor.set(p[0], p[1], p.length > 2 ? p[2] : 0);
+    const z = p.length > 2 ? p[2] : 0;
+    if (p[0] === this.anchor.x && p[1] === this.anchor.y && z === this.anchor.z) return;
+    this.anchor.set(p[0], p[1], z);
+    // Placed while its view draws: a moved label needs that view drawn.
+    this.view.invalidate();
   }
 
   set visible(v: boolean) {
+    if (v !== this.shown) this.view.invalidate();
     this.shown = v;
     if (this.element.hidden !== !v) this.element.hidden = !v;
   }
