@@ -14,6 +14,7 @@ import { startLecturePage } from './lecture-page';
 import { startPresentation } from './present';
 import { APP_STRINGS } from './strings';
 import { readParam } from './url';
+import { startSync, type WidgetSync } from './sync';
 import { WidgetHost, type HostOptions } from './widget-host';
 
 const embedId = readParam('embed');
@@ -53,6 +54,12 @@ let theme: Theme = themeFor(readParam('theme'));
 const hosts: WidgetHost[] = [];
 let activeHost: WidgetHost | null = null;
 let presentation: { current(): WidgetHost | null } | null = null;
+/** `?sync=<name>`: each widget kept identical with the same widget in other windows (src/app/sync.ts). */
+const syncs = new Map<WidgetHost, WidgetSync>();
+function syncHost(host: WidgetHost): void {
+  const sync = startSync(host, readParam('sync'));
+  if (sync) syncs.set(host, sync);
+}
 
 /** Every mounted host: the page's, or present mode's current one. */
 function allHosts(): WidgetHost[] {
@@ -91,6 +98,7 @@ function startEmbed(stage: Stage, id: string): void {
   document.title = `${titleOf(entry, lang)} — Inbetween`;
   const host = new WidgetHost(entry, root, hostOptions(stage, true));
   connectDeck(host, stage, readParam('origin'));
+  syncHost(host);
   hosts.push(host);
   activeHost = host;
   void host.load();
@@ -100,6 +108,8 @@ function startLecture(stage: Stage): void {
   const root = document.getElementById('app')!;
   const injected = testMode ? (readParam('inject') ?? '').split(',').flatMap((id) => widgetById(id, true) ?? []) : [];
   hosts.push(...startLecturePage(root, document.getElementById('toc'), stage, (st) => hostOptions(st, false), lang, injected));
+  // Each widget of the page syncs once it has loaded (its first mount says hello to the peers).
+  for (const host of hosts) syncHost(host);
   activeHost = hosts[0] ?? null;
 }
 
@@ -229,6 +239,12 @@ function start(): void {
       failed: (id: string) => hostById(id)?.failed ?? null,
       schema: (id: string) => hostById(id)?.schema ?? null,
       widgetIds: () => widgets(false).map((w) => w.id),
+      /** The window sync's counts for a widget (null without `?sync=`). */
+      syncStats: (id: string) => {
+        const host = hostById(id);
+        const sync = host ? syncs.get(host) : undefined;
+        return sync ? { ...sync.stats, sender: sync.sender } : null;
+      },
     };
   }
 }

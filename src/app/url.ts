@@ -1,3 +1,5 @@
+import { isSyncName } from './sync';
+
 /**
  * The address bar as the app's state store: global parameters (embed, theme, test) and, per widget,
  * its fields — unprefixed in embed mode, `<id>.<field>` on the lecture page.
@@ -37,6 +39,9 @@ export function embedUrl(id: string, pairs: ReadonlyArray<readonly [string, stri
   if (theme) params.set('theme', theme);
   const scheme = url.searchParams.get('scheme');
   if (scheme) params.set('scheme', scheme);
+  // Windows in sync stay in sync through a copied link (a malformed name is dropped, as it is ignored).
+  const sync = url.searchParams.get('sync');
+  if (sync !== null && isSyncName(sync)) params.set('sync', sync);
   for (const [k, v] of pairs) params.set(k, v);
   url.search = params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
   url.hash = '';

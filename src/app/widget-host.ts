@@ -13,6 +13,7 @@ import { fill, pick } from '../ui/i18n';
 import { afterGesture, inGesture } from '../ui/interaction';
 import { download, figureView, viewPng, viewSvg } from './export';
 import { startAutoplay } from '../ui/playback';
+import { isSyncName, type SyncTarget } from './sync';
 
 /** Four corner brackets (SVG, so no font needs the glyph). */
 function fullscreenIcon(): SVGSVGElement {
@@ -57,7 +58,7 @@ export interface HostOptions {
  * The app side of one widget on the page: its frame (notice, body, link button), loading its module,
  * reading its state from the URL, writing it back on change, and remounting (theme change).
  */
-export class WidgetHost {
+export class WidgetHost implements SyncTarget {
   readonly frame: HTMLElement;
   readonly body: HTMLElement;
   private readonly notice: HTMLElement;
@@ -75,6 +76,8 @@ export class WidgetHost {
   private options: HostOptions;
   /** The state a failed widget restarts from (null while it runs). */
   private failedState: Record<string, unknown> | null = null;
+  /** Told after every mount and on every change the widget reports (the window sync, src/app/sync.ts). */
+  private readonly observers = new Set<(event: 'mounted' | 'changed') => void>();
 
   constructor(
     readonly entry: WidgetEntry,
@@ -201,12 +204,16 @@ export class WidgetHost {
         reducedMotion: this.options.reducedMotion,
         random: this.options.testMode ? seededRandom(1) : Math.random,
         initial: state as never,
-        changed: () => this.scheduleWrite(),
+        changed: () => {
+          this.scheduleWrite();
+          this.emit('changed');
+        },
         notify: (problems) => this.showProblems(problems, 'widget'),
       }) as WidgetInstance<Schema>;
       // Views follow the theme's background (the dark scheme), also where a widget left the default white.
       for (const view of this.options.stage.viewsWithin(this.body)) view.background.set(this.options.theme.background);
       this.options.stage.requestRender();
+      this.emit('mounted');
     } catch (err) {
       this.disposeScope();
       this.showFailure(err);
@@ -435,15 +442,40 @@ export class WidgetHost {
    * Apply settings given as parameter text (a slide deck's setState): validated by the widget's schema;
    * refused ones are named in the notice, the rest applied. Returns whether anything was applied.
    */
-  applyParams(raw: ReadonlyMap<string, string>): boolean {
+  applyParams(raw: ReadonlyMap<string, string>, report = true): boolean {
     if (!this.instance || !this.module) return false;
     const { patch, problems } = parsePatch(this.module.schema, raw);
-    this.showProblems(problems, 'widget');
+    if (report) this.showProblems(problems, 'widget');
     if (Object.keys(patch).length === 0) return false;
     return this.guard(false, () => {
       this.instance?.setState(patch as never);
       return true;
     });
+  }
+
+  /** The widget's id (SyncTarget). */
+  get id(): string {
+    return this.entry.id;
+  }
+
+  /** SyncTarget: the state as parameter text (what Copy link writes), null while nothing is mounted. */
+  syncParams(): Array<[string, string]> | null {
+    return this.instance ? this.guard(null, () => this.params()) : null;
+  }
+
+  /** SyncTarget: a peer window's fields, checked by the schema like a deck's setState; refusals dropped quietly. */
+  applySyncParams(params: ReadonlyMap<string, string>): void {
+    this.applyParams(params, false);
+  }
+
+  /** SyncTarget: listen for mounts and reported changes; returns the unsubscribe. */
+  observe(listener: (event: 'mounted' | 'changed') => void): () => void {
+    this.observers.add(listener);
+    return () => this.observers.delete(listener);
+  }
+
+  private emit(event: 'mounted' | 'changed'): void {
+    for (const fn of this.observers) fn(event);
   }
 
   /** Test mode: the widget's probe values (sampled curves, poses), or null. */
@@ -491,6 +523,8 @@ export class WidgetHost {
       const field = prefix ? (key.startsWith(prefix) ? key.slice(prefix.length) : null) : PAGE_PARAMS.has(key) ? null : key;
       if (field !== null && !known(field)) result.problems.push(fill(this.s.unknownParam, { name: key.slice(0, 40) }));
     }
+    const sync = readParam('sync');
+    if (sync !== null && !isSyncName(sync)) result.problems.push(fill(this.s.badSyncName, { name: sync.slice(0, 40) }));
     return result;
   }
 }
