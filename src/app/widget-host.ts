@@ -213,11 +213,11 @@ export class WidgetHost implements SyncTarget {
       // Views follow the theme's background (the dark scheme), also where a widget left the default white.
       for (const view of this.options.stage.viewsWithin(this.body)) view.background.set(this.options.theme.background);
       this.options.stage.requestRender();
-      this.emit('mounted');
     } catch (err) {
       this.disposeScope();
       this.showFailure(err);
     }
+    if (this.instance && this.scope === scope) this.emit('mounted');
   }
 
   private disposeScope(): void {
