@@ -13,8 +13,8 @@ import { attributeInputErrors } from './error-boundary';
 import { startLecturePage } from './lecture-page';
 import { startPresentation } from './present';
 import { APP_STRINGS } from './strings';
-import { readParam } from './url';
-import { startSync, type WidgetSync } from './sync';
+import { isSyncName, readParam } from './url';
+import type { WidgetSync } from './sync';
 import { WidgetHost, type HostOptions } from './widget-host';
 
 const embedId = readParam('embed');
@@ -57,8 +57,14 @@ let presentation: { current(): WidgetHost | null } | null = null;
 /** `?sync=<name>`: each widget kept identical with the same widget in other windows (src/app/sync.ts). */
 const syncs = new Map<WidgetHost, WidgetSync>();
 function syncHost(host: WidgetHost): void {
-  const sync = startSync(host, readParam('sync'));
-  if (sync) syncs.set(host, sync);
+  const name = readParam('sync');
+  if (!isSyncName(name)) return;
+  // Loaded only when asked for (the embed's entry stays within its budget); a widget mounted meanwhile
+  // says hello as soon as its sync starts.
+  void import('./sync').then(({ startSync }) => {
+    const sync = startSync(host, name);
+    if (sync) syncs.set(host, sync);
+  });
 }
 
 /** Every mounted host: the page's, or present mode's current one. */

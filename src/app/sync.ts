@@ -22,8 +22,10 @@
  * sent back. Pure logic with injected channel and scheduler (unit-tested in tests/unit/sync.test.ts).
  */
 
-/** A sync name: letters, digits, `-`, `_`, `.`; at most 40 characters (it names a channel). */
-const SYNC_NAME = /^[A-Za-z0-9._-]{1,40}$/;
+import { isSyncName } from './url';
+
+export { isSyncName };
+
 /** A window's sender id (from `newSenderId`). */
 const SENDER_ID = /^[a-z0-9]{8,32}$/;
 /** Bounds on a message, far above any widget's state (a keyframe track is a few hundred characters). */
@@ -41,10 +43,6 @@ export type SyncField = readonly [key: string, text: string, clock: number, orig
 export type SyncMessage =
   | { readonly type: typeof HELLO; readonly from: string; readonly id: string }
   | { readonly type: typeof STATE; readonly from: string; readonly id: string; readonly fields: readonly SyncField[]; readonly to: string | null };
-
-export function isSyncName(name: string | null): boolean {
-  return name !== null && SYNC_NAME.test(name);
-}
 
 /** The BroadcastChannel's name for a sync name. */
 export function channelName(name: string): string {

@@ -1,11 +1,17 @@
-import { isSyncName } from './sync';
-
 /**
  * The address bar as the app's state store: global parameters (embed, theme, test) and, per widget,
  * its fields — unprefixed in embed mode, `<id>.<field>` on the lecture page.
  */
 /** Parameters of the page itself, never a widget's (embed mode keeps them when it rewrites the address). */
 export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print', 'scheme', 'autoplay', 'inject']);
+
+/**
+ * A `sync` name (src/app/sync.ts): letters, digits, `-`, `_`, `.`; at most 40 characters (it names a
+ * BroadcastChannel). Here rather than in sync.ts, which loads only when a page asks for it.
+ */
+export function isSyncName(name: string | null): boolean {
+  return name !== null && /^[A-Za-z0-9._-]{1,40}$/.test(name);
+}
 
 export function readParam(key: string): string | null {
   return new URLSearchParams(window.location.search).get(key);

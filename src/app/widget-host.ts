@@ -8,12 +8,12 @@ import type { ActionName } from '../ui/shortcuts';
 import { seededRandom } from '../core/random';
 import { parsePatch, parseState, serializeState, type Schema } from '../widgets/schema';
 import { APP_STRINGS } from './strings';
-import { embedUrl, PAGE_PARAMS, paramNames, readParam, writeWidgetParams } from './url';
+import { embedUrl, isSyncName, PAGE_PARAMS, paramNames, readParam, writeWidgetParams } from './url';
 import { fill, pick } from '../ui/i18n';
 import { afterGesture, inGesture } from '../ui/interaction';
 import { download, figureView, viewPng, viewSvg } from './export';
 import { startAutoplay } from '../ui/playback';
-import { isSyncName, type SyncTarget } from './sync';
+import type { SyncTarget } from './sync';
 
 /** Four corner brackets (SVG, so no font needs the glyph). */
 function fullscreenIcon(): SVGSVGElement {
