@@ -5,6 +5,14 @@
 /** Parameters of the page itself, never a widget's (embed mode keeps them when it rewrites the address). */
 export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print', 'scheme', 'autoplay', 'inject']);
 
+/**
+ * A `sync` name (src/app/sync.ts): letters, digits, `-`, `_`, `.`; at most 40 characters (it names a
+ * BroadcastChannel). Here rather than in sync.ts, which loads only when a page asks for it.
+ */
+export function isSyncName(name: string | null): boolean {
+  return name !== null && /^[A-Za-z0-9._-]{1,40}$/.test(name);
+}
+
 export function readParam(key: string): string | null {
   return new URLSearchParams(window.location.search).get(key);
 }
@@ -37,6 +45,9 @@ export function embedUrl(id: string, pairs: ReadonlyArray<readonly [string, stri
   if (theme) params.set('theme', theme);
   const scheme = url.searchParams.get('scheme');
   if (scheme) params.set('scheme', scheme);
+  // Windows in sync stay in sync through a copied link (a malformed name is dropped, as it is ignored).
+  const sync = url.searchParams.get('sync');
+  if (sync !== null && isSyncName(sync)) params.set('sync', sync);
   for (const [k, v] of pairs) params.set(k, v);
   url.search = params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
   url.hash = '';
