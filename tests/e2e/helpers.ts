@@ -63,7 +63,8 @@ export async function openWidget(page: Page, id: string, params: Record<string, 
 
 export async function waitForWidget(page: Page, id: string): Promise<Locator> {
   const frame = page.locator(`[data-widget="${id}"]`);
-  await expect(frame.locator('.ib-view-host').first()).toBeVisible();
+  // A widget on the lecture page mounts as it comes near; under load that can take several seconds.
+  await expect(frame.locator('.ib-view-host').first()).toBeVisible({ timeout: 30_000 });
   await page.waitForFunction((wid) => window.__inbetween?.state(wid) != null, id);
   await page.evaluate(() => document.fonts.ready.then(() => undefined));
   await page.waitForFunction(() => window.__inbetween.frames() > 0);

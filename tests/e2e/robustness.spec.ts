@@ -33,11 +33,6 @@ const HOSTILE_BY_KIND: Record<string, string> = {
   text: '<img src=x onerror="window.__pwned=1">',
 };
 
-/** The schema of the mounted widget, as plain data. */
-function schemaOf(page: Page, id: string): Promise<Record<string, FieldInfo>> {
-  return page.evaluate((wid) => JSON.parse(JSON.stringify(window.__inbetween.schema(wid))), id);
-}
-
 /** Parameter text that collapses a widget: every point on one spot, every vector zero, numbers 0 where allowed. */
 function degenerateParams(schema: Record<string, FieldInfo>): Record<string, string> {
   const out: Record<string, string> = {};
@@ -61,12 +56,32 @@ async function pollutionAndInjection(page: Page): Promise<{ pwned: unknown; poll
   }));
 }
 
+/**
+ * Every widget's schema, read once per worker from one lecture page with every widget's module loaded
+ * (a clean page load per widget only for this took about 2.5 s each).
+ */
+let schemas: Record<string, Record<string, FieldInfo>> | null = null;
+async function schemaOf(from: Page, id: string): Promise<Record<string, FieldInfo>> {
+  if (!schemas) {
+    const page = await from.context().newPage();
+    await page.goto('./?test=1');
+    await waitForWidget(page, WIDGETS[0].id);
+    schemas = await page.evaluate(async (ids) => {
+      const api = window.__inbetween as unknown as { hosts(): Array<{ load(): Promise<void> }>; schema(id: string): unknown };
+      await Promise.all(api.hosts().map((h) => h.load()));
+      return Object.fromEntries(ids.map((wid) => [wid, JSON.parse(JSON.stringify(api.schema(wid)))]));
+    }, WIDGETS.map((w) => w.id));
+    await page.close();
+  }
+  const schema = schemas![id];
+  if (!schema) throw new Error(`no schema for ${id}`);
+  return schema;
+}
+
 for (const { id } of WIDGETS) {
   test(`${id}: a hostile link, junk messages, 50 mount/dispose cycles, degenerate geometry`, async ({ page }) => {
     test.setTimeout(180_000);
-    // 1. The schema from a clean load, then a link with a hostile value in every parameter.
-    await page.goto(`./?embed=${id}&test=1`);
-    await waitForWidget(page, id);
+    // 1. A link with a hostile value in every parameter of the widget's schema.
     const schema = await schemaOf(page, id);
     const hostile = new URLSearchParams({ embed: id, test: '1' });
     for (const [key, f] of Object.entries(schema)) hostile.set(key, HOSTILE_BY_KIND[f.kind] ?? '<b>x</b>');
