@@ -15,6 +15,12 @@
  * The plugin syncs on every slide and fragment change and whenever a widget reports `inbetween:ready`
  * (after it loaded), so the picture always matches the fragments, whichever way the deck was moved.
  *
+ * reveal.js scales the slides with a CSS transform to fit the window. A widget cannot see its parent's
+ * transform (pointer input still lands right: the browser maps it into the iframe), so the plugin tells every
+ * widget the deck's scale (`{ type: 'inbetween:scale', scale: deck.getScale() }`) when the deck is ready, when
+ * it is resized, on every slide change and whenever a widget reports ready; a widget in a slide scaled down
+ * enlarges its hit targets, focus rings and bar buttons by 1 / scale, so they keep their size on screen.
+ *
  * `deck.getPlugin('inbetween').request(iframe, message)` sends any protocol message and, for
  * `inbetween:getState`, resolves with the widget's `inbetween:state` reply.
  */
@@ -64,18 +70,31 @@ export default function InbetweenPlugin() {
     }
   };
 
+  /** @param {any} deck @param {Iterable<Element>} iframes */
+  const sendScale = (deck, iframes) => {
+    const scale = deck.getScale();
+    if (typeof scale !== 'number' || !Number.isFinite(scale)) return;
+    for (const iframe of iframes) if (iframe instanceof HTMLIFrameElement) post(iframe, { type: 'inbetween:scale', scale });
+  };
+
   return {
     id: 'inbetween',
     init(deck) {
       const syncCurrent = () => syncSlide(deck.getCurrentSlide());
       for (const type of ['ready', 'slidechanged', 'fragmentshown', 'fragmenthidden']) deck.on(type, syncCurrent);
+      // One scale for the whole deck: every widget, on every slide, hears it.
+      const scaleAll = () => sendScale(deck, deck.getRevealElement().querySelectorAll('iframe[data-inbetween]'));
+      for (const type of ['ready', 'resize', 'slidechanged']) deck.on(type, scaleAll);
       window.addEventListener('message', (e) => {
         const data = e.data;
         if (!data || typeof data !== 'object' || typeof data.type !== 'string') return;
         const iframe = [...document.querySelectorAll('iframe[data-inbetween]')].find((f) => f instanceof HTMLIFrameElement && f.contentWindow === e.source);
         if (!(iframe instanceof HTMLIFrameElement)) return;
-        if (data.type === 'inbetween:ready') syncSlide(iframe.closest('section'));
-        else if (data.type === 'inbetween:state' && pending.has(data.requestId)) {
+        if (data.type === 'inbetween:ready') {
+          // A widget that loads after the deck's ready missed its scale.
+          sendScale(deck, [iframe]);
+          syncSlide(iframe.closest('section'));
+        } else if (data.type === 'inbetween:state' && pending.has(data.requestId)) {
           pending.get(data.requestId)?.(data);
           pending.delete(data.requestId);
         }

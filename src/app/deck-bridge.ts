@@ -1,13 +1,17 @@
 import type { Stage } from '../render/stage';
 import { resumeAll, suspendAll } from '../ui/playback';
-import { originAllowed, parseMessage, readyMessage, revealCommand, stateToParams } from './protocol';
+import './deck-scale.css';
+import { hitScaleFor, originAllowed, parseMessage, readyMessage, revealCommand, stateToParams } from './protocol';
 import type { WidgetHost } from './widget-host';
 
 /**
  * Connects an embedded widget to the slide deck around it (see protocol.ts for the messages):
  * commands from the parent drive the widget, reveal.js's slide:start/stop resume and suspend drawing
  * and playback, and a presenter's clicker (PageDown/PageUp) pressed while the widget has focus is passed
- * on to the deck instead of being swallowed by the iframe. `allowedOrigin` (from `?origin=`) restricts
+ * on to the deck instead of being swallowed by the iframe. A deck that scales its slides (reveal.js's CSS
+ * transform) sends its scale: hit targets, focus rings and the bar's buttons grow inside the iframe by the
+ * inverse, so they keep their usual size on screen (`--ib-hit-scale` on the root, read by handles.ts and
+ * deck-scale.css). `allowedOrigin` (from `?origin=`) restricts
  * who may drive the widget and where replies and key forwards go.
  */
 export function connectDeck(host: WidgetHost, stage: Stage, allowedOrigin: string | null, win: Window = window): () => void {
@@ -33,6 +37,18 @@ export function connectDeck(host: WidgetHost, stage: Stage, allowedOrigin: strin
         const target = e.source as Window | null;
         // A file:// deck has the origin "null", which postMessage cannot address except by '*'.
         target?.postMessage(reply, { targetOrigin: e.origin && e.origin !== 'null' ? e.origin : '*' });
+        break;
+      }
+      case 'scale': {
+        const root = win.document.documentElement;
+        const factor = hitScaleFor(m.scale);
+        if (factor > 1) {
+          root.style.setProperty('--ib-hit-scale', String(factor));
+          root.dataset.deckScaled = '';
+        } else {
+          root.style.removeProperty('--ib-hit-scale');
+          delete root.dataset.deckScaled;
+        }
         break;
       }
       case 'slideStart':

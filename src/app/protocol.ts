@@ -6,6 +6,8 @@
  *   { type: 'inbetween:goto', step: n }   (also `frame: n` or `value: x`: a StepPlayer's step, a frame, a t)
  *   { type: 'inbetween:setState', state: { field: value, … } }   (validated by the widget's schema)
  *   { type: 'inbetween:getState', requestId?: string | number }  → replies { type: 'inbetween:state', … }
+ *   { type: 'inbetween:scale', scale: s }   (the deck's CSS scale of the slide, reveal.js's getScale(): a number
+ *                                            in [MIN_DECK_SCALE, MAX_DECK_SCALE]; hit targets grow by hitScaleFor(s))
  * and reveal.js's string messages 'slide:start' / 'slide:stop' (sent to iframes on the shown / hidden slide).
  * Anything else — unknown types, wrong field types, arrays, strings that are not those two — is ignored
  * without error. Outbound: the `inbetween:state` reply, `{ type: 'inbetween:ready', id }` once the widget is
@@ -17,7 +19,24 @@ export type InboundMessage =
   | { readonly kind: 'next' | 'prev' | 'reset' | 'slideStart' | 'slideStop' }
   | { readonly kind: 'goto'; readonly target: number }
   | { readonly kind: 'setState'; readonly state: Readonly<Record<string, unknown>> }
-  | { readonly kind: 'getState'; readonly requestId: string | number | null };
+  | { readonly kind: 'getState'; readonly requestId: string | number | null }
+  | { readonly kind: 'scale'; readonly scale: number };
+
+/**
+ * The deck scales accepted by `inbetween:scale`: reveal.js keeps its scale in [minScale, maxScale], by
+ * default [0.2, 2]; a scale outside this wider range is a broken or hostile message, not a slide.
+ */
+export const MIN_DECK_SCALE = 0.1;
+export const MAX_DECK_SCALE = 10;
+
+/**
+ * How much larger than usual the widget draws its hit targets (and focus rings) inside a slide the deck
+ * scales by `scale`, so that they keep at least their usual size on screen: 1/scale when scaled down, 1 when
+ * scaled up (never smaller than usual). The widget cannot see its parent's transform, so the deck tells it.
+ */
+export function hitScaleFor(scale: number): number {
+  return scale < 1 ? 1 / scale : 1;
+}
 
 function isPlainObject(x: unknown): x is Record<string, unknown> {
   if (x === null || typeof x !== 'object' || Array.isArray(x)) return false;
@@ -58,6 +77,11 @@ export function parseMessage(data: unknown): InboundMessage | null {
     case 'inbetween:getState': {
       const id = own(data, 'requestId') ? data.requestId : null;
       return { kind: 'getState', requestId: typeof id === 'string' || (typeof id === 'number' && Number.isFinite(id)) ? id : null };
+    }
+    case 'inbetween:scale': {
+      const scale = own(data, 'scale') ? data.scale : null;
+      // typeof refuses numeric strings and boxed numbers; the range refuses NaN, ±Infinity, 0 and negatives.
+      return typeof scale === 'number' && scale >= MIN_DECK_SCALE && scale <= MAX_DECK_SCALE ? { kind: 'scale', scale } : null;
     }
     default:
       return null;

@@ -82,8 +82,8 @@ const MOVE = [0, 0, 0];
 /**
  * A draggable point: a WebGL disc (display) plus a DOM proxy over it (interaction). The proxy is
  * focusable, labelled, moved by arrow keys and by Pointer Events with pointer capture (mouse, pen, touch);
- * its hit area is a circle of HIT_RADIUS_PX. In a 2D view the point cannot leave the visible area; in a
- * 3D view it is dragged in the plane through it facing the camera.
+ * its hit area is a circle of HIT_RADIUS_PX (times --ib-hit-scale in a slide scaled down). In a 2D view the
+ * point cannot leave the visible area; in a 3D view it is dragged in the plane through it facing the camera.
  *
  * Per frame it writes the proxy's transform only when its screen position changed; per pointer move it
  * allocates only the new position array handed to `spec.set` (the widget's immutable state keeps it).
@@ -130,7 +130,9 @@ export class Handle {
     proxy.setAttribute('role', 'button');
     proxy.setAttribute('aria-roledescription', 'draggable point');
     proxy.setAttribute('aria-label', spec.label);
-    proxy.style.setProperty('--ib-hit', `${HIT_RADIUS_PX}px`);
+    // --ib-hit-scale (set on the root by a deck that scales the slide down, src/app/deck-bridge.ts) keeps the
+    // hit radius HIT_RADIUS_PX on screen.
+    proxy.style.setProperty('--ib-hit', `calc(${HIT_RADIUS_PX}px * var(--ib-hit-scale, 1))`);
     proxy.style.zIndex = String(spec.layer ?? 1);
     this.description = document.createElement('span');
     this.description.className = 'ib-visually-hidden';

@@ -1,6 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { originAllowed, parseMessage, readyMessage, revealCommand, stateToParams } from '../../src/app/protocol';
+import { hitScaleFor, MAX_DECK_SCALE, MIN_DECK_SCALE, originAllowed, parseMessage, readyMessage, revealCommand, stateToParams } from '../../src/app/protocol';
+import { HIT_RADIUS_PX } from '../../src/render/theme';
+import { prop } from './property';
 import { parsePatch, num, points2, vec2 } from '../../src/widgets/schema';
 
 describe('deck message protocol', () => {
@@ -64,5 +66,45 @@ describe('deck message protocol', () => {
     expect(readyMessage('arm')).toEqual({ type: 'inbetween:ready', id: 'arm' });
     expect(parseMessage(readyMessage('arm'))).toBeNull();
     expect(Object.getPrototypeOf(readyMessage('arm'))).toBe(Object.prototype);
+  });
+  describe('inbetween:scale (a deck that scales its slides)', () => {
+    it('accepts the finite scales a deck can have, as given', () => {
+      // reveal.js's default range [0.2, 2], its scale at 800×500 for a 1280×760 deck (0.61), and the limits.
+      for (const scale of [MIN_DECK_SCALE, 0.2, 0.61, 1, 1.5, 2, MAX_DECK_SCALE]) {
+        expect(parseMessage({ type: 'inbetween:scale', scale })).toEqual({ kind: 'scale', scale });
+      }
+      expect([MIN_DECK_SCALE, MAX_DECK_SCALE]).toEqual([0.1, 10]);
+    });
+    it('ignores a scale that is missing, not a number, not finite or out of range', () => {
+      const junk: unknown[] = [
+        { type: 'inbetween:scale' }, { type: 'inbetween:scale', scale: null }, { type: 'inbetween:scale', scale: '0.6' },
+        { type: 'inbetween:scale', scale: [0.6] }, { type: 'inbetween:scale', scale: { value: 0.6 } }, { type: 'inbetween:scale', scale: true },
+        { type: 'inbetween:scale', scale: new Number(0.6) }, { type: 'inbetween:scale', scale: 6n },
+        { type: 'inbetween:scale', scale: NaN }, { type: 'inbetween:scale', scale: Infinity }, { type: 'inbetween:scale', scale: -Infinity },
+        { type: 'inbetween:scale', scale: 0 }, { type: 'inbetween:scale', scale: -0.6 }, { type: 'inbetween:scale', scale: 0.099 },
+        { type: 'inbetween:scale', scale: 10.01 }, { type: 'inbetween:scale', scale: Number.MIN_VALUE }, { type: 'inbetween:scale', scale: Number.MAX_VALUE },
+        Object.assign(Object.create({ scale: 0.6 }), { type: 'inbetween:scale' }), // inherited, not own
+        Object.create({ type: 'inbetween:scale', scale: 0.6 }), [{ type: 'inbetween:scale', scale: 0.6 }], 'inbetween:scale',
+        JSON.stringify({ type: 'inbetween:scale', scale: 0.6 }),
+      ];
+      for (const j of junk) expect(parseMessage(j), String(j)).toBeNull();
+    });
+    prop([fc.oneof(fc.double(), fc.double({ min: 0.05, max: 11 }))])('takes a double exactly when it is a finite number in range', (scale) => {
+      const inRange = Number.isFinite(scale) && scale >= 0.1 && scale <= 10;
+      expect(parseMessage({ type: 'inbetween:scale', scale })).toEqual(inRange ? { kind: 'scale', scale } : null);
+    });
+    it('grows hit targets by the inverse of a downscale, so they keep their radius on screen, and never shrinks them', () => {
+      // The on-screen radius is the widget's radius times the deck's scale.
+      expect(HIT_RADIUS_PX * hitScaleFor(0.61) * 0.61).toBeVec(HIT_RADIUS_PX);
+      expect(hitScaleFor(0.5)).toBe(2);
+      expect(hitScaleFor(0.25)).toBe(4);
+      expect(hitScaleFor(1)).toBe(1);
+      expect(hitScaleFor(2)).toBe(1);
+    });
+    prop([fc.double({ min: MIN_DECK_SCALE, max: MAX_DECK_SCALE, noNaN: true })])('keeps at least the usual hit radius on screen at every accepted scale', (scale) => {
+      const onScreen = HIT_RADIUS_PX * hitScaleFor(scale) * scale;
+      if (scale < 1) expect(onScreen).toBeVec(HIT_RADIUS_PX);
+      else expect(hitScaleFor(scale)).toBe(1);
+    });
   });
 });
