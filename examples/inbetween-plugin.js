@@ -19,7 +19,7 @@
  * transform (pointer input still lands right: the browser maps it into the iframe), so the plugin tells every
  * widget the deck's scale (`{ type: 'inbetween:scale', scale: deck.getScale() }`) when the deck is ready, when
  * it is resized, on every slide change and whenever a widget reports ready; a widget in a slide scaled down
- * enlarges its hit targets, focus rings and bar buttons by 1 / scale, so they keep their size on screen.
+ * enlarges its hit targets, focus rings, buttons and sliders by 1 / scale, so they keep their size on screen.
  *
  * `deck.getPlugin('inbetween').request(iframe, message)` sends any protocol message and, for
  * `inbetween:getState`, resolves with the widget's `inbetween:state` reply.

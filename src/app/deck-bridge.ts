@@ -9,10 +9,10 @@ import type { WidgetHost } from './widget-host';
  * commands from the parent drive the widget, reveal.js's slide:start/stop resume and suspend drawing
  * and playback, and a presenter's clicker (PageDown/PageUp) pressed while the widget has focus is passed
  * on to the deck instead of being swallowed by the iframe. A deck that scales its slides (reveal.js's CSS
- * transform) sends its scale: hit targets, focus rings and the bar's buttons grow inside the iframe by the
+ * transform) sends its scale: hit targets, focus rings, buttons and sliders grow inside the iframe by the
  * inverse, so they keep their usual size on screen (`--ib-hit-scale` on the root, read by handles.ts and
- * deck-scale.css). `allowedOrigin` (from `?origin=`) restricts
- * who may drive the widget and where replies and key forwards go.
+ * deck-scale.css). `allowedOrigin` (from `?origin=`) restricts who may drive the widget and where replies
+ * and key forwards go.
  */
 export function connectDeck(host: WidgetHost, stage: Stage, allowedOrigin: string | null, win: Window = window): () => void {
   const embedded = win.parent !== win;

@@ -63,11 +63,14 @@ test.use({ viewport: { width: 800, height: 500 } });
 test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer, hit targets, focus ring and bar keep their size on screen', async ({ page }) => {
   test.setTimeout(60_000);
   const problems = watchConsole(page);
-  await page.goto('./examples/deck.html');
+  // Straight to the Hermite slide (the deck's hash), so that no slide transition moves the iframe meanwhile.
+  await page.goto('./examples/deck.html#/1');
   await page.waitForFunction(() => (window as unknown as Partial<DeckWindow>).deck?.isReady() === true);
-  await page.evaluate(() => (window as unknown as DeckWindow).deck.slide(1));
   const widget = page.frameLocator('#hermite');
   await expect(widget.locator('[data-handle="p0"]')).toBeVisible({ timeout: 30_000 });
+  // Drawn and still: p0's box the same in two reads a frame apart.
+  const p0At = async () => JSON.stringify((await onScreen(page, '[data-handle="p0"]')).boxes);
+  await expect.poll(async () => (await p0At()) === (await settle(page), await p0At())).toBe(true);
 
   // reveal.js's scale, read from the slides' transform, is ~0.6; the iframe is drawn at that scale.
   const slidesScale = await page.evaluate(() => new DOMMatrix(getComputedStyle(document.querySelector('.reveal .slides')!).transform).a);
@@ -102,8 +105,9 @@ test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer,
   expect(ky).toBeCloseTo(-kx, 1); // equal axes, y up in the world
   const worldAt = (x: number, y: number) => [s0.p0[0] + (x - c0.x) / kx, s0.p0[1] + (y - c0.y) / ky];
 
-  // Drag p0 by the page's mouse, from its on-screen centre to a point 70 px right and 45 px up (screen px).
-  const target = { x: c0.x + 70, y: c0.y - 45 };
+  // Drag p0 by the page's mouse, from its on-screen centre to a point 150 px right and 90 px up (screen px):
+  // far enough that a mapping off by 1 % misses by more than the tolerance.
+  const target = { x: c0.x + 150, y: c0.y - 90 };
   await page.mouse.move(c0.x, c0.y);
   await page.mouse.down();
   await page.mouse.move(target.x, target.y, { steps: 8 });
@@ -112,12 +116,12 @@ test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer,
   await settle(page);
   const s1 = await hermiteState(page);
   const expected = worldAt(target.x, target.y);
-  // Within 1.5 px on screen of the world point under the pointer.
-  expect(Math.abs(s1.p0[0] - expected[0]) * kx).toBeLessThan(1.5);
-  expect(Math.abs(s1.p0[1] - expected[1]) * -ky).toBeLessThan(1.5);
+  // Within 1 px on screen of the world point under the pointer.
+  expect(Math.abs(s1.p0[0] - expected[0]) * kx).toBeLessThan(1);
+  expect(Math.abs(s1.p0[1] - expected[1]) * -ky).toBeLessThan(1);
   expect(s1.p1).toEqual(s0.p1);
   const after = centre((await onScreen(page, '[data-handle="p0"]')).boxes[0]);
-  expect(Math.hypot(after.x - target.x, after.y - target.y)).toBeLessThan(1.5);
+  expect(Math.hypot(after.x - target.x, after.y - target.y)).toBeLessThan(1);
 
   // The focus ring keeps its 3 px on screen: a key pressed on the dragged (focused) handle makes it visible.
   const p0 = widget.locator('[data-handle="p0"]');
@@ -130,10 +134,11 @@ test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer,
   const spread = Number(/(-?[\d.]+)px\s*$/.exec(ring.shadow.replace(/^rgba?\([^)]*\)\s*/, ''))?.[1]);
   expect(spread * scale).toBeCloseTo(3, 1);
 
-  // The bar's buttons stay at least 24 px high and wide on screen.
-  const bar = await onScreen(page, '.ib-widget-bar .ib-button');
-  expect(bar.boxes.length).toBeGreaterThan(0);
-  for (const b of bar.boxes) {
+  // The bar's buttons (Copy link, Fullscreen) and the controls (Play, the t slider, the Bezier checkbox's
+  // label, Reset) stay at least 24 px high and wide on screen.
+  const controls = await onScreen(page, '.ib-button, .ib-check, input[type="range"]');
+  expect(controls.boxes.map((b) => b.name)).toEqual(expect.arrayContaining(['ib-button ib-copy-link', 'ib-button ib-fullscreen', 'ib-button ib-play', 'ib-check']));
+  for (const b of controls.boxes) {
     expect(b.height, b.name).toBeGreaterThanOrEqual(24 - 0.5);
     expect(b.width, b.name).toBeGreaterThanOrEqual(24 - 0.5);
   }
