@@ -61,16 +61,21 @@ const centre = (b: ScreenBox) => ({ x: b.x + b.width / 2, y: b.y + b.height / 2 
 test.use({ viewport: { width: 800, height: 500 } });
 
 test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer, hit targets, focus ring and bar keep their size on screen', async ({ page }) => {
-  test.setTimeout(60_000);
+  test.setTimeout(120_000);
   const problems = watchConsole(page);
+  // Only the Hermite widget loads for real: the other slides' iframes get an empty page (deck.spec.ts runs
+  // all three), which keeps this test to one widget's start-up on two busy cores.
+  await page.route(/index\.html\?embed=(?!hermite)/, (route) => route.fulfill({ contentType: 'text/html', body: '<!doctype html><title>another slide</title>' }));
   // Straight to the Hermite slide (the deck's hash), so that no slide transition moves the iframe meanwhile.
   await page.goto('./examples/deck.html#/1');
   await page.waitForFunction(() => (window as unknown as Partial<DeckWindow>).deck?.isReady() === true);
   const widget = page.frameLocator('#hermite');
   await expect(widget.locator('[data-handle="p0"]')).toBeVisible({ timeout: 30_000 });
-  // Drawn and still: p0's box the same in two reads a frame apart.
+  // Typeset and still (KaTeX's fonts move the layout when they arrive): p0's box the same in two reads a
+  // frame apart. On a busy machine the deck's three widgets take a while.
+  await widget.locator('body').evaluate(() => document.fonts.ready.then(() => undefined));
   const p0At = async () => JSON.stringify((await onScreen(page, '[data-handle="p0"]')).boxes);
-  await expect.poll(async () => (await p0At()) === (await settle(page), await p0At())).toBe(true);
+  await expect.poll(async () => (await p0At()) === (await settle(page), await p0At()), { timeout: 30_000 }).toBe(true);
 
   // reveal.js's scale, read from the slides' transform, is ~0.6; the iframe is drawn at that scale.
   const slidesScale = await page.evaluate(() => new DOMMatrix(getComputedStyle(document.querySelector('.reveal .slides')!).transform).a);
