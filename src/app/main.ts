@@ -12,6 +12,7 @@ import { connectDeck } from './deck-bridge';
 import { attributeInputErrors } from './error-boundary';
 import { startLecturePage } from './lecture-page';
 import { startPresentation } from './present';
+import { installPrint } from './print-hooks';
 import { APP_STRINGS } from './strings';
 import { isSyncName, readParam } from './url';
 import type { WidgetSync } from './sync';
@@ -48,7 +49,9 @@ function chooseScheme(): Scheme {
   }
   return valid(asked) ? asked : valid(stored) ? stored : 'light';
 }
-let scheme: Scheme = chooseScheme();
+/** `?print` (the handout) is always light: paper. */
+const handout = readParam('print') !== null && embedId === null && readParam('present') === null;
+let scheme: Scheme = handout ? 'light' : chooseScheme();
 const themeFor = (name: string | null) => (scheme === 'dark' ? darkTheme(themeByName(name)) : themeByName(name));
 let theme: Theme = themeFor(readParam('theme'));
 const hosts: WidgetHost[] = [];
@@ -113,6 +116,7 @@ function startEmbed(stage: Stage, id: string): void {
 function startLecture(stage: Stage): void {
   const root = document.getElementById('app')!;
   const injected = testMode ? (readParam('inject') ?? '').split(',').flatMap((id) => widgetById(id, true) ?? []) : [];
+  installPrint({ stage, hosts: () => hosts, lang, theme: () => theme, lightTheme: () => themeByName(theme.name) }, handout);
   hosts.push(...startLecturePage(root, document.getElementById('toc'), stage, (st) => hostOptions(st, false), lang, injected));
   // Each widget of the page syncs once it has loaded (its first mount says hello to the peers).
   for (const host of hosts) syncHost(host);

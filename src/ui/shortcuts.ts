@@ -41,6 +41,7 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: [], display: 'Ctrl/⌘ + ↑ ↓', action: null, description: { en: 'Move the focused point in depth (z) in a 3D view', pl: 'Przesuń zaznaczony punkt w głąb (z) w widoku 3D' } },
   { keys: [], display: 'Delete', action: null, description: { en: 'Remove the focused point of a point list (Add point adds one; so does a double-click on empty space)', pl: 'Usuń zaznaczony punkt listy (Dodaj punkt dodaje nowy; podobnie dwuklik w pustym miejscu)' } },
   { keys: [], display: 'Drag', action: null, description: { en: 'Move a point; drag empty space to pan (2D) or orbit (3D); Ctrl + wheel zooms; double-click resets', pl: 'Przesuń punkt; przeciągnij puste miejsce, by przesunąć (2D) lub obrócić (3D) widok; Ctrl + kółko powiększa; dwuklik przywraca' } },
+  { keys: [], display: 'Ctrl/⌘ + P', action: null, description: { en: 'Print the lecture page as a handout: every widget as a still picture of its current state', pl: 'Wydrukuj stronę wykładu jako materiały: każdy widżet jako nieruchomy obraz jego bieżącego stanu' } },
   { keys: [], display: 'PageDown / PageUp', action: null, description: { en: 'In a slide: the deck’s next / previous slide (passed on to the deck); in present mode: next / previous screen', pl: 'Na slajdzie: następny / poprzedni slajd (przekazane do prezentacji); w trybie prezentacji: następny / poprzedni ekran' } },
 ];
 
