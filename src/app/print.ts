@@ -58,6 +58,7 @@ export function renderStills(ctx: PrintContext): number {
       host.body.before(p);
       continue;
     }
+    fitFormulas(host.body);
     ctx.stage.viewsWithin(host.body).forEach((view, i) => {
       const rect = view.element.getBoundingClientRect();
       if (rect.width < 1 || rect.height < 1) return; // a view its widget hides: nothing to print
@@ -73,8 +74,11 @@ export function renderStills(ctx: PrintContext): number {
       }
       img.alt = i === 0 ? description : (view.element.getAttribute('aria-label') ?? description);
       img.dataset.figure = String(i === 0);
-      img.width = Math.round(rect.width);
-      img.height = Math.round(rect.height);
+      // The stage draws a view over its element's border box; the still covers the same pixels.
+      img.style.left = `${-view.element.clientLeft}px`;
+      img.style.top = `${-view.element.clientTop}px`;
+      img.style.width = `${rect.width}px`;
+      img.style.height = `${rect.height}px`;
       img.src = url;
       count++;
     });
@@ -84,7 +88,41 @@ export function renderStills(ctx: PrintContext): number {
 
 function removeStills(): void {
   for (const el of document.querySelectorAll('img.ib-print-still, .ib-print-missing')) el.remove();
+  for (const el of document.querySelectorAll<HTMLElement>('.ib-print-fitted')) unfit(el);
 }
+
+function unfit(el: HTMLElement): void {
+  el.classList.remove('ib-print-fitted');
+  el.style.removeProperty('transform');
+  el.style.removeProperty('transform-origin');
+  el.style.removeProperty('margin-bottom');
+}
+
+/**
+ * A formula wider than its column (on screen it scrolls) is scaled down to fit the paper: a live formula
+ * (src/ui/formula.ts) with its number cells, else the KaTeX display itself. A transform, not `zoom`: it
+ * changes no layout size, so the live cells keep their measured places and scale with the formula; a negative
+ * margin takes back the height it no longer needs.
+ */
+function fitFormulas(body: HTMLElement): void {
+  const targets = new Set<HTMLElement>();
+  for (const display of body.querySelectorAll<HTMLElement>('.katex-display')) targets.add(display.closest<HTMLElement>('.ib-formula') ?? display);
+  for (const target of targets) {
+    unfit(target);
+    // Room up to the right edge of its container (a formula may be as wide as its content, or as its column).
+    const parent = target.parentElement ?? body;
+    const left = target.getBoundingClientRect().left;
+    const available = Math.min(target.clientWidth || Infinity, parent.getBoundingClientRect().left + parent.clientLeft + parent.clientWidth - left);
+    const needed = Math.max(target.scrollWidth, target.getBoundingClientRect().width);
+    if (available < 1 || needed <= available + 1) continue;
+    const scale = available / needed;
+    target.classList.add('ib-print-fitted');
+    target.style.transformOrigin = '0 0';
+    target.style.transform = `scale(${scale.toFixed(4)})`;
+    target.style.marginBottom = `${(-(1 - scale) * target.offsetHeight).toFixed(1)}px`;
+  }
+}
+
 
 /** Widgets are remounted in the light theme for paper (the dark scheme prints light), and back afterwards. */
 function remountAll(ctx: PrintContext, theme: Theme): void {
@@ -158,15 +196,14 @@ const frames = () => new Promise<void>((resolve) => requestAnimationFrame(() => 
 
 /**
  * `?print`: the handout on screen. Every widget mounts in the handout layout, then gets its stills;
- * `data-print-ready` on <html> says when (the count of stills). Printing it again draws fresh stills of the
- * current state.
+ * `data-print-ready` on <html> says when (the count of stills). Nothing on it can change what the widgets
+ * show (their controls are hidden, the canvas too), so the stills stay as drawn.
  */
 export async function showHandout(ctx: PrintContext): Promise<void> {
   root().classList.add(PRINT_CLASS);
   await mountAll(ctx);
   const count = renderStills(ctx);
-  // The canvas is hidden here: the stills are the picture (drawn again, fresh, when the page is printed).
+  // The canvas is hidden here: the stills are the picture.
   ctx.stage.setPaused(true);
   root().dataset.printReady = String(count);
-  window.addEventListener('beforeprint', () => renderStills(ctx));
 }

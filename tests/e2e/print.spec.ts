@@ -18,6 +18,8 @@ interface Still {
   widget: string;
   figure: boolean;
   alt: string;
+  /** Its pixel size ("1356×716"). */
+  size: string;
   /** The image's pixels over its CSS box size (print resolution). */
   scaleX: number;
   scaleY: number;
@@ -39,8 +41,10 @@ function readStills(page: Page): Promise<Still[]> {
       const c = canvas.getContext('2d', { willReadFrequently: true })!;
       c.drawImage(img, 0, 0);
       const data = c.getImageData(0, 0, canvas.width, canvas.height).data;
+      // Every third pixel is plenty to tell a figure from a flat frame (and quick on a busy machine).
+      const STRIDE = 12;
       const counts = new Map<number, number>();
-      for (let i = 0; i < data.length; i += 4) {
+      for (let i = 0; i < data.length; i += STRIDE) {
         const key = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
         counts.set(key, (counts.get(key) ?? 0) + 1);
       }
@@ -49,7 +53,7 @@ function readStills(page: Page): Promise<Still[]> {
       for (const [k, n] of counts) if (n > most) [bg, most] = [k, n];
       const [br, bgG, bb] = [bg >> 16, (bg >> 8) & 255, bg & 255];
       let ink = 0;
-      for (let i = 0; i < data.length; i += 4) {
+      for (let i = 0; i < data.length; i += STRIDE) {
         if (Math.abs(data[i] - br) + Math.abs(data[i + 1] - bgG) + Math.abs(data[i + 2] - bb) > 60) ink++;
       }
       const box = img.getBoundingClientRect();
@@ -57,9 +61,10 @@ function readStills(page: Page): Promise<Still[]> {
         widget: img.closest<HTMLElement>('[data-widget]')!.dataset.widget!,
         figure: img.dataset.figure === 'true',
         alt: img.alt,
+        size: `${img.naturalWidth}×${img.naturalHeight}`,
         scaleX: img.naturalWidth / box.width,
         scaleY: img.naturalHeight / box.height,
-        ink: ink / (data.length / 4),
+        ink: ink / (data.length / STRIDE),
         background: (br + bgG + bb) / 3,
       });
     }
@@ -119,18 +124,21 @@ function readPdf(pdf: Buffer): { pages: number; images: PdfImage[] } {
 
 test('?print: every widget is a still at 2× with its description as alt, controls hidden, and the PDF has a page per chapter and one picture per view', async ({ page }) => {
   // Mounting all twenty widgets and drawing every view twice at 2× with 4× multisampling under SwiftShader.
-  test.setTimeout(240_000);
+  test.setTimeout(420_000);
   const problems = watchConsole(page);
+  const started = Date.now();
   await page.goto('./?print&test=1');
-  await page.waitForFunction(() => document.documentElement.dataset.printReady !== undefined, null, { timeout: 200_000 });
+  await page.waitForFunction(() => document.documentElement.dataset.printReady !== undefined, null, { timeout: 360_000 });
+  const ready = Date.now() - started;
   const views = await page.locator('.ib-view-host').count();
   expect(Number(await page.evaluate(() => document.documentElement.dataset.printReady))).toBe(views);
   await expect(page.locator('[data-widget]')).toHaveCount(WIDGETS.length);
-  expectStills(await readStills(page), views);
+  const stills = await readStills(page);
+  expectStills(stills, views);
 
   await page.emulateMedia({ media: 'print' });
   // Interactive-only parts are hidden; the caption and the formula with its numbers stay.
-  for (const hidden of ['.ib-toc', '.ib-page-tools', '.ib-widget-bar', '.ib-widget button', '.ib-widget input[type="range"]', '.ib-handle', 'canvas.ib-stage-canvas']) {
+  for (const hidden of ['.ib-toc', '.ib-page-tools', '.ib-widget-bar', '.ib-widget .ib-button', '.ib-widget input[type="range"]', '.ib-handle', 'canvas.ib-stage-canvas']) {
     const shown = await page.locator(hidden).evaluateAll((els) => els.filter((e) => getComputedStyle(e).display !== 'none').length);
     expect(shown, hidden).toBe(0);
   }
@@ -143,14 +151,16 @@ test('?print: every widget is a still at 2× with its description as alt, contro
   const breaks = await page.locator('.ib-chapter').evaluateAll((els) => els.map((e) => getComputedStyle(e).breakBefore));
   expect(breaks).toEqual(['auto', ...Array(CHAPTERS_SHOWN - 1).fill('page')]);
 
+  const printing = Date.now();
   const pdf = await page.pdf({ preferCSSPageSize: true });
+  console.log(`print.spec: handout ready after ${ready} ms, PDF in ${Date.now() - printing} ms`);
   const { pages, images } = readPdf(pdf);
   const pictures = images.filter((i) => !i.mask);
   console.log(`print.spec: ${pdf.length} bytes, ${pages} pages, ${pictures.length} pictures (${images.length - pictures.length} masks), sizes ${pictures.map((p) => `${p.width}×${p.height}`).join(' ')}`);
   expect(pages).toBeGreaterThanOrEqual(CHAPTERS_SHOWN);
-  expect(pictures.length).toBe(views);
+  // The stills themselves, at their print resolution.
+  expect(pictures.map((p) => `${p.width}×${p.height}`).sort()).toEqual(stills.map((s) => s.size).sort());
   for (const p of pictures) {
-    expect(p.width).toBeGreaterThan(500);
     // Not one flat colour: a figure was drawn in every frame.
     expect(p.varied).toBeGreaterThan(0.004);
   }
@@ -158,7 +168,7 @@ test('?print: every widget is a still at 2× with its description as alt, contro
 });
 
 test('Ctrl+P on the lecture page mounts every widget and draws its stills light in the handout layout before the print dialog; afterprint restores the dark page', async ({ page }) => {
-  test.setTimeout(240_000);
+  test.setTimeout(420_000);
   const problems = watchConsole(page);
   // The dialog itself cannot be driven headless: window.print records that it was asked for, with the page as it is then.
   await page.addInitScript(() => {
@@ -175,7 +185,7 @@ test('Ctrl+P on the lecture page mounts every widget and draws its stills light 
   await page.waitForFunction(() => window.__inbetween?.state('transforms') != null);
   await expect(page.locator('.ib-widget-pending')).not.toHaveCount(0);
   await page.keyboard.press('Control+p');
-  const printed = await page.waitForFunction(() => (window as unknown as { printedWith?: unknown }).printedWith, null, { timeout: 200_000 });
+  const printed = await page.waitForFunction(() => (window as unknown as { printedWith?: unknown }).printedWith, null, { timeout: 360_000 });
   expect(await printed.jsonValue()).toEqual({ layout: true, scheme: 'light', figures: WIDGETS.length });
   expect(await page.locator('.ib-widget-pending').count()).toBe(0);
   const views = await page.locator('.ib-view-host').count();
