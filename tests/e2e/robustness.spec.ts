@@ -146,11 +146,17 @@ for (const { id } of WIDGETS) {
     expect(await cycle(1)).toEqual(start);
     // Mounted again, a widget reuses the shader programs it compiled (no compile per mount).
     await page.evaluate(() => window.__inbetween.newPrograms());
-    expect(await cycle(24)).toEqual(start);
-    expect(await page.evaluate(() => window.__inbetween.newPrograms()), 'shader programs compiled by 24 more mounts').toBe(0);
-    const afterWarmUp = await heap();
-    expect(await cycle(25)).toEqual(start);
-    const afterAll = await heap();
+    expect(await cycle(19)).toEqual(start);
+    expect(await page.evaluate(() => window.__inbetween.newPrograms()), 'shader programs compiled by 19 more mounts').toBe(0);
+    // Each heap figure is the lower of two five cycles apart: a collection can leave a few hundred KB
+    // (measured ±0.3 MB of 6 MB), a leak is in both.
+    const h20 = await heap();
+    expect(await cycle(5)).toEqual(start);
+    const afterWarmUp = Math.min(h20, await heap());
+    expect(await cycle(20)).toEqual(start);
+    const h45 = await heap();
+    expect(await cycle(5)).toEqual(start);
+    const afterAll = Math.min(h45, await heap());
     expect(afterAll, `heap ${afterWarmUp} → ${afterAll} bytes from cycle 25 to 50`).toBeLessThanOrEqual(afterWarmUp * 1.1);
     await waitForWidget(page, id);
 
