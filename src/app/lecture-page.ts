@@ -38,6 +38,7 @@ export function startLecturePage(
   );
   const tocLinks = new Map<Element, HTMLAnchorElement>();
   const all = [...extra, ...widgets(false)];
+  const intros = import('../widgets/intro-strings').then((m) => m.INTRO_STRINGS);
   for (const chapter of CHAPTERS) {
     const inChapter = all.filter((w) => w.chapter === chapter.id);
     if (inChapter.length === 0 && chapter.id !== 'summary') continue;
@@ -72,7 +73,8 @@ export function startLecturePage(
       appendRichText(h3, strings.title);
       const intro = document.createElement('p');
       intro.className = 'ib-widget-intro';
-      appendRichText(intro, strings.intro);
+      // Filled when the intros' chunk arrives (a few ms): no embed carries every widget's intro.
+      void intros.then((table) => appendRichText(intro, table[w.id]?.[lang] ?? ''));
       ws.append(h3, intro);
       section.appendChild(ws);
       const host = new WidgetHost(w, ws, options(stage));

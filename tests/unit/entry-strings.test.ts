@@ -1,8 +1,9 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { entryStringsSource, ENTRY_KEYS } from '../../scripts/entry-strings';
+import { entryStringsSource, ENTRY_KEYS, introStringsSource } from '../../scripts/entry-strings';
 import { ENTRY_STRINGS } from '../../src/widgets/entry-strings';
+import { INTRO_STRINGS } from '../../src/widgets/intro-strings';
 import { widgets } from '../../src/widgets/registry';
 
 // The registry's four strings per widget are generated from each widget's own table (so the page entry
@@ -11,8 +12,9 @@ describe('entry strings', () => {
   const dir = resolve(__dirname, '../../src/widgets');
   it('src/widgets/entry-strings.ts is what `npm run gen:entry-strings` writes now', async () => {
     expect(readFileSync(resolve(dir, 'entry-strings.ts'), 'utf8')).toBe(await entryStringsSource(dir));
+    expect(readFileSync(resolve(dir, 'intro-strings.ts'), 'utf8')).toBe(await introStringsSource(dir));
   });
-  it('every registered widget has its four strings in both languages, equal to its own table', async () => {
+  it('every registered widget has its registry strings and its intro in both languages, equal to its own table', async () => {
     for (const w of widgets(true)) {
       const own = ((await import(`../../src/widgets/${w.id}/strings.ts`)) as { STRINGS: Record<string, Record<string, string>> }).STRINGS;
       for (const lang of ['en', 'pl'] as const) {
@@ -22,6 +24,7 @@ describe('entry strings', () => {
         }
       }
       expect(ENTRY_STRINGS).toHaveProperty(w.id);
+      for (const lang of ['en', 'pl'] as const) expect(INTRO_STRINGS[w.id][lang], `${w.id} ${lang} intro`).toBe(own[lang].intro);
     }
   });
 });
