@@ -143,3 +143,5 @@ export { EASINGS, easing } from './easing';
 export type { Easing, EasingName } from './easing';
 export { pathTiming } from './timing';
 export type { PathTiming, PathTimingOptions, TimingKind } from './timing';
+export { bankFramesInto, checkRollKeys, rollAngle, rollAnglesInto, sortRollKeys } from './banking';
+export type { RollKey } from './banking';
