@@ -76,6 +76,12 @@ export interface GraphEditorOptions {
   readonly onKeyDelete?: (channel: number, key: number) => void;
   readonly onKeyFocus?: (channel: number, key: number) => void;
   readonly onScrub?: (frame: number) => void;
+  /** The time axis's name (default "frame"), e.g. "s/L, %" when the axis is arc length. */
+  readonly axisName?: string;
+  /** A key's accessible name, with {channel}, {frame} and {value} (default "{channel} key at frame {frame}, {value}"). */
+  readonly keyText?: string;
+  /** The keyboard help read with every key (default: the frame-based help). */
+  readonly help?: string;
 }
 
 function el<K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string, string | number> = {}): SVGElementTagNameMap[K] {
@@ -193,7 +199,7 @@ export class GraphEditor {
     help.className = 'ib-visually-hidden';
     this.helpId = `ib-graph-help-${GRAPH_IDS++}`;
     help.id = this.helpId;
-    help.textContent = `${this.strings.keyHelp} ${this.strings.handleHelp}`;
+    help.textContent = options.help ?? `${this.strings.keyHelp} ${this.strings.handleHelp}`;
     this.element.appendChild(help);
     options.channels.forEach((channel, i) => this.lanes.push(this.makeLane(channel, i)));
     const axisRow = document.createElement('div');
@@ -524,7 +530,7 @@ export class GraphEditor {
       this.timeAxis.appendChild(t);
     }
     const name = el('text', { x: s.width - MARGIN.right, y: 13, 'text-anchor': 'end', class: 'ib-plot-axis-name' });
-    name.textContent = this.strings.frame;
+    name.textContent = this.options.axisName ?? this.strings.frame;
     this.timeAxis.appendChild(name);
   }
 
@@ -567,7 +573,7 @@ export class GraphEditor {
         const described = `${k.frame},${k.value}`;
         if (p.labelled !== described && (!this.dragging || p.labelled === '')) {
           p.labelled = described;
-          p.hit.setAttribute('aria-label', fill(this.strings.key, { channel: ch.label, frame: k.frame, value: `${formatNumber(k.value, ch.digits, '')}${ch.unit ?? ''}` }));
+          p.hit.setAttribute('aria-label', fill(this.options.keyText ?? this.strings.key, { channel: ch.label, frame: k.frame, value: `${formatNumber(k.value, ch.digits, '')}${ch.unit ?? ''}` }));
         }
       }
       for (const side of ['in', 'out'] as const) {

@@ -1,6 +1,8 @@
 import { Vector2, Vector3 } from 'three';
 import {
   niceStep,
+  bankFramesInto,
+  checkRollKeys,
   chordLengthsInto,
   cumulativeIntegralInto,
   distributeTwistInto,
@@ -10,6 +12,8 @@ import {
   normalAnglesInto,
   parallelTransportFramesInto,
   ribbonInto,
+  rollAngle,
+  rollAnglesInto,
   rotationMinimizingFramesInto,
   tubeInto,
 } from '../../core';
@@ -19,10 +23,12 @@ import { GroundGrid } from '../../render/ground';
 import { Arrow } from '../../render/marks';
 import { addStudioLights } from '../../render/parts';
 import { SweptMesh } from '../../render/swept-mesh';
+import { threeFrenetNormalsInto } from '../../render/three-frames';
 import { View } from '../../render/view';
 import { ColorLegend } from '../../ui/color-legend';
 import { appendRichText, button, checkbox, choice, numberField } from '../../ui/controls';
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
+import { GraphEditor, type GraphKey } from '../../ui/graph-editor';
 import { HandleLayer } from '../../ui/handles';
 import { GestureThrottle } from '../../ui/gesture-throttle';
 import { fill, pick } from '../../ui/i18n';
@@ -31,12 +37,45 @@ import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
 import { ParameterControl } from '../../ui/parameter';
 import { Plot } from '../../ui/plot';
 import { Store } from '../../ui/store';
-import { bool, choice as choiceField, int, num, points3, type StateOf } from '../schema';
+import { bool, choice as choiceField, coded, int, num, points3, type StateOf } from '../schema';
 import { defineWidget } from '../types';
 import { STRINGS } from './strings';
 import './style.css';
 
 const DEFAULT = CURVE_PRESETS.trefoil;
+
+/** Roll keys [s/L, φ in degrees]: s/L in [0, 1) (on a loop s = L is s = 0 again), whole percent, φ in ±180°. */
+type RollKeys = number[][];
+const MAX_ROLL_KEYS = 8;
+/** A bank that rises and falls twice round the loop: visible from the default view, the camera rolls. */
+const DEFAULT_ROLL: RollKeys = [[0.1, 0], [0.3, 60], [0.55, -45], [0.8, 30]];
+
+/** Why keys are refused, or null: 1…8 of them, s/L whole percent in [0, 0.99], φ in ±180°, sorted, no two at one s. */
+function rollProblem(keys: unknown): string | null {
+  if (!Array.isArray(keys) || keys.length < 1 || keys.length > MAX_ROLL_KEYS) return `roll needs 1 to ${MAX_ROLL_KEYS} keys`;
+  for (const k of keys) {
+    if (!Array.isArray(k) || k.length !== 2 || !k.every((x) => typeof x === 'number' && Number.isFinite(x))) return 'each roll key is two numbers, s/L and an angle in degrees';
+    if (k[0] < 0 || k[0] > 0.99 || Math.abs(k[0] * 100 - Math.round(k[0] * 100)) > 1e-9) return 'a roll key’s s/L must be a whole percent from 0 to 0.99';
+    if (Math.abs(k[1]) > 180) return 'a roll angle must be between −180 and 180 degrees';
+  }
+  try {
+    checkRollKeys(keys.map((k: number[]) => ({ s: k[0], angle: k[1] })), 1);
+  } catch (e) {
+    return e instanceof Error ? e.message : String(e);
+  }
+  return null;
+}
+
+/** The roll keys in the URL: `s,φ;s,φ;…` (s/L, degrees), checked by the core (sorted, no two at one s). */
+const rollField = coded<RollKeys>(DEFAULT_ROLL, {
+  parse(raw) {
+    const keys = raw.split(';').map((e) => e.split(',').map((x) => (/^\s*[+-]?(\d+\.?\d*|\.\d+)\s*$/.test(x) ? Number(x) : NaN)));
+    const problem = rollProblem(keys);
+    return problem ? { problem } : { value: keys };
+  },
+  format: (keys) => keys.map((k) => `${Number(k[0].toFixed(2))},${Number(k[1].toFixed(1))}`).join(';'),
+  fallback: 'the default roll keys',
+});
 
 /**
  * The ribbon widget's state: the B-spline's control points (and whether it is closed), the frame that
@@ -46,15 +85,17 @@ const DEFAULT = CURVE_PRESETS.trefoil;
 const schema = {
   points: points3(DEFAULT.points, { minCount: 4, maxCount: 16, min: -20, max: 20, digits: 2 }),
   closed: bool(DEFAULT.closed),
-  frame: choiceField(['frenet', 'transport', 'rmf'], 'transport'),
+  frame: choiceField(['frenet', 'transport', 'rmf', 'three'], 'transport'),
   shape: choiceField(['ribbon', 'tube'], 'ribbon'),
   seam: bool(true),
   clones: int(14, 0, 48),
   s: num(0.1, { min: 0, max: 1 }),
+  bank: bool(false),
+  roll: rollField,
 };
 
 type RibbonState = StateOf<typeof schema>;
-type FrameId = 'frenet' | 'transport' | 'rmf';
+type FrameId = 'frenet' | 'transport' | 'rmf' | 'three';
 
 /** Samples of the swept surface (the issue's 4096: a drag re-sweeps all of them). */
 const N = 4096;
@@ -70,6 +111,9 @@ const RIDE_BEHIND = 0.9;
 const RIDE_AHEAD = 3;
 /** Sample indices reported by the probe: the ends, quarters and both sides of the middle (the S-curve's inflection). */
 const PROBE_AT = [0, 1024, 1800, 2000, 2040, 2048, 2056, 2100, 2300, 3072, N - 1];
+const DEG = Math.PI / 180;
+/** The roll plot's time axis: s/L in whole percent, 0 … 100. */
+const ROLL_FRAMES = 101;
 
 export default defineWidget({
   id: 'ribbon',
@@ -111,6 +155,7 @@ export default defineWidget({
         { value: 'frenet', label: s.frenet },
         { value: 'transport', label: s.transport },
         { value: 'rmf', label: s.rmf },
+        { value: 'three', label: s.three },
       ],
       store.state.frame as FrameId,
       (frame) => store.set({ frame }),
@@ -138,6 +183,7 @@ export default defineWidget({
       lang: ctx.lang,
     });
     const seamBox = checkbox(scope, areas.controls, s.seam, store.state.seam, (seam) => store.set({ seam }));
+    const bankBox = checkbox(scope, areas.controls, s.bank, store.state.bank, (bank) => store.set({ bank }));
     const seamWrap = seamBox.input.closest('label')!;
     const clonesField = numberField(scope, areas.controls, {
       tex: s.clonesTex,
@@ -217,6 +263,84 @@ export default defineWidget({
       lineWidth: theme.auxWidth,
     });
 
+    // ---- The roll keys (banking): shown only when banking is on -------------------------------------------
+    const rollHost = scope.element(areas.formula, 'div', 'ib-ribbon-plot ib-ribbon-roll');
+    const rollHead = document.createElement('div');
+    rollHead.className = 'ib-ribbon-roll-head';
+    rollHost.appendChild(rollHead);
+    viewTitle(rollHead, s.rollTitle);
+    const graph = new GraphEditor(scope, rollHost, {
+      lang: ctx.lang,
+      label: s.rollLabel,
+      channels: [{ id: 'roll', tex: '\\varphi', label: s.rollChannel, color: theme.symbol.V, unit: '°', digits: 1, steps: { fine: 0.5, normal: 5, coarse: 15 }, minSpan: 60 }],
+      frames: ROLL_FRAMES,
+      axisName: s.rollAxis,
+      keyText: s.rollKey,
+      help: s.rollHelp,
+      onKeyMove: (_c, k, frame, value) => moveRollKey(k, frame, value),
+      onKeyDelete: (_c, k) => deleteRollKey(k),
+      onHandleMove: () => undefined,
+      onScrub: (frame) => store.set({ s: param.round(frame / (ROLL_FRAMES - 1)) }),
+    });
+    button(scope, rollHead, s.addRollKey, () => addRollKey(), s.addRollKeyLabel);
+
+    function moveRollKey(k: number, frame: number, value: number): void {
+      const keys = store.state.roll;
+      if (!keys[k]) return;
+      // Keys keep their order and never meet: a key stops one percent short of its neighbours.
+      const lo = k > 0 ? Math.round(keys[k - 1][0] * 100) + 1 : 0;
+      const hi = k + 1 < keys.length ? Math.round(keys[k + 1][0] * 100) - 1 : 99;
+      const f = Math.min(Math.max(Math.round(frame), lo), hi);
+      const v = Math.min(Math.max(Math.round(value * 2) / 2, -180), 180);
+      if (!(v === v) || (Math.round(keys[k][0] * 100) === f && keys[k][1] === v)) return;
+      const next = keys.slice();
+      next[k] = [f / 100, v];
+      store.set({ roll: next });
+    }
+    function deleteRollKey(k: number): void {
+      const keys = store.state.roll;
+      if (keys.length <= 1) {
+        ctx.notify([s.lastRollKey]);
+        return;
+      }
+      store.set({ roll: keys.filter((_, j) => j !== k) });
+    }
+    /** A new key at the camera's s (or in the middle of the widest gap if a key is there), at the roll there: the picture does not jump. */
+    function addRollKey(): void {
+      const st = store.state;
+      const keys = st.roll;
+      if (keys.length >= MAX_ROLL_KEYS) {
+        ctx.notify([fill(s.maxRollKeys, { n: MAX_ROLL_KEYS })]);
+        return;
+      }
+      const taken = new Set(keys.map((k) => Math.round(k[0] * 100)));
+      let f = Math.min(Math.round(st.s * 100), 99);
+      if (taken.has(f)) {
+        const sorted = [...taken].sort((a, b) => a - b);
+        let best = -1, bestGap = 0;
+        for (let j = 0; j < sorted.length; j++) {
+          const a = sorted[j], b = j + 1 < sorted.length ? sorted[j + 1] : st.closed ? sorted[0] + 100 : 100;
+          if (b - a > bestGap) {
+            bestGap = b - a;
+            best = a;
+          }
+        }
+        if (bestGap < 2 && sorted[0] > 0) {
+          best = -sorted[0];
+          bestGap = sorted[0];
+        }
+        f = (Math.round(best + bestGap / 2) + 100) % 100;
+        if (taken.has(f) || f > 99) return;
+      }
+      const objects = keys.map((k) => ({ s: k[0], angle: k[1] }));
+      // Bessel/Catmull-Rom slopes scale with s, so the fit in s/L is the fit in arc length.
+      const angle = Math.round(rollAngle(objects, f / 100, st.closed ? 1 : 0) * 2) / 2;
+      const next = [...keys, [f / 100, Math.min(Math.max(angle, -180), 180)]].sort((a, b) => a[0] - b[0]);
+      store.set({ roll: next });
+      const index = next.findIndex((k) => Math.round(k[0] * 100) === f);
+      queueMicrotask(() => graph.focusKey(0, index));
+    }
+
     const { warning } = caption(areas.caption, s.caption);
     const readout = document.createElement('p');
     readout.className = 'ib-ribbon-readout';
@@ -233,15 +357,32 @@ export default defineWidget({
     const frenetClosed = document.createElement('span');
     appendRichText(frenetClosed, s.frenetClosed);
     readout.append(holonomyPrefix, ' ', holonomyValue, ' ', holonomySuffixFixed, holonomySuffixOpen, frenetClosed);
+    const threeNote = document.createElement('p');
+    threeNote.className = 'ib-ribbon-readout';
+    appendRichText(threeNote, s.threeNote);
+    const bankNote = document.createElement('p');
+    bankNote.className = 'ib-ribbon-readout';
+    appendRichText(bankNote, s.bankNote);
+    threeNote.hidden = bankNote.hidden = true;
+    areas.caption.append(threeNote, bankNote);
 
     // ---- Buffers (allocated once; every update writes into them) ------------------------------------
     const pos = new Float64Array(3 * N), d1 = new Float64Array(3 * N), d2 = new Float64Array(3 * N), d3 = new Float64Array(3 * N);
     const frenetN = new Float64Array(3 * N), pt = new Float64Array(3 * N), rmf = new Float64Array(3 * N), seamFixed = new Float64Array(3 * N);
+    const threeN = new Float64Array(3 * N), banked = new Float64Array(3 * N), rolls = new Float64Array(N);
+    /** The roll keys in arc length and radians for the core (preallocated: a drag rewrites them in place). */
+    const rollKeys = Array.from({ length: MAX_ROLL_KEYS }, () => ({ s: 0, angle: 0 }));
+    const rollPoly = new Float64Array(2 * PLOT_N);
+    const graphKeys: GraphKey[] = [];
     const kappa = new Float64Array(N), tau = new Float64Array(N), arc = new Float64Array(N), intTau = new Float64Array(N);
     const angle = new Float64Array(PLOT_N), subT = new Float64Array(3 * PLOT_N), subV = new Float64Array(3 * PLOT_N), subN = new Float64Array(3 * PLOT_N);
     const plotX = new Float64Array(PLOT_N), plotA = new Float64Array(PLOT_N), plotB = new Float64Array(PLOT_N), absTau = new Float64Array(PLOT_N);
     const v0 = [0, 0, 0];
     let chosen: Float64Array = pt;
+    /** The chosen frame before banking (the probe compares the two). */
+    let unbanked: Float64Array = pt;
+    let threeStale = true;
+    let threeClosed = false;
     let length = 1;
     let undefinedCount = 0;
     let holonomy = 0;
@@ -294,6 +435,7 @@ export default defineWidget({
       const vl = Math.sqrt(pt[0] * pt[0] + pt[1] * pt[1] + pt[2] * pt[2]);
       for (let i = 0; i < 3 * N; i++) pt[i] /= vl; // unit normals (v0 may not have been)
       rmfStale = true; // computed in sweep, only when it is the chosen frame
+      threeStale = true;
       length = chordLengthsInto(arc, pos);
       cumulativeIntegralInto(intTau, tau, arc);
       // The angle from V⃗ to N̂ is only plotted: compute it at the plot's samples (unwrapped along them).
@@ -351,12 +493,32 @@ export default defineWidget({
         rotationMinimizingFramesInto(rmf, pos, d1, v0);
         rmfStale = false;
       }
-      const raw = frame === 'frenet' ? frenetN : frame === 'transport' ? pt : rmf;
-      holonomy = st.closed && frame !== 'frenet' ? holonomyAngle(d1, raw) : 0;
-      if (st.closed && frame !== 'frenet' && st.seam) {
+      // three.js closes the seam itself (its `closed` argument), spreading the twist over its samples.
+      const threeWantsClosed = st.closed && st.seam;
+      if (frame === 'three' && (threeStale || threeClosed !== threeWantsClosed)) {
+        threeFrenetNormalsInto(threeN, editor.spline, N, threeWantsClosed);
+        threeStale = false;
+        threeClosed = threeWantsClosed;
+      }
+      const raw = frame === 'frenet' ? frenetN : frame === 'transport' ? pt : frame === 'rmf' ? rmf : threeN;
+      // three's normals are a transport of the same tangents, so their holonomy is the transported one's.
+      holonomy = st.closed && frame !== 'frenet' ? holonomyAngle(d1, frame === 'three' ? pt : raw) : 0;
+      if (st.closed && frame !== 'frenet' && frame !== 'three' && st.seam) {
         distributeTwistInto(seamFixed, pos, d1, raw, holonomy);
         chosen = seamFixed;
       } else chosen = raw;
+      unbanked = chosen;
+      if (st.bank) {
+        const keys = st.roll;
+        for (let k = 0; k < keys.length; k++) {
+          rollKeys[k].s = keys[k][0] * length;
+          rollKeys[k].angle = keys[k][1] * DEG;
+        }
+        rollAnglesInto(rolls, rollKeys, arc, st.closed ? length : 0, N, keys.length);
+        bankFramesInto(banked, d1, chosen, rolls);
+        chosen = banked;
+        drawRoll(st);
+      }
       const tube = st.shape === 'tube';
       const mesh = tube ? meshes.tube : meshes.ribbon;
       if (tube) tubeInto(mesh.positions, mesh.normals, pos, d1, chosen, TUBE_RADIUS, TUBE_SIDES);
@@ -406,9 +568,28 @@ export default defineWidget({
       const deg = formatNumber((holonomy * 180) / Math.PI, 1, '') + '°';
       if (holonomyValue.textContent !== deg) holonomyValue.textContent = deg;
       seamWrap.hidden = !st.closed || frame === 'frenet';
+      threeNote.hidden = frame !== 'three';
+      bankNote.hidden = !st.bank;
       const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
       if (warning.textContent !== note) warning.textContent = note;
     });
+
+    /** The roll plot: its keys and the applied roll φ(s) at the plot's samples (degrees over s/L in %). */
+    function drawRoll(st: RibbonState): void {
+      const keys = st.roll;
+      graphKeys.length = keys.length;
+      for (let k = 0; k < keys.length; k++) {
+        const g = graphKeys[k];
+        // A GraphKey is read-only: a new one only when the key changed (one per drag move at most).
+        if (!g || g.frame !== Math.round(keys[k][0] * 100) || g.value !== keys[k][1]) graphKeys[k] = { frame: Math.round(keys[k][0] * 100), value: keys[k][1] };
+      }
+      for (let k = 0; k < PLOT_N; k++) {
+        const i = plotIndex(k);
+        rollPoly[2 * k] = length > 0 ? (100 * arc[i]) / length : 0;
+        rollPoly[2 * k + 1] = rolls[i] / DEG;
+      }
+      graph.setChannel(0, graphKeys, rollPoly, PLOT_N);
+    }
 
     /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
     function ride(st: RibbonState): void {
@@ -422,6 +603,7 @@ export default defineWidget({
       cursorValues[1] = intTau[plotIndex(k)] + angleOffset;
       anglePlot.setCursor(st.s * length, cursorValues);
       param.sync(st.s);
+      if (st.bank) graph.setCursor(st.s * (ROLL_FRAMES - 1));
       if (i < 0) return;
       const o = 3 * i;
       const tl = Math.sqrt(d1[o] * d1[o] + d1[o + 1] * d1[o + 1] + d1[o + 2] * d1[o + 2]);
@@ -451,11 +633,13 @@ export default defineWidget({
         editor.sync();
         computeCurve();
       }
-      if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones) sweep(st);
+      if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones || prev.bank !== st.bank || prev.roll !== st.roll) sweep(st);
+      rollHost.hidden = !st.bank;
       ride(st);
       frameChoice.set(st.frame as FrameId);
       shapeChoice.set(st.shape as 'ribbon' | 'tube');
       seamBox.set(st.seam);
+      bankBox.set(st.bank);
       clonesField.set(st.clones);
       view.invalidate();
     }
@@ -470,7 +654,18 @@ export default defineWidget({
     const triple = (b: Float64Array, i: number) => [b[3 * i], b[3 * i + 1], b[3 * i + 2]].map((x) => Math.round(x * 1e6) / 1e6);
     return {
       getState: () => store.state,
-      setState: (patch) => store.set(editor.acceptPatch(patch)),
+      setState: (patch) => {
+        // Roll keys set directly (not through the URL codec) are checked the same way.
+        if (patch.roll !== undefined) {
+          const problem = rollProblem(patch.roll);
+          if (problem) {
+            ctx.notify([`roll: ${problem}; the roll keys are kept.`]);
+            const { roll: _roll, ...rest } = patch;
+            patch = rest;
+          }
+        }
+        store.set(editor.acceptPatch(patch));
+      },
       actions: {
         ...param.actions,
         resetView: () => view.resetView(),
@@ -493,6 +688,14 @@ export default defineWidget({
           holonomyDeg: (holonomy * 180) / Math.PI,
           seamGapDeg: !store.state.closed ? null : (Math.acos(Math.min(1, Math.max(-1, chosen[0] * chosen[3 * N - 3] + chosen[1] * chosen[3 * N - 2] + chosen[2] * chosen[3 * N - 1]))) * 180) / Math.PI,
           normalsAt: PROBE_AT.map((i) => ({ i, V: triple(chosen, i) })),
+          bank: store.state.bank,
+          // The frame before banking, the roll applied (degrees) and the Frenet normals, at the same samples.
+          unbankedAt: PROBE_AT.map((i) => ({ i, V: triple(unbanked, i) })),
+          rollDegAt: PROBE_AT.map((i) => ({ i, deg: store.state.bank ? Math.round((rolls[i] / DEG) * 1e6) / 1e6 : 0 })),
+          frenetAt: PROBE_AT.map((i) => ({ i, V: triple(frenetN, i) })),
+          // What three's computeFrenetFrames was given (our samples and their tangents), when it is shown.
+          threeInput: store.state.frame === 'three' ? { closed: threeClosed, points: Array.from(pos), tangents: Array.from(d1) } : null,
+          rollKeysAt: store.state.bank ? store.state.roll.map((_, k) => graph.keyPosition(0, k)) : [],
           flips,
           angleMinusIntegral: worst,
           tauMax,

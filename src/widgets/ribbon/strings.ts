@@ -3,11 +3,11 @@ import { defineStrings } from '../../ui/i18n';
 export const STRINGS = defineStrings({
   en: {
     title: 'Parallel-transport ribbon and torsion',
-    summary: 'A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame; the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve.',
+    summary: 'A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame, or three.js’s computeFrenetFrames; the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve, banking by a roll over arc length.',
     intro:
       'A frame gives every point of the curve an orientation: the tangent $\\hat{\\mathbf{T}}$ and a normal $\\vec{\\mathbf{V}} \\perp \\hat{\\mathbf{T}}$. The Frenet normal $\\hat{\\mathbf{N}}$ turns about $\\hat{\\mathbf{T}}$ as fast as the torsion $\\tau$ says, flips at an inflection and does not exist on a straight piece; a parallel-transported normal (Hanson and Ma 1995 — the slide\'s “Hansen et al.”) turns only as much as the tangent forces it to, so the angle from $\\vec{\\mathbf{V}}$ to $\\hat{\\mathbf{N}}$ is $\\int \\tau\\, ds$. Sweep a ribbon with either frame, ride the curve as a camera, or clone objects along it.',
     description:
-      'A 3D view of a ribbon (or tube) swept along a B-spline with draggable control points, coloured by the torsion τ(s), with small planes cloned along it; a second view from a camera riding the curve; a plot of curvature and torsion over arc length; and a plot of the angle between the Frenet normal and the transported normal beside the integral of torsion.',
+      'A 3D view of a ribbon (or tube) swept along a B-spline with draggable control points, coloured by the torsion τ(s), with small planes cloned along it; a second view from a camera riding the curve; a plot of curvature and torsion over arc length; and a plot of the angle between the Frenet normal and the transported normal beside the integral of torsion; with banking on, a plot of the roll angle over arc length with draggable keys.',
     viewTitle: 'Swept along the curve with the chosen frame — drag $P_i$; drag empty space to orbit',
     viewLabel: 'Ribbon view: a surface swept along the curve, coloured by torsion; drag the control points, drag empty space to orbit',
     riderTitle: 'Riding the curve: looking along $\\hat{\\mathbf{T}}$, up $= \\hat{\\mathbf{T}} \\times \\vec{\\mathbf{V}}$',
@@ -43,14 +43,30 @@ export const STRINGS = defineStrings({
     reset: 'Reset',
     resetLabel: 'Reset the widget to its starting curve and frame',
     clonesTex: '\\text{planes:}',
+    three: 'three.js computeFrenetFrames',
+    bank: 'Bank: roll $\\varphi(s)$ about $\\hat{\\mathbf{T}}$',
+    rollTitle: 'Banking: roll $\\varphi(s)$ about $\\hat{\\mathbf{T}}$ over arc length, on top of the frame — drag the keys',
+    rollLabel: 'The roll angle over arc length: draggable keys (arrow keys move the focused key, Delete removes it)',
+    rollChannel: 'roll phi',
+    rollAxis: 's/L, %',
+    rollKey: '{channel} key at s/L = {frame} %, {value}',
+    rollHelp: 'Arrow keys: ← → 1 % of the length (Shift 10 %), ↑ ↓ the angle (Shift further, Alt finer); Delete removes the key.',
+    addRollKey: 'Add a roll key',
+    addRollKeyLabel: 'Add a roll key where the camera is (or in the widest gap), at the roll there',
+    lastRollKey: 'The roll needs at least one key: switch banking off instead.',
+    maxRollKeys: 'At most {n} roll keys.',
+    bankNote:
+      'Banking: every $\\vec{\\mathbf{V}}$ turned about its $\\hat{\\mathbf{T}}$ by $\\varphi(s)$ — a road\'s bank, a rail\'s cant, a camera\'s roll. Between the keys $\\varphi$ is a cubic with Catmull-Rom slopes (through every key, no jump in the rate of roll); on a closed loop it repeats, so the seam stays closed.',
+    threeNote:
+      'three.js computeFrenetFrames is not a Frenet frame: it takes the first normal from the coordinate axis along which $\\hat{\\mathbf{T}}_0$ is smallest, transports it like $\\vec{\\mathbf{V}}_{i+1} = \\mathbf{R}(\\hat{\\mathbf{B}}, \\theta)\\,\\vec{\\mathbf{V}}_i$, and on a closed curve spreads the closing twist evenly over its samples.',
   },
   pl: {
     title: 'Wstęga transportu równoległego i skręcenie',
-    summary: 'Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu; krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej.',
+    summary: 'Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu albo z computeFrenetFrames z three.js; krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej, przechył zadany kątem względem długości łuku.',
     intro:
       'Ramka nadaje każdemu punktowi krzywej orientację: styczną $\\hat{\\mathbf{T}}$ i normalną $\\vec{\\mathbf{V}} \\perp \\hat{\\mathbf{T}}$. Normalna Freneta $\\hat{\\mathbf{N}}$ obraca się wokół $\\hat{\\mathbf{T}}$ tak szybko, jak mówi skręcenie $\\tau$, odwraca się w punkcie przegięcia i nie istnieje na odcinku prostym; normalna przeniesiona równolegle (Hanson i Ma 1995 — na slajdzie „Hansen et al.”) obraca się tylko tyle, ile wymusza styczna, więc kąt od $\\vec{\\mathbf{V}}$ do $\\hat{\\mathbf{N}}$ wynosi $\\int \\tau\\, ds$. Poprowadź wstęgę jedną z ramek, jedź po krzywej jak kamera albo rozmieść wzdłuż niej kopie obiektu.',
     description:
-      'Widok 3D wstęgi (lub rurki) wzdłuż B-sklejanej krzywej z przeciąganymi punktami kontrolnymi, barwionej skręceniem τ(s), z małymi samolotami rozmieszczonymi wzdłuż niej; drugi widok z kamery jadącej po krzywej; wykres krzywizny i skręcenia względem długości łuku; wykres kąta między normalną Freneta a normalną przeniesioną obok całki skręcenia.',
+      'Widok 3D wstęgi (lub rurki) wzdłuż B-sklejanej krzywej z przeciąganymi punktami kontrolnymi, barwionej skręceniem τ(s), z małymi samolotami rozmieszczonymi wzdłuż niej; drugi widok z kamery jadącej po krzywej; wykres krzywizny i skręcenia względem długości łuku; wykres kąta między normalną Freneta a normalną przeniesioną obok całki skręcenia; z włączonym przechyłem wykres kąta przechyłu względem długości łuku z przeciąganymi kluczami.',
     viewTitle: 'Wstęga wzdłuż krzywej z wybraną ramką — przeciągaj $P_i$; przeciągnij puste miejsce, by obrócić',
     viewLabel: 'Widok wstęgi: powierzchnia wzdłuż krzywej barwiona skręceniem; przeciągaj punkty kontrolne, przeciągnij puste miejsce, by obrócić widok',
     riderTitle: 'Jazda po krzywej: patrzymy wzdłuż $\\hat{\\mathbf{T}}$, góra $= \\hat{\\mathbf{T}} \\times \\vec{\\mathbf{V}}$',
@@ -86,5 +102,21 @@ export const STRINGS = defineStrings({
     reset: 'Resetuj',
     resetLabel: 'Przywróć początkową krzywą i ramkę',
     clonesTex: '\\text{samoloty:}',
+    three: 'three.js computeFrenetFrames',
+    bank: 'Przechył: obrót $\\varphi(s)$ wokół $\\hat{\\mathbf{T}}$',
+    rollTitle: 'Przechył: obrót $\\varphi(s)$ wokół $\\hat{\\mathbf{T}}$ względem długości łuku, dodany do ramki — przeciągaj klucze',
+    rollLabel: 'Kąt przechyłu względem długości łuku: przeciągane klucze (strzałki przesuwają wybrany klucz, Delete go usuwa)',
+    rollChannel: 'przechył phi',
+    rollAxis: 's/L, %',
+    rollKey: '{channel}: klucz w s/L = {frame} %, {value}',
+    rollHelp: 'Strzałki: ← → o 1 % długości (Shift o 10 %), ↑ ↓ kąt (Shift dalej, Alt dokładniej); Delete usuwa klucz.',
+    addRollKey: 'Dodaj klucz przechyłu',
+    addRollKeyLabel: 'Dodaj klucz przechyłu w miejscu kamery (albo w najszerszej luce), z przechyłem, jaki tam jest',
+    lastRollKey: 'Przechył potrzebuje co najmniej jednego klucza: wyłącz przechył.',
+    maxRollKeys: 'Najwyżej {n} kluczy przechyłu.',
+    bankNote:
+      'Przechył: każda $\\vec{\\mathbf{V}}$ obrócona wokół swojej $\\hat{\\mathbf{T}}$ o $\\varphi(s)$ — przechyłka drogi, toru, obrót kamery. Między kluczami $\\varphi$ jest sześcienna o nachyleniach Catmulla-Roma (przez każdy klucz, bez skoku prędkości obrotu); na krzywej zamkniętej powtarza się, więc szew pozostaje zamknięty.',
+    threeNote:
+      'three.js computeFrenetFrames nie jest ramką Freneta: pierwszą normalną bierze z osi układu, wzdłuż której $\\hat{\\mathbf{T}}_0$ jest najmniejsza, przenosi ją jak $\\vec{\\mathbf{V}}_{i+1} = \\mathbf{R}(\\hat{\\mathbf{B}}, \\theta)\\,\\vec{\\mathbf{V}}_i$, a na krzywej zamkniętej rozkłada skręt zamykający równo na swoje próbki.',
   },
 });
