@@ -9,7 +9,10 @@ interface RibbonState {
   seam: boolean;
   clones: number;
   s: number;
+  bank: boolean;
+  roll: number[][];
 }
+type AtSample = { i: number; V: number[] }[];
 interface RibbonProbe {
   samples: number;
   frame: string;
@@ -24,10 +27,27 @@ interface RibbonProbe {
   geometries: number[];
   rider: { position: number[]; up: number[] };
   middle: number[];
+  bank: boolean;
+  unbankedAt: AtSample;
+  frenetAt: AtSample;
+  tangentsAt: { i: number; T: number[] }[];
+  rollDegAt: { i: number; deg: number }[];
+  threeInput: { closed: boolean; points: number[]; tangents: number[] } | null;
 }
 const probe = (page: Page) => widgetProbe<RibbonProbe>(page, 'ribbon');
 const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const normalAt = (p: RibbonProbe, i: number) => p.normalsAt.find((n) => n.i === i)!.V;
+const cross = (a: number[], b: number[]) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+
+/** Every shown normal is the unbanked one turned about T̂ by the roll there: cos and sin of φ, checked apart. */
+function expectBanked(p: RibbonProbe): void {
+  p.normalsAt.forEach(({ i, V }, k) => {
+    const U = p.unbankedAt[k].V, T = p.tangentsAt[k].T, phi = (p.rollDegAt[k].deg * Math.PI) / 180;
+    expect(p.rollDegAt[k].i).toBe(i);
+    expect(dot(U, V)).toBeCloseTo(Math.cos(phi), 5);
+    expect(dot(cross(U, V), T)).toBeCloseTo(Math.sin(phi), 5);
+  });
+}
 
 /** A screenshot of the main view's square around the curve's middle sample. */
 async function aroundMiddle(page: Page, frame: Locator): Promise<Buffer> {
@@ -128,5 +148,86 @@ test.describe('ribbon widget (embed mode)', () => {
     await waitForWidget(page, 'ribbon');
     const restored = await widgetState<RibbonState>(page, 'ribbon');
     expect(restored).toEqual(state);
+  });
+
+  test('banking: a dragged roll key turns the normals about T̂, the link restores the keys; three.js computeFrenetFrames is three’s own and not Frenet', async ({ page, context }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    const problems = watchConsole(page);
+    const frame = await openWidget(page, 'ribbon', { frame: 'rmf' });
+    const flat = await probe(page);
+    await frame.getByLabel(/^Bank/).check();
+    await settle(page);
+    const banked = await probe(page);
+    expect(banked.bank).toBe(true);
+    expect(banked.unbankedAt).toEqual(flat.normalsAt); // banking adds to the frame, it does not change it
+    expect(Math.max(...banked.rollDegAt.map((r) => Math.abs(r.deg)))).toBeGreaterThan(20);
+    expectBanked(banked);
+    expect(banked.seamGapDeg!).toBeLessThan(0.01); // the roll repeats round the loop: the seam stays closed
+    await expect(page).toHaveScreenshot('ribbon-banked.png');
+
+    // Drag the second key (30 %, 60°) right and down: the roll there drops, the normals turn back.
+    const s0 = await widgetState<RibbonState>(page, 'ribbon');
+    await frame.locator('[data-handle="roll-key1"]').scrollIntoViewIfNeeded();
+    await dragHandle(page, 'roll-key1', 20, 40);
+    const s1 = await widgetState<RibbonState>(page, 'ribbon');
+    expect(s1.roll[1][0]).toBeGreaterThan(s0.roll[1][0]);
+    expect(s1.roll[1][1]).toBeLessThan(s0.roll[1][1] - 10);
+    expect(s1.roll.filter((_, k) => k !== 1)).toEqual(s0.roll.filter((_, k) => k !== 1));
+    const dragged = await probe(page);
+    expectBanked(dragged);
+    const turned = dragged.normalsAt.filter((n, k) => dot(n.V, banked.normalsAt[k].V) < 0.99);
+    expect(turned.length).toBeGreaterThan(0);
+
+    // Copy link restores the keys and the banked frame.
+    await frame.getByRole('button', { name: /copy a link/i }).click();
+    const link = await frame.locator('.ib-link-out').inputValue();
+    expect(link).toContain('roll=');
+    await page.goto(`${link}&test=1`);
+    await waitForWidget(page, 'ribbon');
+    expect((await widgetState<RibbonState>(page, 'ribbon')).roll).toEqual(s1.roll);
+    expect((await probe(page)).normalsAt).toEqual(dragged.normalsAt);
+
+    // three.js's computeFrenetFrames, banking off: the widget's normals are what three computes, in this
+    // page, on the same samples (three's own build, loaded beside the app) — and they are not Frenet's.
+    await page.route('**/__three/three.core.js', (route) => route.fulfill({ path: 'node_modules/three/build/three.core.js', contentType: 'text/javascript' }));
+    await page.addScriptTag({ type: 'module', content: "import * as THREE from '/__three/three.core.js'; window.__THREE = THREE;" });
+    await page.waitForFunction(() => (window as unknown as { __THREE?: unknown }).__THREE !== undefined);
+    const widget = page.locator('[data-widget="ribbon"]');
+    await widget.getByLabel(/^Bank/).uncheck();
+    await widget.getByLabel(/^three\.js computeFrenetFrames/).check();
+    await settle(page);
+    const three = await probe(page);
+    expect(three.frame).toBe('three');
+    expect(three.threeInput!.closed).toBe(true); // the closed trefoil with its seam closed: three's `closed`
+    const theirs = await page.evaluate(
+      ({ input, at }) => {
+        type V3 = { x: number; y: number; z: number; set(x: number, y: number, z: number): V3; normalize(): V3 };
+        const T = (window as unknown as { __THREE: { Curve: new () => object; Vector3: new () => V3 } }).__THREE;
+        const n = input.points.length / 3;
+        // A three Curve through the widget's samples: points linear between them, unit tangents at them,
+        // parameter = sample index / (n − 1) (no arc-length respacing, so frame i is at sample i).
+        class Sampled extends (T.Curve as new () => { computeFrenetFrames(s: number, c: boolean): { normals: V3[] } }) {
+          getPoint(t: number, target = new T.Vector3()) {
+            const x = t * (n - 1), i = Math.min(Math.floor(x), n - 2), f = x - i, p = input.points;
+            return target.set(p[3 * i] * (1 - f) + p[3 * i + 3] * f, p[3 * i + 1] * (1 - f) + p[3 * i + 4] * f, p[3 * i + 2] * (1 - f) + p[3 * i + 5] * f);
+          }
+          getTangent(t: number, target = new T.Vector3()) {
+            const i = Math.round(t * (n - 1)), d = input.tangents;
+            return target.set(d[3 * i], d[3 * i + 1], d[3 * i + 2]).normalize();
+          }
+          getUtoTmapping(u: number) {
+            return u;
+          }
+        }
+        const { normals } = new Sampled().computeFrenetFrames(n - 1, input.closed);
+        return at.map((i) => [normals[i].x, normals[i].y, normals[i].z]);
+      },
+      { input: three.threeInput!, at: three.normalsAt.map((n) => n.i) },
+    );
+    three.normalsAt.forEach((n, k) => n.V.forEach((x, j) => expect(x).toBeCloseTo(theirs[k][j], 5)));
+    // Not the Frenet frame: on the trefoil its normals stand well away from N̂ somewhere.
+    const apart = three.normalsAt.map((n, k) => Math.abs(dot(n.V, three.frenetAt[k].V)));
+    expect(Math.min(...apart)).toBeLessThan(0.7);
+    expect(problems).toEqual([]);
   });
 });

@@ -693,6 +693,10 @@ export default defineWidget({
           unbankedAt: PROBE_AT.map((i) => ({ i, V: triple(unbanked, i) })),
           rollDegAt: PROBE_AT.map((i) => ({ i, deg: store.state.bank ? Math.round((rolls[i] / DEG) * 1e6) / 1e6 : 0 })),
           frenetAt: PROBE_AT.map((i) => ({ i, V: triple(frenetN, i) })),
+          tangentsAt: PROBE_AT.map((i) => {
+            const l = Math.hypot(d1[3 * i], d1[3 * i + 1], d1[3 * i + 2]);
+            return { i, T: [d1[3 * i] / l, d1[3 * i + 1] / l, d1[3 * i + 2] / l] };
+          }),
           // What three's computeFrenetFrames was given (our samples and their tangents), when it is shown.
           threeInput: store.state.frame === 'three' ? { closed: threeClosed, points: Array.from(pos), tangents: Array.from(d1) } : null,
           rollKeysAt: store.state.bank ? store.state.roll.map((_, k) => graph.keyPosition(0, k)) : [],
