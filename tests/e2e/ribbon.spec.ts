@@ -33,7 +33,10 @@ interface RibbonProbe {
   tangentsAt: { i: number; T: number[] }[];
   rollDegAt: { i: number; deg: number }[];
   threeInput: { closed: boolean; points: number[]; tangents: number[] } | null;
+  ready: boolean;
 }
+/** The roll plot and three's frames load on first use: wait until what the state asks for is there. */
+const ready = (page: Page) => expect.poll(async () => (await probe(page)).ready).toBe(true);
 const probe = (page: Page) => widgetProbe<RibbonProbe>(page, 'ribbon');
 const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const normalAt = (p: RibbonProbe, i: number) => p.normalsAt.find((n) => n.i === i)!.V;
@@ -156,6 +159,7 @@ test.describe('ribbon widget (embed mode)', () => {
     const frame = await openWidget(page, 'ribbon', { frame: 'rmf' });
     const flat = await probe(page);
     await frame.getByLabel(/^Bank/).check();
+    await ready(page);
     await settle(page);
     const banked = await probe(page);
     expect(banked.bank).toBe(true);
@@ -184,6 +188,7 @@ test.describe('ribbon widget (embed mode)', () => {
     expect(link).toContain('roll=');
     await page.goto(`${link}&test=1`);
     await waitForWidget(page, 'ribbon');
+    await ready(page);
     expect((await widgetState<RibbonState>(page, 'ribbon')).roll).toEqual(s1.roll);
     expect((await probe(page)).normalsAt).toEqual(dragged.normalsAt);
 
@@ -195,6 +200,7 @@ test.describe('ribbon widget (embed mode)', () => {
     const widget = page.locator('[data-widget="ribbon"]');
     await widget.getByLabel(/^Bank/).uncheck();
     await widget.getByLabel(/^three\.js computeFrenetFrames/).check();
+    await ready(page);
     await settle(page);
     const three = await probe(page);
     expect(three.frame).toBe('three');

@@ -23,12 +23,11 @@ import { GroundGrid } from '../../render/ground';
 import { Arrow } from '../../render/marks';
 import { addStudioLights } from '../../render/parts';
 import { SweptMesh } from '../../render/swept-mesh';
-import { threeFrenetNormalsInto } from '../../render/three-frames';
 import { View } from '../../render/view';
 import { ColorLegend } from '../../ui/color-legend';
 import { appendRichText, button, checkbox, choice, numberField } from '../../ui/controls';
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
-import { GraphEditor, type GraphKey } from '../../ui/graph-editor';
+import type { GraphEditor, GraphKey } from '../../ui/graph-editor';
 import { HandleLayer } from '../../ui/handles';
 import { GestureThrottle } from '../../ui/gesture-throttle';
 import { fill, pick } from '../../ui/i18n';
@@ -269,7 +268,39 @@ export default defineWidget({
     rollHead.className = 'ib-ribbon-roll-head';
     rollHost.appendChild(rollHead);
     viewTitle(rollHead, s.rollTitle);
-    const graph = new GraphEditor(scope, rollHost, {
+    // The roll plot and three.js's frames load on first use (an embed's JavaScript has a budget, and most
+    // visits never bank or pick three's option); until they arrive the last picture stays.
+    let graph: GraphEditor | null = null;
+    let graphLoading = false;
+    let disposed = false;
+    scope.onDispose(() => (disposed = true));
+    function loadGraph(): void {
+      if (graph || graphLoading) return;
+      graphLoading = true;
+      void import('../../ui/graph-editor').then(({ GraphEditor }) => {
+        if (disposed) return;
+        graph = makeGraph(GraphEditor);
+        drawRoll(store.state);
+        graph.setCursor(store.state.s * (ROLL_FRAMES - 1));
+        ctx.changed();
+      });
+    }
+    type ThreeFrames = typeof import('../../render/three-frames');
+    let threeFrames: ThreeFrames | null = null;
+    let threeLoading = false;
+    function loadThree(): void {
+      if (threeFrames || threeLoading) return;
+      threeLoading = true;
+      void import('../../render/three-frames').then((m) => {
+        if (disposed) return;
+        threeFrames = m;
+        sweep(store.state);
+        ride(store.state);
+        view.invalidate();
+        ctx.changed();
+      });
+    }
+    const makeGraph = (Editor: typeof GraphEditor) => new Editor(scope, rollHost, {
       lang: ctx.lang,
       label: s.rollLabel,
       channels: [{ id: 'roll', tex: '\\varphi', label: s.rollChannel, color: theme.symbol.V, unit: '°', digits: 1, steps: { fine: 0.5, normal: 5, coarse: 15 }, minSpan: 60 }],
@@ -338,7 +369,7 @@ export default defineWidget({
       const next = [...keys, [f / 100, Math.min(Math.max(angle, -180), 180)]].sort((a, b) => a[0] - b[0]);
       store.set({ roll: next });
       const index = next.findIndex((k) => Math.round(k[0] * 100) === f);
-      queueMicrotask(() => graph.focusKey(0, index));
+      queueMicrotask(() => graph?.focusKey(0, index));
     }
 
     const { warning } = caption(areas.caption, s.caption);
@@ -487,7 +518,8 @@ export default defineWidget({
     }
 
     /** Pick the frame, close the seam if asked, and re-sweep the surface, clones and seam marks. */
-    function sweep(st: RibbonState): void {
+    function sweep(st: RibbonState, rollMoved = true): void {
+      swept = st;
       const frame = st.frame as FrameId;
       if (frame === 'rmf' && rmfStale) {
         rotationMinimizingFramesInto(rmf, pos, d1, v0);
@@ -495,8 +527,12 @@ export default defineWidget({
       }
       // three.js closes the seam itself (its `closed` argument), spreading the twist over its samples.
       const threeWantsClosed = st.closed && st.seam;
-      if (frame === 'three' && (threeStale || threeClosed !== threeWantsClosed)) {
-        threeFrenetNormalsInto(threeN, editor.spline, N, threeWantsClosed);
+      if (frame === 'three' && !threeFrames) {
+        loadThree(); // sweeps again when it has arrived
+        return;
+      }
+      if (frame === 'three' && threeFrames && (threeStale || threeClosed !== threeWantsClosed)) {
+        threeFrames.threeFrenetNormalsInto(threeN, editor.spline, N, threeWantsClosed);
         threeStale = false;
         threeClosed = threeWantsClosed;
       }
@@ -517,7 +553,9 @@ export default defineWidget({
         rollAnglesInto(rolls, rollKeys, arc, st.closed ? length : 0, N, keys.length);
         bankFramesInto(banked, d1, chosen, rolls);
         chosen = banked;
-        drawRoll(st);
+        // A dragged roll key follows every move; a control-point drag redraws the roll plot like the others.
+        if (rollMoved) drawRoll(st);
+        else rollPlot.request();
       }
       const tube = st.shape === 'tube';
       const mesh = tube ? meshes.tube : meshes.ribbon;
@@ -551,7 +589,6 @@ export default defineWidget({
         seamFirst.set(tmpA, tmpB);
         seamLast.set(tmpA, tmpC);
       }
-      swept = st;
       readoutText.request(); // the text below: every third move of a drag (a text change lays the page out again)
     }
 
@@ -574,6 +611,7 @@ export default defineWidget({
       if (warning.textContent !== note) warning.textContent = note;
     });
 
+    const rollPlot = new GestureThrottle(() => drawRoll(swept));
     /** The roll plot: its keys and the applied roll φ(s) at the plot's samples (degrees over s/L in %). */
     function drawRoll(st: RibbonState): void {
       const keys = st.roll;
@@ -587,6 +625,10 @@ export default defineWidget({
         const i = plotIndex(k);
         rollPoly[2 * k] = length > 0 ? (100 * arc[i]) / length : 0;
         rollPoly[2 * k + 1] = rolls[i] / DEG;
+      }
+      if (!graph) {
+        loadGraph(); // draws when it has arrived
+        return;
       }
       graph.setChannel(0, graphKeys, rollPoly, PLOT_N);
     }
@@ -603,7 +645,7 @@ export default defineWidget({
       cursorValues[1] = intTau[plotIndex(k)] + angleOffset;
       anglePlot.setCursor(st.s * length, cursorValues);
       param.sync(st.s);
-      if (st.bank) graph.setCursor(st.s * (ROLL_FRAMES - 1));
+      if (st.bank) graph?.setCursor(st.s * (ROLL_FRAMES - 1));
       if (i < 0) return;
       const o = 3 * i;
       const tl = Math.sqrt(d1[o] * d1[o] + d1[o + 1] * d1[o + 1] + d1[o + 2] * d1[o + 2]);
@@ -633,7 +675,7 @@ export default defineWidget({
         editor.sync();
         computeCurve();
       }
-      if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones || prev.bank !== st.bank || prev.roll !== st.roll) sweep(st);
+      if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones || prev.bank !== st.bank || prev.roll !== st.roll) sweep(st, !prev || prev.bank !== st.bank || prev.roll !== st.roll);
       rollHost.hidden = !st.bank;
       ride(st);
       frameChoice.set(st.frame as FrameId);
@@ -699,7 +741,9 @@ export default defineWidget({
           }),
           // What three's computeFrenetFrames was given (our samples and their tangents), when it is shown.
           threeInput: store.state.frame === 'three' ? { closed: threeClosed, points: Array.from(pos), tangents: Array.from(d1) } : null,
-          rollKeysAt: store.state.bank ? store.state.roll.map((_, k) => graph.keyPosition(0, k)) : [],
+          rollKeysAt: store.state.bank && graph ? store.state.roll.map((_, k) => graph!.keyPosition(0, k)) : [],
+          // Both load on first use: a test waits for them.
+          ready: (!store.state.bank || graph !== null) && (store.state.frame !== 'three' || threeFrames !== null),
           flips,
           angleMinusIntegral: worst,
           tauMax,
