@@ -191,6 +191,14 @@ test.describe('ribbon widget (embed mode)', () => {
     await ready(page);
     expect((await widgetState<RibbonState>(page, 'ribbon')).roll).toEqual(s1.roll);
     expect((await probe(page)).normalsAt).toEqual(dragged.normalsAt);
+    // The keys by keyboard: ↑ raises the focused key by 5°, Delete removes it, the button adds one back.
+    await page.locator('[data-handle="roll-key0"]').focus();
+    await page.keyboard.press('ArrowUp');
+    expect((await widgetState<RibbonState>(page, 'ribbon')).roll[0]).toEqual([s1.roll[0][0], s1.roll[0][1] + 5]);
+    await page.keyboard.press('Delete');
+    expect((await widgetState<RibbonState>(page, 'ribbon')).roll).toEqual(s1.roll.slice(1));
+    await page.locator('[data-widget="ribbon"]').getByRole('button', { name: /^Add a roll key/ }).click();
+    expect((await widgetState<RibbonState>(page, 'ribbon')).roll.length).toBe(s1.roll.length);
 
     // three.js's computeFrenetFrames, banking off: the widget's normals are what three computes, in this
     // page, on the same samples (three's own build, loaded beside the app) — and they are not Frenet's.

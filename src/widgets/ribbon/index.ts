@@ -347,21 +347,24 @@ export default defineWidget({
       const taken = new Set(keys.map((k) => Math.round(k[0] * 100)));
       let f = Math.min(Math.round(st.s * 100), 99);
       if (taken.has(f)) {
-        const sorted = [...taken].sort((a, b) => a - b);
-        let best = -1, bestGap = 0;
-        for (let j = 0; j < sorted.length; j++) {
-          const a = sorted[j], b = j + 1 < sorted.length ? sorted[j + 1] : st.closed ? sorted[0] + 100 : 100;
-          if (b - a > bestGap) {
-            bestGap = b - a;
-            best = a;
+        // The middle of the widest run of free percents (open: also before the first key and after the last;
+        // closed: round the seam from the last key to the first).
+        const sorted = [...taken].sort((x, y) => x - y);
+        let widest = 1;
+        f = -1;
+        const consider = (a: number, b: number) => {
+          if (b - a > widest) {
+            widest = b - a;
+            f = Math.round((a + b) / 2) % 100;
           }
+        };
+        for (let j = 0; j + 1 < sorted.length; j++) consider(sorted[j], sorted[j + 1]);
+        if (st.closed) consider(sorted[sorted.length - 1], sorted[0] + 100);
+        else {
+          consider(-1, sorted[0]);
+          consider(sorted[sorted.length - 1], 100);
         }
-        if (bestGap < 2 && sorted[0] > 0) {
-          best = -sorted[0];
-          bestGap = sorted[0];
-        }
-        f = (Math.round(best + bestGap / 2) + 100) % 100;
-        if (taken.has(f) || f > 99) return;
+        if (f < 0) return;
       }
       const objects = keys.map((k) => ({ s: k[0], angle: k[1] }));
       // Bessel/Catmull-Rom slopes scale with s, so the fit in s/L is the fit in arc length.
