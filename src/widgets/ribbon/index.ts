@@ -1,8 +1,6 @@
 import { Vector2, Vector3 } from 'three';
 import {
   niceStep,
-  bankFramesInto,
-  checkRollKeys,
   chordLengthsInto,
   cumulativeIntegralInto,
   distributeTwistInto,
@@ -12,8 +10,6 @@ import {
   normalAnglesInto,
   parallelTransportFramesInto,
   ribbonInto,
-  rollAngle,
-  rollAnglesInto,
   rotationMinimizingFramesInto,
   tubeInto,
 } from '../../core';
@@ -27,7 +23,6 @@ import { View } from '../../render/view';
 import { ColorLegend } from '../../ui/color-legend';
 import { appendRichText, button, checkbox, choice, numberField } from '../../ui/controls';
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
-import type { GraphEditor, GraphKey } from '../../ui/graph-editor';
 import { HandleLayer } from '../../ui/handles';
 import { GestureThrottle } from '../../ui/gesture-throttle';
 import { fill, pick } from '../../ui/i18n';
@@ -57,10 +52,10 @@ function rollProblem(keys: unknown): string | null {
     if (k[0] < 0 || k[0] > 0.99 || Math.abs(k[0] * 100 - Math.round(k[0] * 100)) > 1e-9) return 'a roll key’s s/L must be a whole percent from 0 to 0.99';
     if (Math.abs(k[1]) > 180) return 'a roll angle must be between −180 and 180 degrees';
   }
-  try {
-    checkRollKeys(keys.map((k: number[]) => ({ s: k[0], angle: k[1] })), 1);
-  } catch (e) {
-    return e instanceof Error ? e.message : String(e);
+  // The core's rule (src/core/banking.ts, checkRollKeys), without loading it for every visit.
+  for (let i = 1; i < keys.length; i++) {
+    if (keys[i][0] === keys[i - 1][0]) return `keys ${i - 1} and ${i} are both at s/L = ${keys[i][0]}: two roll keys at one s`;
+    if (keys[i][0] < keys[i - 1][0]) return 'roll keys must be sorted by s/L';
   }
   return null;
 }
@@ -111,8 +106,7 @@ const RIDE_AHEAD = 3;
 /** Sample indices reported by the probe: the ends, quarters and both sides of the middle (the S-curve's inflection). */
 const PROBE_AT = [0, 1024, 1800, 2000, 2040, 2048, 2056, 2100, 2300, 3072, N - 1];
 const DEG = Math.PI / 180;
-/** The roll plot's time axis: s/L in whole percent, 0 … 100. */
-const ROLL_FRAMES = 101;
+
 
 export default defineWidget({
   id: 'ribbon',
@@ -263,26 +257,31 @@ export default defineWidget({
     });
 
     // ---- The roll keys (banking): shown only when banking is on -------------------------------------------
+    // The banking code (roll math and plot) and three.js's frames load on first use (an embed's JavaScript has
+    // a budget, and most visits never bank or pick three's option); until they arrive the last picture stays.
     const rollHost = scope.element(areas.formula, 'div', 'ib-ribbon-plot ib-ribbon-roll');
-    const rollHead = document.createElement('div');
-    rollHead.className = 'ib-ribbon-roll-head';
-    rollHost.appendChild(rollHead);
-    viewTitle(rollHead, s.rollTitle);
-    // The roll plot and three.js's frames load on first use (an embed's JavaScript has a budget, and most
-    // visits never bank or pick three's option); until they arrive the last picture stays.
-    let graph: GraphEditor | null = null;
-    let graphLoading = false;
     let disposed = false;
     scope.onDispose(() => (disposed = true));
-    function loadGraph(): void {
-      if (graph || graphLoading) return;
-      graphLoading = true;
-      void import('../../ui/graph-editor').then(({ GraphEditor }) => {
+    type Banking = typeof import('./roll-editor');
+    let banking: Banking | null = null;
+    let rollEditor: InstanceType<Banking['RollEditor']> | null = null;
+    let bankingLoading = false;
+    function loadBanking(): void {
+      if (banking || bankingLoading) return;
+      bankingLoading = true;
+      void import('./roll-editor').then((m) => {
         if (disposed) return;
-        graph = makeGraph(GraphEditor);
-        drawRoll(store.state);
-        graph.setCursor(store.state.s * (ROLL_FRAMES - 1));
-        ctx.changed();
+        banking = m;
+        rollEditor = new m.RollEditor(scope, rollHost, {
+          lang: ctx.lang,
+          color: theme.symbol.V,
+          maxKeys: MAX_ROLL_KEYS,
+          get: () => store.state,
+          setRoll: (roll) => store.set({ roll }),
+          scrub: (fraction) => store.set({ s: param.round(fraction) }),
+          notify: ctx.notify,
+        });
+        redraw();
       });
     }
     type ThreeFrames = typeof import('../../render/three-frames');
@@ -294,85 +293,15 @@ export default defineWidget({
       void import('../../render/three-frames').then((m) => {
         if (disposed) return;
         threeFrames = m;
-        sweep(store.state);
-        ride(store.state);
-        view.invalidate();
-        ctx.changed();
+        redraw();
       });
     }
-    const makeGraph = (Editor: typeof GraphEditor) => new Editor(scope, rollHost, {
-      lang: ctx.lang,
-      label: s.rollLabel,
-      channels: [{ id: 'roll', tex: '\\varphi', label: s.rollChannel, color: theme.symbol.V, unit: '°', digits: 1, steps: { fine: 0.5, normal: 5, coarse: 15 }, minSpan: 60 }],
-      frames: ROLL_FRAMES,
-      axisName: s.rollAxis,
-      keyText: s.rollKey,
-      help: s.rollHelp,
-      onKeyMove: (_c, k, frame, value) => moveRollKey(k, frame, value),
-      onKeyDelete: (_c, k) => deleteRollKey(k),
-      onHandleMove: () => undefined,
-      onScrub: (frame) => store.set({ s: param.round(frame / (ROLL_FRAMES - 1)) }),
-    });
-    button(scope, rollHead, s.addRollKey, () => addRollKey(), s.addRollKeyLabel);
-
-    function moveRollKey(k: number, frame: number, value: number): void {
-      const keys = store.state.roll;
-      if (!keys[k]) return;
-      // Keys keep their order and never meet: a key stops one percent short of its neighbours.
-      const lo = k > 0 ? Math.round(keys[k - 1][0] * 100) + 1 : 0;
-      const hi = k + 1 < keys.length ? Math.round(keys[k + 1][0] * 100) - 1 : 99;
-      const f = Math.min(Math.max(Math.round(frame), lo), hi);
-      const v = Math.min(Math.max(Math.round(value * 2) / 2, -180), 180);
-      if (!(v === v) || (Math.round(keys[k][0] * 100) === f && keys[k][1] === v)) return;
-      const next = keys.slice();
-      next[k] = [f / 100, v];
-      store.set({ roll: next });
-    }
-    function deleteRollKey(k: number): void {
-      const keys = store.state.roll;
-      if (keys.length <= 1) {
-        ctx.notify([s.lastRollKey]);
-        return;
-      }
-      store.set({ roll: keys.filter((_, j) => j !== k) });
-    }
-    /** A new key at the camera's s (or in the middle of the widest gap if a key is there), at the roll there: the picture does not jump. */
-    function addRollKey(): void {
-      const st = store.state;
-      const keys = st.roll;
-      if (keys.length >= MAX_ROLL_KEYS) {
-        ctx.notify([fill(s.maxRollKeys, { n: MAX_ROLL_KEYS })]);
-        return;
-      }
-      const taken = new Set(keys.map((k) => Math.round(k[0] * 100)));
-      let f = Math.min(Math.round(st.s * 100), 99);
-      if (taken.has(f)) {
-        // The middle of the widest run of free percents (open: also before the first key and after the last;
-        // closed: round the seam from the last key to the first).
-        const sorted = [...taken].sort((x, y) => x - y);
-        let widest = 1;
-        f = -1;
-        const consider = (a: number, b: number) => {
-          if (b - a > widest) {
-            widest = b - a;
-            f = Math.round((a + b) / 2) % 100;
-          }
-        };
-        for (let j = 0; j + 1 < sorted.length; j++) consider(sorted[j], sorted[j + 1]);
-        if (st.closed) consider(sorted[sorted.length - 1], sorted[0] + 100);
-        else {
-          consider(-1, sorted[0]);
-          consider(sorted[sorted.length - 1], 100);
-        }
-        if (f < 0) return;
-      }
-      const objects = keys.map((k) => ({ s: k[0], angle: k[1] }));
-      // Bessel/Catmull-Rom slopes scale with s, so the fit in s/L is the fit in arc length.
-      const angle = Math.round(rollAngle(objects, f / 100, st.closed ? 1 : 0) * 2) / 2;
-      const next = [...keys, [f / 100, Math.min(Math.max(angle, -180), 180)]].sort((a, b) => a[0] - b[0]);
-      store.set({ roll: next });
-      const index = next.findIndex((k) => Math.round(k[0] * 100) === f);
-      queueMicrotask(() => graph?.focusKey(0, index));
+    /** A lazy part arrived: sweep and ride again with the current state. */
+    function redraw(): void {
+      sweep(store.state);
+      ride(store.state);
+      view.invalidate();
+      ctx.changed();
     }
 
     const { warning } = caption(areas.caption, s.caption);
@@ -394,11 +323,8 @@ export default defineWidget({
     const threeNote = document.createElement('p');
     threeNote.className = 'ib-ribbon-readout';
     appendRichText(threeNote, s.threeNote);
-    const bankNote = document.createElement('p');
-    bankNote.className = 'ib-ribbon-readout';
-    appendRichText(bankNote, s.bankNote);
-    threeNote.hidden = bankNote.hidden = true;
-    areas.caption.append(threeNote, bankNote);
+    threeNote.hidden = true;
+    areas.caption.append(threeNote);
 
     // ---- Buffers (allocated once; every update writes into them) ------------------------------------
     const pos = new Float64Array(3 * N), d1 = new Float64Array(3 * N), d2 = new Float64Array(3 * N), d3 = new Float64Array(3 * N);
@@ -407,7 +333,6 @@ export default defineWidget({
     /** The roll keys in arc length and radians for the core (preallocated: a drag rewrites them in place). */
     const rollKeys = Array.from({ length: MAX_ROLL_KEYS }, () => ({ s: 0, angle: 0 }));
     const rollPoly = new Float64Array(2 * PLOT_N);
-    const graphKeys: GraphKey[] = [];
     const kappa = new Float64Array(N), tau = new Float64Array(N), arc = new Float64Array(N), intTau = new Float64Array(N);
     const angle = new Float64Array(PLOT_N), subT = new Float64Array(3 * PLOT_N), subV = new Float64Array(3 * PLOT_N), subN = new Float64Array(3 * PLOT_N);
     const plotX = new Float64Array(PLOT_N), plotA = new Float64Array(PLOT_N), plotB = new Float64Array(PLOT_N), absTau = new Float64Array(PLOT_N);
@@ -547,14 +472,18 @@ export default defineWidget({
         chosen = seamFixed;
       } else chosen = raw;
       unbanked = chosen;
-      if (st.bank) {
+      if (st.bank && !banking) {
+        loadBanking(); // sweeps again when it has arrived
+        return;
+      }
+      if (st.bank && banking) {
         const keys = st.roll;
         for (let k = 0; k < keys.length; k++) {
           rollKeys[k].s = keys[k][0] * length;
           rollKeys[k].angle = keys[k][1] * DEG;
         }
-        rollAnglesInto(rolls, rollKeys, arc, st.closed ? length : 0, N, keys.length);
-        bankFramesInto(banked, d1, chosen, rolls);
+        banking.rollAnglesInto(rolls, rollKeys, arc, st.closed ? length : 0, N, keys.length);
+        banking.bankFramesInto(banked, d1, chosen, rolls);
         chosen = banked;
         // A dragged roll key follows every move; a control-point drag redraws the roll plot like the others.
         if (rollMoved) drawRoll(st);
@@ -609,7 +538,6 @@ export default defineWidget({
       if (holonomyValue.textContent !== deg) holonomyValue.textContent = deg;
       seamWrap.hidden = !st.closed || frame === 'frenet';
       threeNote.hidden = frame !== 'three';
-      bankNote.hidden = !st.bank;
       const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
       if (warning.textContent !== note) warning.textContent = note;
     });
@@ -617,23 +545,13 @@ export default defineWidget({
     const rollPlot = new GestureThrottle(() => drawRoll(swept));
     /** The roll plot: its keys and the applied roll φ(s) at the plot's samples (degrees over s/L in %). */
     function drawRoll(st: RibbonState): void {
-      const keys = st.roll;
-      graphKeys.length = keys.length;
-      for (let k = 0; k < keys.length; k++) {
-        const g = graphKeys[k];
-        // A GraphKey is read-only: a new one only when the key changed (one per drag move at most).
-        if (!g || g.frame !== Math.round(keys[k][0] * 100) || g.value !== keys[k][1]) graphKeys[k] = { frame: Math.round(keys[k][0] * 100), value: keys[k][1] };
-      }
+      if (!rollEditor) return;
       for (let k = 0; k < PLOT_N; k++) {
         const i = plotIndex(k);
         rollPoly[2 * k] = length > 0 ? (100 * arc[i]) / length : 0;
         rollPoly[2 * k + 1] = rolls[i] / DEG;
       }
-      if (!graph) {
-        loadGraph(); // draws when it has arrived
-        return;
-      }
-      graph.setChannel(0, graphKeys, rollPoly, PLOT_N);
+      rollEditor.draw(st.roll, rollPoly, PLOT_N);
     }
 
     /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
@@ -648,7 +566,7 @@ export default defineWidget({
       cursorValues[1] = intTau[plotIndex(k)] + angleOffset;
       anglePlot.setCursor(st.s * length, cursorValues);
       param.sync(st.s);
-      if (st.bank) graph?.setCursor(st.s * (ROLL_FRAMES - 1));
+      if (st.bank) rollEditor?.setCursor(st.s);
       if (i < 0) return;
       const o = 3 * i;
       const tl = Math.sqrt(d1[o] * d1[o] + d1[o + 1] * d1[o + 1] + d1[o + 2] * d1[o + 2]);
@@ -744,9 +662,9 @@ export default defineWidget({
           }),
           // What three's computeFrenetFrames was given (our samples and their tangents), when it is shown.
           threeInput: store.state.frame === 'three' ? { closed: threeClosed, points: Array.from(pos), tangents: Array.from(d1) } : null,
-          rollKeysAt: store.state.bank && graph ? store.state.roll.map((_, k) => graph!.keyPosition(0, k)) : [],
+          rollKeysAt: store.state.bank && rollEditor ? store.state.roll.map((_, k) => rollEditor!.keyPosition(k)) : [],
           // Both load on first use: a test waits for them.
-          ready: (!store.state.bank || graph !== null) && (store.state.frame !== 'three' || threeFrames !== null),
+          ready: (!store.state.bank || rollEditor !== null) && (store.state.frame !== 'three' || threeFrames !== null),
           flips,
           angleMinusIntegral: worst,
           tauMax,

@@ -1,0 +1,139 @@
+import { bankFramesInto, rollAngle, rollAnglesInto } from '../../core';
+import type { Scope } from '../../render/scope';
+import { appendRichText, button } from '../../ui/controls';
+import { GraphEditor, type GraphKey } from '../../ui/graph-editor';
+import { fill, pick, type Lang } from '../../ui/i18n';
+import { viewTitle } from '../../ui/layout';
+import { BANKING_STRINGS } from './banking-strings';
+
+/**
+ * The ribbon's banking, loaded when banking is first switched on (an embed's JavaScript has a budget and
+ * most visits never bank): the core's roll math and the roll plot — φ over s/L in whole percent, the keys
+ * draggable on a GraphEditor (Tab, arrows, Delete) and a button that adds one.
+ */
+export { bankFramesInto, rollAnglesInto };
+
+/** The plot's time axis: s/L in whole percent, 0 … 100. */
+export const ROLL_FRAMES = 101;
+
+export interface RollEditorOptions {
+  readonly lang: Lang;
+  readonly color: string;
+  readonly maxKeys: number;
+  /** The keys [s/L, φ°] (sorted, whole percents in [0, 0.99]), the camera's s/L, whether the curve is a loop. */
+  readonly get: () => { readonly roll: readonly (readonly number[])[]; readonly s: number; readonly closed: boolean };
+  readonly setRoll: (keys: number[][]) => void;
+  readonly scrub: (fraction: number) => void;
+  readonly notify: (messages: string[]) => void;
+}
+
+export class RollEditor {
+  private readonly graph: GraphEditor;
+  private readonly keys: GraphKey[] = [];
+  private readonly s: (typeof BANKING_STRINGS)['en'];
+
+  constructor(scope: Scope, host: HTMLElement, private readonly o: RollEditorOptions) {
+    const s = (this.s = pick(o.lang, BANKING_STRINGS));
+    const head = scope.element(host, 'div', 'ib-ribbon-roll-head');
+    viewTitle(head, s.rollTitle);
+    button(scope, head, s.addRollKey, () => this.add(), s.addRollKeyLabel);
+    this.graph = new GraphEditor(scope, host, {
+      lang: o.lang,
+      label: s.rollLabel,
+      channels: [{ id: 'roll', tex: '\\varphi', label: s.rollChannel, color: o.color, unit: '°', digits: 1, steps: { fine: 0.5, normal: 5, coarse: 15 }, minSpan: 60 }],
+      frames: ROLL_FRAMES,
+      axisName: s.rollAxis,
+      keyText: s.rollKey,
+      help: s.rollHelp,
+      onKeyMove: (_c, k, frame, value) => this.move(k, frame, value),
+      onKeyDelete: (_c, k) => this.remove(k),
+      onHandleMove: () => undefined,
+      onScrub: (frame) => o.scrub(frame / (ROLL_FRAMES - 1)),
+    });
+    // What banking is, in the lecture's words, under its plot (shown with it).
+    const note = scope.element(host, 'p', 'ib-ribbon-readout');
+    appendRichText(note, s.bankNote);
+  }
+
+  /** The keys and the applied roll: `count` (s/L in %, φ in degrees) pairs in poly. */
+  draw(roll: readonly (readonly number[])[], poly: Float64Array, count: number): void {
+    const keys = this.keys;
+    keys.length = roll.length;
+    for (let k = 0; k < roll.length; k++) {
+      const frame = Math.round(roll[k][0] * 100);
+      // A GraphKey is read-only: a new one only where a key changed (one per drag move at most).
+      if (!keys[k] || keys[k].frame !== frame || keys[k].value !== roll[k][1]) keys[k] = { frame, value: roll[k][1] };
+    }
+    this.graph.setChannel(0, keys, poly, count);
+  }
+
+  setCursor(fraction: number): void {
+    this.graph.setCursor(fraction * (ROLL_FRAMES - 1));
+  }
+
+  /** Where key k is drawn (CSS px in its lane), for tests. */
+  keyPosition(k: number): [number, number] | null {
+    return this.graph.keyPosition(0, k);
+  }
+
+  /** Keys keep their order and never meet: a dragged key stops one percent short of its neighbours. */
+  private move(k: number, frame: number, value: number): void {
+    const keys = this.o.get().roll;
+    if (!keys[k]) return;
+    const lo = k > 0 ? Math.round(keys[k - 1][0] * 100) + 1 : 0;
+    const hi = k + 1 < keys.length ? Math.round(keys[k + 1][0] * 100) - 1 : 99;
+    const f = Math.min(Math.max(Math.round(frame), lo), hi);
+    const v = Math.min(Math.max(Math.round(value * 2) / 2, -180), 180);
+    if (!(v === v) || (Math.round(keys[k][0] * 100) === f && keys[k][1] === v)) return;
+    const next = keys.map((key) => [key[0], key[1]]);
+    next[k] = [f / 100, v];
+    this.o.setRoll(next);
+  }
+
+  private remove(k: number): void {
+    const keys = this.o.get().roll;
+    if (keys.length <= 1) {
+      this.o.notify([this.s.lastRollKey]);
+      return;
+    }
+    this.o.setRoll(keys.filter((_, j) => j !== k).map((key) => [key[0], key[1]]));
+  }
+
+  /** A new key at the camera's s (or in the widest free run if a key is there), at the roll there: the picture does not jump. */
+  private add(): void {
+    const st = this.o.get();
+    const keys = st.roll;
+    if (keys.length >= this.o.maxKeys) {
+      this.o.notify([fill(this.s.maxRollKeys, { n: this.o.maxKeys })]);
+      return;
+    }
+    const taken = new Set(keys.map((k) => Math.round(k[0] * 100)));
+    let f = Math.min(Math.round(st.s * 100), 99);
+    if (taken.has(f)) {
+      // The middle of the widest run of free percents (open: also before the first key and after the last;
+      // closed: round the seam from the last key to the first).
+      const sorted = [...taken].sort((x, y) => x - y);
+      let widest = 1;
+      f = -1;
+      const consider = (a: number, b: number) => {
+        if (b - a > widest) {
+          widest = b - a;
+          f = Math.round((a + b) / 2) % 100;
+        }
+      };
+      for (let j = 0; j + 1 < sorted.length; j++) consider(sorted[j], sorted[j + 1]);
+      if (st.closed) consider(sorted[sorted.length - 1], sorted[0] + 100);
+      else {
+        consider(-1, sorted[0]);
+        consider(sorted[sorted.length - 1], 100);
+      }
+      if (f < 0) return;
+    }
+    // Bessel/Catmull-Rom slopes scale with s, so the fit in s/L is the fit in arc length.
+    const angle = Math.round(rollAngle(keys.map((k) => ({ s: k[0], angle: k[1] })), f / 100, st.closed ? 1 : 0) * 2) / 2;
+    const next = [...keys.map((k) => [k[0], k[1]]), [f / 100, Math.min(Math.max(angle, -180), 180)]].sort((a, b) => a[0] - b[0]);
+    this.o.setRoll(next);
+    const index = next.findIndex((k) => Math.round(k[0] * 100) === f);
+    queueMicrotask(() => this.graph.focusKey(0, index));
+  }
+}
