@@ -7,13 +7,12 @@ import { defineStrings } from '../../ui/i18n';
  */
 export const BANKING_STRINGS = defineStrings({
   en: {
-    rollTitle: 'Banking: roll $\\varphi(s)$ about $\\hat{\\mathbf{T}}$ over arc length, on top of the frame — drag the keys',
+    rollTitle: 'Bank: roll $\\varphi$ about $\\hat{\\mathbf{T}}$ over $s/L$ in %',
     rollLabel: 'The roll angle over arc length: draggable keys (arrow keys move the focused key, Delete removes it)',
     rollChannel: 'roll phi',
-    rollAxis: 's/L, %',
     rollKey: '{channel} key at s/L = {frame} %, {value}',
     rollHelp: 'Arrow keys: ← → 1 % of the length (Shift 10 %), ↑ ↓ the angle (Shift further, Alt finer); Delete removes the key.',
-    addRollKey: 'Add a roll key',
+    addRollKey: '+ Key',
     addRollKeyLabel: 'Add a roll key where the camera is (or in the widest gap), at the roll there',
     lastRollKey: 'The roll needs at least one key: switch banking off instead.',
     maxRollKeys: 'At most {n} roll keys.',
@@ -21,13 +20,12 @@ export const BANKING_STRINGS = defineStrings({
       'Banking: every $\\vec{\\mathbf{V}}$ turned about its $\\hat{\\mathbf{T}}$ by $\\varphi(s)$ — a road\'s bank, a rail\'s cant, a camera\'s roll. Between the keys $\\varphi$ is a cubic with Catmull-Rom slopes (through every key, no jump in the rate of roll); on a closed loop it repeats, so the seam stays closed.',
   },
   pl: {
-    rollTitle: 'Przechył: obrót $\\varphi(s)$ wokół $\\hat{\\mathbf{T}}$ względem długości łuku, dodany do ramki — przeciągaj klucze',
+    rollTitle: 'Przechył: obrót $\\varphi$ wokół $\\hat{\\mathbf{T}}$ względem $s/L$ w %',
     rollLabel: 'Kąt przechyłu względem długości łuku: przeciągane klucze (strzałki przesuwają wybrany klucz, Delete go usuwa)',
     rollChannel: 'przechył phi',
-    rollAxis: 's/L, %',
     rollKey: '{channel}: klucz w s/L = {frame} %, {value}',
     rollHelp: 'Strzałki: ← → o 1 % długości (Shift o 10 %), ↑ ↓ kąt (Shift dalej, Alt dokładniej); Delete usuwa klucz.',
-    addRollKey: 'Dodaj klucz przechyłu',
+    addRollKey: '+ Klucz',
     addRollKeyLabel: 'Dodaj klucz przechyłu w miejscu kamery (albo w najszerszej luce), z przechyłem, jaki tam jest',
     lastRollKey: 'Przechył potrzebuje co najmniej jednego klucza: wyłącz przechył.',
     maxRollKeys: 'Najwyżej {n} kluczy przechyłu.',

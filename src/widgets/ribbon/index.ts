@@ -276,6 +276,7 @@ export default defineWidget({
           lang: ctx.lang,
           color: theme.symbol.V,
           maxKeys: MAX_ROLL_KEYS,
+          noteHost: areas.caption,
           get: () => store.state,
           setRoll: (roll) => store.set({ roll }),
           scrub: (fraction) => store.set({ s: param.round(fraction) }),
@@ -598,6 +599,7 @@ export default defineWidget({
       }
       if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones || prev.bank !== st.bank || prev.roll !== st.roll) sweep(st, !prev || prev.bank !== st.bank || prev.roll !== st.roll);
       rollHost.hidden = !st.bank;
+      if (rollEditor) rollEditor.note.hidden = !st.bank;
       ride(st);
       frameChoice.set(st.frame as FrameId);
       shapeChoice.set(st.shape as 'ribbon' | 'tube');

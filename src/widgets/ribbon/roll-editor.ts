@@ -20,6 +20,8 @@ export interface RollEditorOptions {
   readonly lang: Lang;
   readonly color: string;
   readonly maxKeys: number;
+  /** Where the caption's sentence on banking goes. */
+  readonly noteHost: HTMLElement;
   /** The keys [s/L, φ°] (sorted, whole percents in [0, 0.99]), the camera's s/L, whether the curve is a loop. */
   readonly get: () => { readonly roll: readonly (readonly number[])[]; readonly s: number; readonly closed: boolean };
   readonly setRoll: (keys: number[][]) => void;
@@ -31,6 +33,8 @@ export class RollEditor {
   private readonly graph: GraphEditor;
   private readonly keys: GraphKey[] = [];
   private readonly s: (typeof BANKING_STRINGS)['en'];
+  /** The caption's sentence on banking. */
+  readonly note: HTMLElement;
 
   constructor(scope: Scope, host: HTMLElement, private readonly o: RollEditorOptions) {
     const s = (this.s = pick(o.lang, BANKING_STRINGS));
@@ -42,7 +46,7 @@ export class RollEditor {
       label: s.rollLabel,
       channels: [{ id: 'roll', tex: '\\varphi', label: s.rollChannel, color: o.color, unit: '°', digits: 1, steps: { fine: 0.5, normal: 5, coarse: 15 }, minSpan: 60 }],
       frames: ROLL_FRAMES,
-      axisName: s.rollAxis,
+      axisName: '', // the title names the axis (a name at its end would cover the last tick)
       keyText: s.rollKey,
       help: s.rollHelp,
       onKeyMove: (_c, k, frame, value) => this.move(k, frame, value),
@@ -50,9 +54,9 @@ export class RollEditor {
       onHandleMove: () => undefined,
       onScrub: (frame) => o.scrub(frame / (ROLL_FRAMES - 1)),
     });
-    // What banking is, in the lecture's words, under its plot (shown with it).
-    const note = scope.element(host, 'p', 'ib-ribbon-readout');
-    appendRichText(note, s.bankNote);
+    // What banking is, in the lecture's words, with the caption (the widget hides it with the plot).
+    this.note = scope.element(o.noteHost, 'p', 'ib-ribbon-readout');
+    appendRichText(this.note, s.bankNote);
   }
 
   /** The keys and the applied roll: `count` (s/L in %, φ in degrees) pairs in poly. */
