@@ -12,7 +12,6 @@ interface RibbonState {
   bank: boolean;
   roll: number[][];
 }
-type AtSample = { i: number; V: number[] }[];
 interface RibbonProbe {
   samples: number;
   frame: string;
@@ -28,10 +27,8 @@ interface RibbonProbe {
   rider: { position: number[]; up: number[] };
   middle: number[];
   bank: boolean;
-  unbankedAt: AtSample;
-  frenetAt: AtSample;
-  tangentsAt: { i: number; T: number[] }[];
-  rollDegAt: { i: number; deg: number }[];
+  /** At the samples of normalsAt: the frame before banking, the Frenet normal, the tangent, the roll (°). */
+  at: { U: number[]; N: number[]; T: number[]; deg: number }[];
   threeInput: { closed: boolean; points: number[]; tangents: number[] } | null;
   ready: boolean;
 }
@@ -44,11 +41,10 @@ const cross = (a: number[], b: number[]) => [a[1] * b[2] - a[2] * b[1], a[2] * b
 
 /** Every shown normal is the unbanked one turned about T̂ by the roll there: cos and sin of φ, checked apart. */
 function expectBanked(p: RibbonProbe): void {
-  p.normalsAt.forEach(({ i, V }, k) => {
-    const U = p.unbankedAt[k].V, T = p.tangentsAt[k].T, phi = (p.rollDegAt[k].deg * Math.PI) / 180;
-    expect(p.rollDegAt[k].i).toBe(i);
+  p.normalsAt.forEach(({ V }, k) => {
+    const { U, T, deg } = p.at[k], phi = (deg * Math.PI) / 180, t = Math.hypot(T[0], T[1], T[2]);
     expect(dot(U, V)).toBeCloseTo(Math.cos(phi), 5);
-    expect(dot(cross(U, V), T)).toBeCloseTo(Math.sin(phi), 5);
+    expect(dot(cross(U, V), T) / t).toBeCloseTo(Math.sin(phi), 5);
   });
 }
 
@@ -163,8 +159,8 @@ test.describe('ribbon widget (embed mode)', () => {
     await settle(page);
     const banked = await probe(page);
     expect(banked.bank).toBe(true);
-    expect(banked.unbankedAt).toEqual(flat.normalsAt); // banking adds to the frame, it does not change it
-    expect(Math.max(...banked.rollDegAt.map((r) => Math.abs(r.deg)))).toBeGreaterThan(20);
+    expect(banked.at.map((a) => a.U)).toEqual(flat.normalsAt.map((n) => n.V)); // banking adds to the frame, it does not change it
+    expect(Math.max(...banked.at.map((a) => Math.abs(a.deg)))).toBeGreaterThan(20);
     expectBanked(banked);
     expect(banked.seamGapDeg!).toBeLessThan(0.01); // the roll repeats round the loop: the seam stays closed
     await expect(page).toHaveScreenshot('ribbon-banked.png');
@@ -241,7 +237,7 @@ test.describe('ribbon widget (embed mode)', () => {
     );
     three.normalsAt.forEach((n, k) => n.V.forEach((x, j) => expect(x).toBeCloseTo(theirs[k][j], 5)));
     // Not the Frenet frame: on the trefoil its normals stand away from ±N̂ (measured: 18° at the worst probe sample).
-    const apart = three.normalsAt.map((n, k) => Math.abs(dot(n.V, three.frenetAt[k].V)));
+    const apart = three.normalsAt.map((n, k) => Math.abs(dot(n.V, three.at[k].N)));
     expect(Math.min(...apart)).toBeLessThan(0.99);
     // The only message since: three's own, about the second copy this test loaded beside the app's.
     expect(problems).toEqual(['warning: THREE.WARNING: Multiple instances of Three.js being imported.']);

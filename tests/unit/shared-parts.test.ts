@@ -132,8 +132,9 @@ describe('string tables', () => {
   const tables: Array<[string, () => Promise<StringTable<string>>]> = [
     ['app', async () => APP_STRINGS],
     ...ids.map((id): [string, () => Promise<StringTable<string>>] => [id, async () => (await import(`../../src/widgets/${id}/strings.ts`)).STRINGS]),
-    // Loaded with the ribbon's banking code, apart from its strings.ts (the embed's JavaScript budget).
-    ['ribbon banking', async () => (await import('../../src/widgets/ribbon/banking-strings')).BANKING_STRINGS],
+    // Loaded with the ribbon's lazy parts, apart from its strings.ts (the embed's JavaScript budget).
+    ['ribbon banking', async () => (await import('../../src/widgets/ribbon/lazy-strings')).BANKING_STRINGS],
+    ['ribbon three.js option', async () => (await import('../../src/widgets/ribbon/lazy-strings')).THREE_STRINGS],
   ];
   it('covers the widgets that have strings', () => {
     expect(ids).toContain('hermite');

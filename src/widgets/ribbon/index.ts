@@ -46,11 +46,10 @@ const DEFAULT_ROLL: RollKeys = [[0.1, 0], [0.3, 60], [0.55, -45], [0.8, 30]];
 
 /** Why keys are refused, or null: 1…8 of them, s/L whole percent in [0, 0.99], φ in ±180°, sorted, no two at one s. */
 function rollProblem(keys: unknown): string | null {
-  if (!Array.isArray(keys) || keys.length < 1 || keys.length > MAX_ROLL_KEYS) return `roll needs 1 to ${MAX_ROLL_KEYS} keys`;
+  const bad = `roll needs 1 to ${MAX_ROLL_KEYS} keys s/L,φ (s/L in whole percent 0 to 0.99, φ in ±180°)`;
+  if (!Array.isArray(keys) || keys.length < 1 || keys.length > MAX_ROLL_KEYS) return bad;
   for (const k of keys) {
-    if (!Array.isArray(k) || k.length !== 2 || !k.every((x) => typeof x === 'number' && Number.isFinite(x))) return 'each roll key is two numbers, s/L and an angle in degrees';
-    if (k[0] < 0 || k[0] > 0.99 || Math.abs(k[0] * 100 - Math.round(k[0] * 100)) > 1e-9) return 'a roll key’s s/L must be a whole percent from 0 to 0.99';
-    if (Math.abs(k[1]) > 180) return 'a roll angle must be between −180 and 180 degrees';
+    if (!Array.isArray(k) || k.length !== 2 || !(k[0] >= 0 && k[0] <= 0.99 && Math.abs(k[0] * 100 - Math.round(k[0] * 100)) < 1e-9 && Math.abs(k[1]) <= 180)) return bad;
   }
   // The core's rule (src/core/banking.ts, checkRollKeys), without loading it for every visit.
   for (let i = 1; i < keys.length; i++) {
@@ -285,15 +284,17 @@ export default defineWidget({
         redraw();
       });
     }
-    type ThreeFrames = typeof import('../../render/three-frames');
+    type ThreeFrames = typeof import('./three-option');
     let threeFrames: ThreeFrames | null = null;
     let threeLoading = false;
     function loadThree(): void {
       if (threeFrames || threeLoading) return;
       threeLoading = true;
-      void import('../../render/three-frames').then((m) => {
+      void import('./three-option').then((m) => {
         if (disposed) return;
         threeFrames = m;
+        threeNote = scope.element(areas.caption, 'p', 'ib-ribbon-readout');
+        appendRichText(threeNote, pick(ctx.lang, m.THREE_STRINGS).threeNote);
         redraw();
       });
     }
@@ -321,19 +322,13 @@ export default defineWidget({
     const frenetClosed = document.createElement('span');
     appendRichText(frenetClosed, s.frenetClosed);
     readout.append(holonomyPrefix, ' ', holonomyValue, ' ', holonomySuffixFixed, holonomySuffixOpen, frenetClosed);
-    const threeNote = document.createElement('p');
-    threeNote.className = 'ib-ribbon-readout';
-    appendRichText(threeNote, s.threeNote);
-    threeNote.hidden = true;
-    areas.caption.append(threeNote);
+    /** The caption's sentence on three.js's frames, made when that option first loads. */
+    let threeNote: HTMLElement | null = null;
 
     // ---- Buffers (allocated once; every update writes into them) ------------------------------------
     const pos = new Float64Array(3 * N), d1 = new Float64Array(3 * N), d2 = new Float64Array(3 * N), d3 = new Float64Array(3 * N);
     const frenetN = new Float64Array(3 * N), pt = new Float64Array(3 * N), rmf = new Float64Array(3 * N), seamFixed = new Float64Array(3 * N);
     const threeN = new Float64Array(3 * N), banked = new Float64Array(3 * N), rolls = new Float64Array(N);
-    /** The roll keys in arc length and radians for the core (preallocated: a drag rewrites them in place). */
-    const rollKeys = Array.from({ length: MAX_ROLL_KEYS }, () => ({ s: 0, angle: 0 }));
-    const rollPoly = new Float64Array(2 * PLOT_N);
     const kappa = new Float64Array(N), tau = new Float64Array(N), arc = new Float64Array(N), intTau = new Float64Array(N);
     const angle = new Float64Array(PLOT_N), subT = new Float64Array(3 * PLOT_N), subV = new Float64Array(3 * PLOT_N), subN = new Float64Array(3 * PLOT_N);
     const plotX = new Float64Array(PLOT_N), plotA = new Float64Array(PLOT_N), plotB = new Float64Array(PLOT_N), absTau = new Float64Array(PLOT_N);
@@ -478,14 +473,7 @@ export default defineWidget({
         return;
       }
       if (st.bank && banking) {
-        const keys = st.roll;
-        for (let k = 0; k < keys.length; k++) {
-          rollKeys[k].s = keys[k][0] * length;
-          rollKeys[k].angle = keys[k][1] * DEG;
-        }
-        banking.rollAnglesInto(rolls, rollKeys, arc, st.closed ? length : 0, N, keys.length);
-        banking.bankFramesInto(banked, d1, chosen, rolls);
-        chosen = banked;
+        chosen = banking.bankInto(banked, rolls, st.roll, arc, length, st.closed, d1, chosen, N);
         // A dragged roll key follows every move; a control-point drag redraws the roll plot like the others.
         if (rollMoved) drawRoll(st);
         else rollPlot.request();
@@ -538,7 +526,7 @@ export default defineWidget({
       const deg = formatNumber((holonomy * 180) / Math.PI, 1, '') + '°';
       if (holonomyValue.textContent !== deg) holonomyValue.textContent = deg;
       seamWrap.hidden = !st.closed || frame === 'frenet';
-      threeNote.hidden = frame !== 'three';
+      if (threeNote) threeNote.hidden = frame !== 'three';
       const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
       if (warning.textContent !== note) warning.textContent = note;
     });
@@ -546,13 +534,7 @@ export default defineWidget({
     const rollPlot = new GestureThrottle(() => drawRoll(swept));
     /** The roll plot: its keys and the applied roll φ(s) at the plot's samples (degrees over s/L in %). */
     function drawRoll(st: RibbonState): void {
-      if (!rollEditor) return;
-      for (let k = 0; k < PLOT_N; k++) {
-        const i = plotIndex(k);
-        rollPoly[2 * k] = length > 0 ? (100 * arc[i]) / length : 0;
-        rollPoly[2 * k + 1] = rolls[i] / DEG;
-      }
-      rollEditor.draw(st.roll, rollPoly, PLOT_N);
+      rollEditor?.draw(st.roll, rolls, arc, length, N, PLOT_N);
     }
 
     /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
@@ -624,7 +606,7 @@ export default defineWidget({
         if (patch.roll !== undefined) {
           const problem = rollProblem(patch.roll);
           if (problem) {
-            ctx.notify([`roll: ${problem}; the roll keys are kept.`]);
+            ctx.notify([problem]);
             const { roll: _roll, ...rest } = patch;
             patch = rest;
           }
@@ -654,17 +636,10 @@ export default defineWidget({
           seamGapDeg: !store.state.closed ? null : (Math.acos(Math.min(1, Math.max(-1, chosen[0] * chosen[3 * N - 3] + chosen[1] * chosen[3 * N - 2] + chosen[2] * chosen[3 * N - 1]))) * 180) / Math.PI,
           normalsAt: PROBE_AT.map((i) => ({ i, V: triple(chosen, i) })),
           bank: store.state.bank,
-          // The frame before banking, the roll applied (degrees) and the Frenet normals, at the same samples.
-          unbankedAt: PROBE_AT.map((i) => ({ i, V: triple(unbanked, i) })),
-          rollDegAt: PROBE_AT.map((i) => ({ i, deg: store.state.bank ? Math.round((rolls[i] / DEG) * 1e6) / 1e6 : 0 })),
-          frenetAt: PROBE_AT.map((i) => ({ i, V: triple(frenetN, i) })),
-          tangentsAt: PROBE_AT.map((i) => {
-            const l = Math.hypot(d1[3 * i], d1[3 * i + 1], d1[3 * i + 2]);
-            return { i, T: [d1[3 * i] / l, d1[3 * i + 1] / l, d1[3 * i + 2] / l] };
-          }),
+          // At the same samples: the frame before banking U, the Frenet normal N, the unit tangent T, the roll (°).
+          at: PROBE_AT.map((i) => ({ U: triple(unbanked, i), N: triple(frenetN, i), T: triple(d1, i), deg: store.state.bank ? rolls[i] / DEG : 0 })),
           // What three's computeFrenetFrames was given (our samples and their tangents), when it is shown.
           threeInput: store.state.frame === 'three' ? { closed: threeClosed, points: Array.from(pos), tangents: Array.from(d1) } : null,
-          rollKeysAt: store.state.bank && rollEditor ? store.state.roll.map((_, k) => rollEditor!.keyPosition(k)) : [],
           // Both load on first use: a test waits for them.
           ready: (!store.state.bank || rollEditor !== null) && (store.state.frame !== 'three' || threeFrames !== null),
           flips,

@@ -4,14 +4,40 @@ import { appendRichText, button } from '../../ui/controls';
 import { GraphEditor, type GraphKey } from '../../ui/graph-editor';
 import { fill, pick, type Lang } from '../../ui/i18n';
 import { viewTitle } from '../../ui/layout';
-import { BANKING_STRINGS } from './banking-strings';
+import { BANKING_STRINGS } from './lazy-strings';
 
 /**
  * The ribbon's banking, loaded when banking is first switched on (an embed's JavaScript has a budget and
  * most visits never bank): the core's roll math and the roll plot — φ over s/L in whole percent, the keys
  * draggable on a GraphEditor (Tab, arrows, Delete) and a button that adds one.
  */
-export { bankFramesInto, rollAnglesInto };
+const DEG = Math.PI / 180;
+/** The keys in arc length and radians for the core (preallocated: a drag rewrites them in place). */
+const POOL = Array.from({ length: 16 }, () => ({ s: 0, angle: 0 }));
+
+/**
+ * Banks `count` samples: the roll φ(s) of the keys [s/L, φ°] at the samples' arc lengths into `rolls`
+ * (radians; periodic with the length on a loop), and each normal turned about its tangent by it into out.
+ * Allocates nothing. Returns out.
+ */
+export function bankInto(
+  out: Float64Array,
+  rolls: Float64Array,
+  roll: readonly (readonly number[])[],
+  arc: Float64Array,
+  length: number,
+  closed: boolean,
+  tangents: Float64Array,
+  normals: Float64Array,
+  count: number,
+): Float64Array {
+  for (let k = 0; k < roll.length; k++) {
+    POOL[k].s = roll[k][0] * length;
+    POOL[k].angle = roll[k][1] * DEG;
+  }
+  rollAnglesInto(rolls, POOL, arc, closed ? length : 0, count, roll.length);
+  return bankFramesInto(out, tangents, normals, rolls, count);
+}
 
 /** The plot's time axis: s/L in whole percent, 0 … 100. */
 export const ROLL_FRAMES = 101;
@@ -32,6 +58,7 @@ export interface RollEditorOptions {
 export class RollEditor {
   private readonly graph: GraphEditor;
   private readonly keys: GraphKey[] = [];
+  private readonly poly = new Float64Array(2 * 256);
   private readonly s: (typeof BANKING_STRINGS)['en'];
   /** The caption's sentence on banking. */
   readonly note: HTMLElement;
@@ -59,8 +86,14 @@ export class RollEditor {
     appendRichText(this.note, s.bankNote);
   }
 
-  /** The keys and the applied roll: `count` (s/L in %, φ in degrees) pairs in poly. */
-  draw(roll: readonly (readonly number[])[], poly: Float64Array, count: number): void {
+  /** The keys and the applied roll (radians at n samples of arc length arc) drawn at `count` ≤ 256 of the samples. */
+  draw(roll: readonly (readonly number[])[], rolls: Float64Array, arc: Float64Array, length: number, n: number, count: number): void {
+    const poly = this.poly;
+    for (let k = 0; k < count; k++) {
+      const i = Math.round((k * (n - 1)) / (count - 1));
+      poly[2 * k] = length > 0 ? (100 * arc[i]) / length : 0;
+      poly[2 * k + 1] = rolls[i] / DEG;
+    }
     const keys = this.keys;
     keys.length = roll.length;
     for (let k = 0; k < roll.length; k++) {

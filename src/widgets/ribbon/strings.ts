@@ -3,11 +3,11 @@ import { defineStrings } from '../../ui/i18n';
 export const STRINGS = defineStrings({
   en: {
     title: 'Parallel-transport ribbon and torsion',
-    summary: 'A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame, or three.js’s computeFrenetFrames; the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve, banking by a roll over arc length.',
+    summary: 'A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame (or three.js’s); the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve, banking.',
     intro:
       'A frame gives every point of the curve an orientation: the tangent $\\hat{\\mathbf{T}}$ and a normal $\\vec{\\mathbf{V}} \\perp \\hat{\\mathbf{T}}$. The Frenet normal $\\hat{\\mathbf{N}}$ turns about $\\hat{\\mathbf{T}}$ as fast as the torsion $\\tau$ says, flips at an inflection and does not exist on a straight piece; a parallel-transported normal (Hanson and Ma 1995 — the slide\'s “Hansen et al.”) turns only as much as the tangent forces it to, so the angle from $\\vec{\\mathbf{V}}$ to $\\hat{\\mathbf{N}}$ is $\\int \\tau\\, ds$. Sweep a ribbon with either frame, ride the curve as a camera, or clone objects along it.',
     description:
-      'A 3D view of a ribbon (or tube) swept along a B-spline with draggable control points, coloured by the torsion τ(s), with small planes cloned along it; a second view from a camera riding the curve; a plot of curvature and torsion over arc length; and a plot of the angle between the Frenet normal and the transported normal beside the integral of torsion; with banking on, a plot of the roll angle over arc length with draggable keys.',
+      'A 3D view of a ribbon (or tube) swept along a B-spline with draggable control points, coloured by the torsion τ(s), with small planes cloned along it; a second view from a camera riding the curve; a plot of curvature and torsion over arc length; and a plot of the angle between the Frenet normal and the transported normal beside the integral of torsion.',
     viewTitle: 'Swept along the curve with the chosen frame — drag $P_i$; drag empty space to orbit',
     viewLabel: 'Ribbon view: a surface swept along the curve, coloured by torsion; drag the control points, drag empty space to orbit',
     riderTitle: 'Riding the curve: looking along $\\hat{\\mathbf{T}}$, up $= \\hat{\\mathbf{T}} \\times \\vec{\\mathbf{V}}$',
@@ -44,17 +44,15 @@ export const STRINGS = defineStrings({
     resetLabel: 'Reset the widget to its starting curve and frame',
     clonesTex: '\\text{planes:}',
     three: 'three.js computeFrenetFrames',
-    bank: 'Bank: roll $\\varphi(s)$ about $\\hat{\\mathbf{T}}$',
-    threeNote:
-      'three.js computeFrenetFrames is not a Frenet frame: it takes the first normal from the coordinate axis along which $\\hat{\\mathbf{T}}_0$ is smallest, transports it like $\\vec{\\mathbf{V}}_{i+1} = \\mathbf{R}(\\hat{\\mathbf{B}}, \\theta)\\,\\vec{\\mathbf{V}}_i$, and on a closed curve spreads the closing twist evenly over its samples.',
+    bank: 'Bank by $\\varphi(s)$',
   },
   pl: {
     title: 'Wstęga transportu równoległego i skręcenie',
-    summary: 'Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu albo z computeFrenetFrames z three.js; krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej, przechył zadany kątem względem długości łuku.',
+    summary: 'Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu (lub z three.js); krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej, przechył.',
     intro:
       'Ramka nadaje każdemu punktowi krzywej orientację: styczną $\\hat{\\mathbf{T}}$ i normalną $\\vec{\\mathbf{V}} \\perp \\hat{\\mathbf{T}}$. Normalna Freneta $\\hat{\\mathbf{N}}$ obraca się wokół $\\hat{\\mathbf{T}}$ tak szybko, jak mówi skręcenie $\\tau$, odwraca się w punkcie przegięcia i nie istnieje na odcinku prostym; normalna przeniesiona równolegle (Hanson i Ma 1995 — na slajdzie „Hansen et al.”) obraca się tylko tyle, ile wymusza styczna, więc kąt od $\\vec{\\mathbf{V}}$ do $\\hat{\\mathbf{N}}$ wynosi $\\int \\tau\\, ds$. Poprowadź wstęgę jedną z ramek, jedź po krzywej jak kamera albo rozmieść wzdłuż niej kopie obiektu.',
     description:
-      'Widok 3D wstęgi (lub rurki) wzdłuż B-sklejanej krzywej z przeciąganymi punktami kontrolnymi, barwionej skręceniem τ(s), z małymi samolotami rozmieszczonymi wzdłuż niej; drugi widok z kamery jadącej po krzywej; wykres krzywizny i skręcenia względem długości łuku; wykres kąta między normalną Freneta a normalną przeniesioną obok całki skręcenia; z włączonym przechyłem wykres kąta przechyłu względem długości łuku z przeciąganymi kluczami.',
+      'Widok 3D wstęgi (lub rurki) wzdłuż B-sklejanej krzywej z przeciąganymi punktami kontrolnymi, barwionej skręceniem τ(s), z małymi samolotami rozmieszczonymi wzdłuż niej; drugi widok z kamery jadącej po krzywej; wykres krzywizny i skręcenia względem długości łuku; wykres kąta między normalną Freneta a normalną przeniesioną obok całki skręcenia.',
     viewTitle: 'Wstęga wzdłuż krzywej z wybraną ramką — przeciągaj $P_i$; przeciągnij puste miejsce, by obrócić',
     viewLabel: 'Widok wstęgi: powierzchnia wzdłuż krzywej barwiona skręceniem; przeciągaj punkty kontrolne, przeciągnij puste miejsce, by obrócić widok',
     riderTitle: 'Jazda po krzywej: patrzymy wzdłuż $\\hat{\\mathbf{T}}$, góra $= \\hat{\\mathbf{T}} \\times \\vec{\\mathbf{V}}$',
@@ -91,8 +89,6 @@ export const STRINGS = defineStrings({
     resetLabel: 'Przywróć początkową krzywą i ramkę',
     clonesTex: '\\text{samoloty:}',
     three: 'three.js computeFrenetFrames',
-    bank: 'Przechył: obrót $\\varphi(s)$ wokół $\\hat{\\mathbf{T}}$',
-    threeNote:
-      'three.js computeFrenetFrames nie jest ramką Freneta: pierwszą normalną bierze z osi układu, wzdłuż której $\\hat{\\mathbf{T}}_0$ jest najmniejsza, przenosi ją jak $\\vec{\\mathbf{V}}_{i+1} = \\mathbf{R}(\\hat{\\mathbf{B}}, \\theta)\\,\\vec{\\mathbf{V}}_i$, a na krzywej zamkniętej rozkłada skręt zamykający równo na swoje próbki.',
+    bank: 'Przechył $\\varphi(s)$',
   },
 });

@@ -1,9 +1,9 @@
 import { defineStrings } from '../../ui/i18n';
 
 /**
- * The ribbon's banking strings, apart from strings.ts because they load with the banking code
- * (roll-editor.ts, on first use): an embed's JavaScript has a budget. Checked like every table
- * (tests/unit/shared-parts.test.ts).
+ * The ribbon's strings for its parts that load on first use (banking: roll-editor.ts; the three.js option:
+ * three-option.ts), apart from strings.ts so they load with them: an embed's JavaScript has a budget.
+ * Checked like every table (tests/unit/shared-parts.test.ts).
  */
 export const BANKING_STRINGS = defineStrings({
   en: {
@@ -31,5 +31,16 @@ export const BANKING_STRINGS = defineStrings({
     maxRollKeys: 'Najwyżej {n} kluczy przechyłu.',
     bankNote:
       'Przechył: każda $\\vec{\\mathbf{V}}$ obrócona wokół swojej $\\hat{\\mathbf{T}}$ o $\\varphi(s)$ — przechyłka drogi, toru, obrót kamery. Między kluczami $\\varphi$ jest sześcienna o nachyleniach Catmulla-Roma (przez każdy klucz, bez skoku prędkości obrotu); na krzywej zamkniętej powtarza się, więc szew pozostaje zamknięty.',
+  },
+});
+
+export const THREE_STRINGS = defineStrings({
+  en: {
+    threeNote:
+      'three.js computeFrenetFrames is not a Frenet frame: it takes the first normal from the coordinate axis along which $\\hat{\\mathbf{T}}_0$ is smallest, transports it like $\\vec{\\mathbf{V}}_{i+1} = \\mathbf{R}(\\hat{\\mathbf{B}}, \\theta)\\,\\vec{\\mathbf{V}}_i$, and on a closed curve spreads the closing twist evenly over its samples.',
+  },
+  pl: {
+    threeNote:
+      'three.js computeFrenetFrames nie jest ramką Freneta: pierwszą normalną bierze z osi układu, wzdłuż której $\\hat{\\mathbf{T}}_0$ jest najmniejsza, przenosi ją jak $\\vec{\\mathbf{V}}_{i+1} = \\mathbf{R}(\\hat{\\mathbf{B}}, \\theta)\\,\\vec{\\mathbf{V}}_i$, a na krzywej zamkniętej rozkłada skręt zamykający równo na swoje próbki.',
   },
 });
