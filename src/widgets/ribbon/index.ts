@@ -46,16 +46,13 @@ const DEFAULT_ROLL: RollKeys = [[0.1, 0], [0.3, 60], [0.55, -45], [0.8, 30]];
 
 /** Why keys are refused, or null: 1…8 of them, s/L whole percent in [0, 0.99], φ in ±180°, sorted, no two at one s. */
 function rollProblem(keys: unknown): string | null {
-  const bad = `roll needs 1 to ${MAX_ROLL_KEYS} keys s/L,φ (s/L in whole percent 0 to 0.99, φ in ±180°)`;
+  const bad = 'roll needs 1 to 8 keys s/L,φ (s/L a whole % in 0…0.99, |φ| ≤ 180°)';
   if (!Array.isArray(keys) || keys.length < 1 || keys.length > MAX_ROLL_KEYS) return bad;
   for (const k of keys) {
     if (!Array.isArray(k) || k.length !== 2 || !(k[0] >= 0 && k[0] <= 0.99 && Math.abs(k[0] * 100 - Math.round(k[0] * 100)) < 1e-9 && Math.abs(k[1]) <= 180)) return bad;
   }
   // The core's rule (src/core/banking.ts, checkRollKeys), without loading it for every visit.
-  for (let i = 1; i < keys.length; i++) {
-    if (keys[i][0] === keys[i - 1][0]) return `keys ${i - 1} and ${i} are both at s/L = ${keys[i][0]}: two roll keys at one s`;
-    if (keys[i][0] < keys[i - 1][0]) return 'roll keys must be sorted by s/L';
-  }
+  for (let i = 1; i < keys.length; i++) if (keys[i][0] <= keys[i - 1][0]) return 'roll keys must be sorted by s/L, no two at one s';
   return null;
 }
 
@@ -603,13 +600,10 @@ export default defineWidget({
       getState: () => store.state,
       setState: (patch) => {
         // Roll keys set directly (not through the URL codec) are checked the same way.
-        if (patch.roll !== undefined) {
-          const problem = rollProblem(patch.roll);
-          if (problem) {
-            ctx.notify([problem]);
-            const { roll: _roll, ...rest } = patch;
-            patch = rest;
-          }
+        const problem = patch.roll && rollProblem(patch.roll);
+        if (problem) {
+          ctx.notify([problem]);
+          patch = { ...patch, roll: store.state.roll };
         }
         store.set(editor.acceptPatch(patch));
       },
