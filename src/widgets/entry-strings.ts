@@ -223,12 +223,12 @@ export const ENTRY_STRINGS = {
   "ribbon": {
     en: {
       title: "Parallel-transport ribbon and torsion",
-      summary: "A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame; the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve.",
+      summary: "A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame (or three.js’s); the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve, banking.",
       description: "A 3D view of a ribbon (or tube) swept along a B-spline with draggable control points, coloured by the torsion τ(s), with small planes cloned along it; a second view from a camera riding the curve; a plot of curvature and torsion over arc length; and a plot of the angle between the Frenet normal and the transported normal beside the integral of torsion.",
     },
     pl: {
       title: "Wstęga transportu równoległego i skręcenie",
-      summary: "Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu; krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej.",
+      summary: "Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu (lub z three.js); krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej, przechył.",
       description: "Widok 3D wstęgi (lub rurki) wzdłuż B-sklejanej krzywej z przeciąganymi punktami kontrolnymi, barwionej skręceniem τ(s), z małymi samolotami rozmieszczonymi wzdłuż niej; drugi widok z kamery jadącej po krzywej; wykres krzywizny i skręcenia względem długości łuku; wykres kąta między normalną Freneta a normalną przeniesioną obok całki skręcenia.",
     },
   },

@@ -9,6 +9,8 @@ interface RibbonState {
   seam: boolean;
   clones: number;
   s: number;
+  bank: boolean;
+  roll: number[][];
 }
 interface RibbonProbe {
   samples: number;
@@ -24,10 +26,27 @@ interface RibbonProbe {
   geometries: number[];
   rider: { position: number[]; up: number[] };
   middle: number[];
+  bank: boolean;
+  /** At the samples of normalsAt: the frame before banking, the Frenet normal, the tangent, the roll (°). */
+  at: { U: number[]; N: number[]; T: number[]; deg: number }[];
+  threeInput: { closed: boolean; points: number[]; tangents: number[] } | null;
+  ready: boolean;
 }
+/** The roll plot and three's frames load on first use: wait until what the state asks for is there. */
+const ready = (page: Page) => expect.poll(async () => (await probe(page)).ready).toBe(true);
 const probe = (page: Page) => widgetProbe<RibbonProbe>(page, 'ribbon');
 const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const normalAt = (p: RibbonProbe, i: number) => p.normalsAt.find((n) => n.i === i)!.V;
+const cross = (a: number[], b: number[]) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+
+/** Every shown normal is the unbanked one turned about T̂ by the roll there: cos and sin of φ, checked apart. */
+function expectBanked(p: RibbonProbe): void {
+  p.normalsAt.forEach(({ V }, k) => {
+    const { U, T, deg } = p.at[k], phi = (deg * Math.PI) / 180, t = Math.hypot(T[0], T[1], T[2]);
+    expect(dot(U, V)).toBeCloseTo(Math.cos(phi), 5);
+    expect(dot(cross(U, V), T) / t).toBeCloseTo(Math.sin(phi), 5);
+  });
+}
 
 /** A screenshot of the main view's square around the curve's middle sample. */
 async function aroundMiddle(page: Page, frame: Locator): Promise<Buffer> {
@@ -128,5 +147,99 @@ test.describe('ribbon widget (embed mode)', () => {
     await waitForWidget(page, 'ribbon');
     const restored = await widgetState<RibbonState>(page, 'ribbon');
     expect(restored).toEqual(state);
+  });
+
+  test('banking: a dragged roll key turns the normals about T̂, the link restores the keys; three.js computeFrenetFrames is three’s own and not Frenet', async ({ page, context }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    const problems = watchConsole(page);
+    const frame = await openWidget(page, 'ribbon', { frame: 'rmf' });
+    const flat = await probe(page);
+    await frame.getByLabel(/^Bank/).check();
+    await ready(page);
+    await settle(page);
+    const banked = await probe(page);
+    expect(banked.bank).toBe(true);
+    expect(banked.at.map((a) => a.U)).toEqual(flat.normalsAt.map((n) => n.V)); // banking adds to the frame, it does not change it
+    expect(Math.max(...banked.at.map((a) => Math.abs(a.deg)))).toBeGreaterThan(20);
+    expectBanked(banked);
+    expect(banked.seamGapDeg!).toBeLessThan(0.01); // the roll repeats round the loop: the seam stays closed
+    await expect(page).toHaveScreenshot('ribbon-banked.png');
+
+    // Drag the second key (30 %, 60°) right and down: the roll there drops, the normals turn back.
+    const s0 = await widgetState<RibbonState>(page, 'ribbon');
+    await frame.locator('[data-handle="roll-key1"]').scrollIntoViewIfNeeded();
+    await dragHandle(page, 'roll-key1', 20, 40);
+    const s1 = await widgetState<RibbonState>(page, 'ribbon');
+    expect(s1.roll[1][0]).toBeGreaterThan(s0.roll[1][0]);
+    expect(s1.roll[1][1]).toBeLessThan(s0.roll[1][1] - 10);
+    expect(s1.roll.filter((_, k) => k !== 1)).toEqual(s0.roll.filter((_, k) => k !== 1));
+    const dragged = await probe(page);
+    expectBanked(dragged);
+    const turned = dragged.normalsAt.filter((n, k) => dot(n.V, banked.normalsAt[k].V) < 0.99);
+    expect(turned.length).toBeGreaterThan(0);
+
+    // Copy link restores the keys and the banked frame.
+    await frame.getByRole('button', { name: /copy a link/i }).click();
+    const link = await frame.locator('.ib-link-out').inputValue();
+    expect(link).toContain('roll=');
+    await page.goto(`${link}&test=1`);
+    await waitForWidget(page, 'ribbon');
+    await ready(page);
+    expect((await widgetState<RibbonState>(page, 'ribbon')).roll).toEqual(s1.roll);
+    expect((await probe(page)).normalsAt).toEqual(dragged.normalsAt);
+    // The keys by keyboard: ↑ raises the focused key by 5°, Delete removes it, the button adds one back.
+    await page.locator('[data-handle="roll-key0"]').focus();
+    await page.keyboard.press('ArrowUp');
+    expect((await widgetState<RibbonState>(page, 'ribbon')).roll[0]).toEqual([s1.roll[0][0], s1.roll[0][1] + 5]);
+    await page.keyboard.press('Delete');
+    expect((await widgetState<RibbonState>(page, 'ribbon')).roll).toEqual(s1.roll.slice(1));
+    await page.locator('[data-widget="ribbon"]').getByRole('button', { name: /^Add a roll key/ }).click();
+    expect((await widgetState<RibbonState>(page, 'ribbon')).roll.length).toBe(s1.roll.length);
+
+    // three.js's computeFrenetFrames, banking off: the widget's normals are what three computes, in this
+    // page, on the same samples (three's own build, loaded beside the app) — and they are not Frenet's.
+    expect(problems).toEqual([]);
+    await page.route('**/__three/three.core.js', (route) => route.fulfill({ path: 'node_modules/three/build/three.core.js', contentType: 'text/javascript' }));
+    await page.addScriptTag({ type: 'module', content: "import * as THREE from '/__three/three.core.js'; window.__THREE = THREE;" });
+    await page.waitForFunction(() => (window as unknown as { __THREE?: unknown }).__THREE !== undefined);
+    const widget = page.locator('[data-widget="ribbon"]');
+    await widget.getByLabel(/^Bank/).uncheck();
+    await widget.getByLabel(/^three\.js computeFrenetFrames/).check();
+    await ready(page);
+    await settle(page);
+    const three = await probe(page);
+    expect(three.frame).toBe('three');
+    expect(three.threeInput!.closed).toBe(true); // the closed trefoil with its seam closed: three's `closed`
+    const theirs = await page.evaluate(
+      ({ input, at }) => {
+        type V3 = { x: number; y: number; z: number; set(x: number, y: number, z: number): V3; normalize(): V3 };
+        const T = (window as unknown as { __THREE: { Curve: new () => object; Vector3: new () => V3 } }).__THREE;
+        const n = input.points.length / 3;
+        // A three Curve through the widget's samples: points linear between them, unit tangents at them,
+        // parameter = sample index / (n − 1) (no arc-length respacing, so frame i is at sample i).
+        class Sampled extends (T.Curve as new () => { computeFrenetFrames(s: number, c: boolean): { normals: V3[] } }) {
+          getPoint(t: number, target = new T.Vector3()) {
+            const x = t * (n - 1), i = Math.min(Math.floor(x), n - 2), f = x - i, p = input.points;
+            return target.set(p[3 * i] * (1 - f) + p[3 * i + 3] * f, p[3 * i + 1] * (1 - f) + p[3 * i + 4] * f, p[3 * i + 2] * (1 - f) + p[3 * i + 5] * f);
+          }
+          getTangent(t: number, target = new T.Vector3()) {
+            const i = Math.round(t * (n - 1)), d = input.tangents;
+            return target.set(d[3 * i], d[3 * i + 1], d[3 * i + 2]).normalize();
+          }
+          getUtoTmapping(u: number) {
+            return u;
+          }
+        }
+        const { normals } = new Sampled().computeFrenetFrames(n - 1, input.closed);
+        return at.map((i) => [normals[i].x, normals[i].y, normals[i].z]);
+      },
+      { input: three.threeInput!, at: three.normalsAt.map((n) => n.i) },
+    );
+    three.normalsAt.forEach((n, k) => n.V.forEach((x, j) => expect(x).toBeCloseTo(theirs[k][j], 5)));
+    // Not the Frenet frame: on the trefoil its normals stand away from ±N̂ (measured: 18° at the worst probe sample).
+    const apart = three.normalsAt.map((n, k) => Math.abs(dot(n.V, three.at[k].N)));
+    expect(Math.min(...apart)).toBeLessThan(0.99);
+    // The only message since: three's own, about the second copy this test loaded beside the app's.
+    expect(problems).toEqual(['warning: THREE.WARNING: Multiple instances of Three.js being imported.']);
   });
 });

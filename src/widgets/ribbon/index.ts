@@ -31,12 +31,41 @@ import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
 import { ParameterControl } from '../../ui/parameter';
 import { Plot } from '../../ui/plot';
 import { Store } from '../../ui/store';
-import { bool, choice as choiceField, int, num, points3, type StateOf } from '../schema';
+import { bool, choice as choiceField, coded, int, num, points3, type StateOf } from '../schema';
 import { defineWidget } from '../types';
 import { STRINGS } from './strings';
 import './style.css';
 
 const DEFAULT = CURVE_PRESETS.trefoil;
+
+/** Roll keys [s/L, φ in degrees]: s/L in [0, 1) (on a loop s = L is s = 0 again), whole percent, φ in ±180°. */
+type RollKeys = number[][];
+const MAX_ROLL_KEYS = 8;
+/** A bank that rises and falls twice round the loop: visible from the default view, the camera rolls. */
+const DEFAULT_ROLL: RollKeys = [[0.1, 0], [0.3, 60], [0.55, -45], [0.8, 30]];
+
+/** Why keys are refused, or null: 1…8 of them, s/L whole percent in [0, 0.99], φ in ±180°, sorted, no two at one s. */
+function rollProblem(keys: unknown): string | null {
+  const bad = 'roll needs 1 to 8 keys s/L,φ (s/L a whole % in 0…0.99, |φ| ≤ 180°)';
+  if (!Array.isArray(keys) || keys.length < 1 || keys.length > MAX_ROLL_KEYS) return bad;
+  for (const k of keys) {
+    if (!Array.isArray(k) || k.length !== 2 || !(k[0] >= 0 && k[0] <= 0.99 && Math.abs(k[0] * 100 - Math.round(k[0] * 100)) < 1e-9 && Math.abs(k[1]) <= 180)) return bad;
+  }
+  // The core's rule (src/core/banking.ts, checkRollKeys), without loading it for every visit.
+  for (let i = 1; i < keys.length; i++) if (keys[i][0] <= keys[i - 1][0]) return 'roll keys must be sorted by s/L, no two at one s';
+  return null;
+}
+
+/** The roll keys in the URL: `s,φ;s,φ;…` (s/L, degrees), checked by the core (sorted, no two at one s). */
+const rollField = coded<RollKeys>(DEFAULT_ROLL, {
+  parse(raw) {
+    const keys = raw.split(';').map((e) => e.split(',').map((x) => (/^\s*[+-]?(\d+\.?\d*|\.\d+)\s*$/.test(x) ? Number(x) : NaN)));
+    const problem = rollProblem(keys);
+    return problem ? { problem } : { value: keys };
+  },
+  format: (keys) => keys.map((k) => `${Number(k[0].toFixed(2))},${Number(k[1].toFixed(1))}`).join(';'),
+  fallback: 'the default roll keys',
+});
 
 /**
  * The ribbon widget's state: the B-spline's control points (and whether it is closed), the frame that
@@ -46,15 +75,17 @@ const DEFAULT = CURVE_PRESETS.trefoil;
 const schema = {
   points: points3(DEFAULT.points, { minCount: 4, maxCount: 16, min: -20, max: 20, digits: 2 }),
   closed: bool(DEFAULT.closed),
-  frame: choiceField(['frenet', 'transport', 'rmf'], 'transport'),
+  frame: choiceField(['frenet', 'transport', 'rmf', 'three'], 'transport'),
   shape: choiceField(['ribbon', 'tube'], 'ribbon'),
   seam: bool(true),
   clones: int(14, 0, 48),
   s: num(0.1, { min: 0, max: 1 }),
+  bank: bool(false),
+  roll: rollField,
 };
 
 type RibbonState = StateOf<typeof schema>;
-type FrameId = 'frenet' | 'transport' | 'rmf';
+type FrameId = 'frenet' | 'transport' | 'rmf' | 'three';
 
 /** Samples of the swept surface (the issue's 4096: a drag re-sweeps all of them). */
 const N = 4096;
@@ -70,6 +101,8 @@ const RIDE_BEHIND = 0.9;
 const RIDE_AHEAD = 3;
 /** Sample indices reported by the probe: the ends, quarters and both sides of the middle (the S-curve's inflection). */
 const PROBE_AT = [0, 1024, 1800, 2000, 2040, 2048, 2056, 2100, 2300, 3072, N - 1];
+const DEG = Math.PI / 180;
+
 
 export default defineWidget({
   id: 'ribbon',
@@ -111,6 +144,7 @@ export default defineWidget({
         { value: 'frenet', label: s.frenet },
         { value: 'transport', label: s.transport },
         { value: 'rmf', label: s.rmf },
+        { value: 'three', label: s.three },
       ],
       store.state.frame as FrameId,
       (frame) => store.set({ frame }),
@@ -138,6 +172,7 @@ export default defineWidget({
       lang: ctx.lang,
     });
     const seamBox = checkbox(scope, areas.controls, s.seam, store.state.seam, (seam) => store.set({ seam }));
+    const bankBox = checkbox(scope, areas.controls, s.bank, store.state.bank, (bank) => store.set({ bank }));
     const seamWrap = seamBox.input.closest('label')!;
     const clonesField = numberField(scope, areas.controls, {
       tex: s.clonesTex,
@@ -217,6 +252,57 @@ export default defineWidget({
       lineWidth: theme.auxWidth,
     });
 
+    // ---- The roll keys (banking): shown only when banking is on -------------------------------------------
+    // The banking code (roll math and plot) and three.js's frames load on first use (an embed's JavaScript has
+    // a budget, and most visits never bank or pick three's option); until they arrive the last picture stays.
+    const rollHost = scope.element(areas.formula, 'div', 'ib-ribbon-plot ib-ribbon-roll');
+    let disposed = false;
+    scope.onDispose(() => (disposed = true));
+    type Banking = typeof import('./roll-editor');
+    let banking: Banking | null = null;
+    let rollEditor: InstanceType<Banking['RollEditor']> | null = null;
+    let bankingLoading = false;
+    function loadBanking(): void {
+      if (banking || bankingLoading) return;
+      bankingLoading = true;
+      void import('./roll-editor').then((m) => {
+        if (disposed) return;
+        banking = m;
+        rollEditor = new m.RollEditor(scope, rollHost, {
+          lang: ctx.lang,
+          color: theme.symbol.V,
+          maxKeys: MAX_ROLL_KEYS,
+          noteHost: areas.caption,
+          get: () => store.state,
+          setRoll: (roll) => store.set({ roll }),
+          scrub: (fraction) => store.set({ s: param.round(fraction) }),
+          notify: ctx.notify,
+        });
+        redraw();
+      });
+    }
+    type ThreeFrames = typeof import('./three-option');
+    let threeFrames: ThreeFrames | null = null;
+    let threeLoading = false;
+    function loadThree(): void {
+      if (threeFrames || threeLoading) return;
+      threeLoading = true;
+      void import('./three-option').then((m) => {
+        if (disposed) return;
+        threeFrames = m;
+        threeNote = scope.element(areas.caption, 'p', 'ib-ribbon-readout');
+        appendRichText(threeNote, pick(ctx.lang, m.THREE_STRINGS).threeNote);
+        redraw();
+      });
+    }
+    /** A lazy part arrived: sweep and ride again with the current state. */
+    function redraw(): void {
+      sweep(store.state);
+      ride(store.state);
+      view.invalidate();
+      ctx.changed();
+    }
+
     const { warning } = caption(areas.caption, s.caption);
     const readout = document.createElement('p');
     readout.className = 'ib-ribbon-readout';
@@ -233,15 +319,22 @@ export default defineWidget({
     const frenetClosed = document.createElement('span');
     appendRichText(frenetClosed, s.frenetClosed);
     readout.append(holonomyPrefix, ' ', holonomyValue, ' ', holonomySuffixFixed, holonomySuffixOpen, frenetClosed);
+    /** The caption's sentence on three.js's frames, made when that option first loads. */
+    let threeNote: HTMLElement | null = null;
 
     // ---- Buffers (allocated once; every update writes into them) ------------------------------------
     const pos = new Float64Array(3 * N), d1 = new Float64Array(3 * N), d2 = new Float64Array(3 * N), d3 = new Float64Array(3 * N);
     const frenetN = new Float64Array(3 * N), pt = new Float64Array(3 * N), rmf = new Float64Array(3 * N), seamFixed = new Float64Array(3 * N);
+    const threeN = new Float64Array(3 * N), banked = new Float64Array(3 * N), rolls = new Float64Array(N);
     const kappa = new Float64Array(N), tau = new Float64Array(N), arc = new Float64Array(N), intTau = new Float64Array(N);
     const angle = new Float64Array(PLOT_N), subT = new Float64Array(3 * PLOT_N), subV = new Float64Array(3 * PLOT_N), subN = new Float64Array(3 * PLOT_N);
     const plotX = new Float64Array(PLOT_N), plotA = new Float64Array(PLOT_N), plotB = new Float64Array(PLOT_N), absTau = new Float64Array(PLOT_N);
     const v0 = [0, 0, 0];
     let chosen: Float64Array = pt;
+    /** The chosen frame before banking (the probe compares the two). */
+    let unbanked: Float64Array = pt;
+    let threeStale = true;
+    let threeClosed = false;
     let length = 1;
     let undefinedCount = 0;
     let holonomy = 0;
@@ -294,6 +387,7 @@ export default defineWidget({
       const vl = Math.sqrt(pt[0] * pt[0] + pt[1] * pt[1] + pt[2] * pt[2]);
       for (let i = 0; i < 3 * N; i++) pt[i] /= vl; // unit normals (v0 may not have been)
       rmfStale = true; // computed in sweep, only when it is the chosen frame
+      threeStale = true;
       length = chordLengthsInto(arc, pos);
       cumulativeIntegralInto(intTau, tau, arc);
       // The angle from V⃗ to N̂ is only plotted: compute it at the plot's samples (unwrapped along them).
@@ -345,18 +439,42 @@ export default defineWidget({
     }
 
     /** Pick the frame, close the seam if asked, and re-sweep the surface, clones and seam marks. */
-    function sweep(st: RibbonState): void {
+    function sweep(st: RibbonState, rollMoved = true): void {
+      swept = st;
       const frame = st.frame as FrameId;
       if (frame === 'rmf' && rmfStale) {
         rotationMinimizingFramesInto(rmf, pos, d1, v0);
         rmfStale = false;
       }
-      const raw = frame === 'frenet' ? frenetN : frame === 'transport' ? pt : rmf;
-      holonomy = st.closed && frame !== 'frenet' ? holonomyAngle(d1, raw) : 0;
-      if (st.closed && frame !== 'frenet' && st.seam) {
+      // three.js closes the seam itself (its `closed` argument), spreading the twist over its samples.
+      const threeWantsClosed = st.closed && st.seam;
+      if (frame === 'three' && !threeFrames) {
+        loadThree(); // sweeps again when it has arrived
+        return;
+      }
+      if (frame === 'three' && threeFrames && (threeStale || threeClosed !== threeWantsClosed)) {
+        threeFrames.threeFrenetNormalsInto(threeN, editor.spline, N, threeWantsClosed);
+        threeStale = false;
+        threeClosed = threeWantsClosed;
+      }
+      const raw = frame === 'frenet' ? frenetN : frame === 'transport' ? pt : frame === 'rmf' ? rmf : threeN;
+      // three's normals are a transport of the same tangents, so their holonomy is the transported one's.
+      holonomy = st.closed && frame !== 'frenet' ? holonomyAngle(d1, frame === 'three' ? pt : raw) : 0;
+      if (st.closed && frame !== 'frenet' && frame !== 'three' && st.seam) {
         distributeTwistInto(seamFixed, pos, d1, raw, holonomy);
         chosen = seamFixed;
       } else chosen = raw;
+      unbanked = chosen;
+      if (st.bank && !banking) {
+        loadBanking(); // sweeps again when it has arrived
+        return;
+      }
+      if (st.bank && banking) {
+        chosen = banking.bankInto(banked, rolls, st.roll, arc, length, st.closed, d1, chosen, N);
+        // A dragged roll key follows every move; a control-point drag redraws the roll plot like the others.
+        if (rollMoved) drawRoll(st);
+        else rollPlot.request();
+      }
       const tube = st.shape === 'tube';
       const mesh = tube ? meshes.tube : meshes.ribbon;
       if (tube) tubeInto(mesh.positions, mesh.normals, pos, d1, chosen, TUBE_RADIUS, TUBE_SIDES);
@@ -389,7 +507,6 @@ export default defineWidget({
         seamFirst.set(tmpA, tmpB);
         seamLast.set(tmpA, tmpC);
       }
-      swept = st;
       readoutText.request(); // the text below: every third move of a drag (a text change lays the page out again)
     }
 
@@ -406,9 +523,16 @@ export default defineWidget({
       const deg = formatNumber((holonomy * 180) / Math.PI, 1, '') + '°';
       if (holonomyValue.textContent !== deg) holonomyValue.textContent = deg;
       seamWrap.hidden = !st.closed || frame === 'frenet';
+      if (threeNote) threeNote.hidden = frame !== 'three';
       const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
       if (warning.textContent !== note) warning.textContent = note;
     });
+
+    const rollPlot = new GestureThrottle(() => drawRoll(swept));
+    /** The roll plot: its keys and the applied roll φ(s) at the plot's samples (degrees over s/L in %). */
+    function drawRoll(st: RibbonState): void {
+      rollEditor?.draw(st.roll, rolls, arc, length, N, PLOT_N);
+    }
 
     /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
     function ride(st: RibbonState): void {
@@ -422,6 +546,7 @@ export default defineWidget({
       cursorValues[1] = intTau[plotIndex(k)] + angleOffset;
       anglePlot.setCursor(st.s * length, cursorValues);
       param.sync(st.s);
+      if (st.bank) rollEditor?.setCursor(st.s);
       if (i < 0) return;
       const o = 3 * i;
       const tl = Math.sqrt(d1[o] * d1[o] + d1[o + 1] * d1[o + 1] + d1[o + 2] * d1[o + 2]);
@@ -451,11 +576,14 @@ export default defineWidget({
         editor.sync();
         computeCurve();
       }
-      if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones) sweep(st);
+      if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones || prev.bank !== st.bank || prev.roll !== st.roll) sweep(st, !prev || prev.bank !== st.bank || prev.roll !== st.roll);
+      rollHost.hidden = !st.bank;
+      if (rollEditor) rollEditor.note.hidden = !st.bank;
       ride(st);
       frameChoice.set(st.frame as FrameId);
       shapeChoice.set(st.shape as 'ribbon' | 'tube');
       seamBox.set(st.seam);
+      bankBox.set(st.bank);
       clonesField.set(st.clones);
       view.invalidate();
     }
@@ -470,7 +598,15 @@ export default defineWidget({
     const triple = (b: Float64Array, i: number) => [b[3 * i], b[3 * i + 1], b[3 * i + 2]].map((x) => Math.round(x * 1e6) / 1e6);
     return {
       getState: () => store.state,
-      setState: (patch) => store.set(editor.acceptPatch(patch)),
+      setState: (patch) => {
+        // Roll keys set directly (not through the URL codec) are checked the same way.
+        const problem = patch.roll && rollProblem(patch.roll);
+        if (problem) {
+          ctx.notify([problem]);
+          patch = { ...patch, roll: store.state.roll };
+        }
+        store.set(editor.acceptPatch(patch));
+      },
       actions: {
         ...param.actions,
         resetView: () => view.resetView(),
@@ -493,6 +629,13 @@ export default defineWidget({
           holonomyDeg: (holonomy * 180) / Math.PI,
           seamGapDeg: !store.state.closed ? null : (Math.acos(Math.min(1, Math.max(-1, chosen[0] * chosen[3 * N - 3] + chosen[1] * chosen[3 * N - 2] + chosen[2] * chosen[3 * N - 1]))) * 180) / Math.PI,
           normalsAt: PROBE_AT.map((i) => ({ i, V: triple(chosen, i) })),
+          bank: store.state.bank,
+          // At the same samples: the frame before banking U, the Frenet normal N, the unit tangent T, the roll (°).
+          at: PROBE_AT.map((i) => ({ U: triple(unbanked, i), N: triple(frenetN, i), T: triple(d1, i), deg: store.state.bank ? rolls[i] / DEG : 0 })),
+          // What three's computeFrenetFrames was given (our samples and their tangents), when it is shown.
+          threeInput: store.state.frame === 'three' ? { closed: threeClosed, points: Array.from(pos), tangents: Array.from(d1) } : null,
+          // Both load on first use: a test waits for them.
+          ready: (!store.state.bank || rollEditor !== null) && (store.state.frame !== 'three' || threeFrames !== null),
           flips,
           angleMinusIntegral: worst,
           tauMax,

@@ -3,7 +3,7 @@ import { defineStrings } from '../../ui/i18n';
 export const STRINGS = defineStrings({
   en: {
     title: 'Parallel-transport ribbon and torsion',
-    summary: 'A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame; the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve.',
+    summary: 'A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame (or three.js’s); the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve, banking.',
     intro:
       'A frame gives every point of the curve an orientation: the tangent $\\hat{\\mathbf{T}}$ and a normal $\\vec{\\mathbf{V}} \\perp \\hat{\\mathbf{T}}$. The Frenet normal $\\hat{\\mathbf{N}}$ turns about $\\hat{\\mathbf{T}}$ as fast as the torsion $\\tau$ says, flips at an inflection and does not exist on a straight piece; a parallel-transported normal (Hanson and Ma 1995 — the slide\'s “Hansen et al.”) turns only as much as the tangent forces it to, so the angle from $\\vec{\\mathbf{V}}$ to $\\hat{\\mathbf{N}}$ is $\\int \\tau\\, ds$. Sweep a ribbon with either frame, ride the curve as a camera, or clone objects along it.',
     description:
@@ -43,10 +43,12 @@ export const STRINGS = defineStrings({
     reset: 'Reset',
     resetLabel: 'Reset the widget to its starting curve and frame',
     clonesTex: '\\text{planes:}',
+    three: 'three.js computeFrenetFrames',
+    bank: 'Bank by $\\varphi(s)$',
   },
   pl: {
     title: 'Wstęga transportu równoległego i skręcenie',
-    summary: 'Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu; krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej.',
+    summary: 'Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu (lub z three.js); krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej, przechył.',
     intro:
       'Ramka nadaje każdemu punktowi krzywej orientację: styczną $\\hat{\\mathbf{T}}$ i normalną $\\vec{\\mathbf{V}} \\perp \\hat{\\mathbf{T}}$. Normalna Freneta $\\hat{\\mathbf{N}}$ obraca się wokół $\\hat{\\mathbf{T}}$ tak szybko, jak mówi skręcenie $\\tau$, odwraca się w punkcie przegięcia i nie istnieje na odcinku prostym; normalna przeniesiona równolegle (Hanson i Ma 1995 — na slajdzie „Hansen et al.”) obraca się tylko tyle, ile wymusza styczna, więc kąt od $\\vec{\\mathbf{V}}$ do $\\hat{\\mathbf{N}}$ wynosi $\\int \\tau\\, ds$. Poprowadź wstęgę jedną z ramek, jedź po krzywej jak kamera albo rozmieść wzdłuż niej kopie obiektu.',
     description:
@@ -86,5 +88,7 @@ export const STRINGS = defineStrings({
     reset: 'Resetuj',
     resetLabel: 'Przywróć początkową krzywą i ramkę',
     clonesTex: '\\text{samoloty:}',
+    three: 'three.js computeFrenetFrames',
+    bank: 'Przechył $\\varphi(s)$',
   },
 });
