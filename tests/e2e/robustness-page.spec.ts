@@ -138,10 +138,10 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
   const keys = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Shift+ArrowRight', 'Alt+ArrowUp', 'n', 'p', ',', ';', 'k', 'Home', 'End', 'Delete', 'Insert'];
   let done = 0;
   // What is on screen in a widget's frame, found in one round trip to the page (locators would take
-  // several per interaction): centres of visible on-screen elements matching `selector`.
-  const onScreen = (id: string, selector: string) =>
+  // several per interaction): centres of visible elements matching `selector`, on screen unless `anywhere`.
+  const onScreen = (id: string, selector: string, anywhere = false) =>
     page.evaluate(
-      ({ wid, sel }) => {
+      ({ wid, sel, anywhere }) => {
         const frame = document.querySelector(`[data-widget="${wid}"]`);
         if (!frame) return [];
         const out: Array<{ x: number; y: number; i: number }> = [];
@@ -150,12 +150,12 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
           if (b.width === 0 || b.height === 0 || el.closest('[hidden]') || getComputedStyle(el).visibility === 'hidden') return;
           const x = b.left + b.width / 2;
           const y = b.top + b.height / 2;
-          if (y < 0 || y > innerHeight || x < 0 || x > innerWidth) return;
+          if (!anywhere && (y < 0 || y > innerHeight || x < 0 || x > innerWidth)) return;
           out.push({ x, y, i });
         });
         return out;
       },
-      { wid: id, sel: selector },
+      { wid: id, sel: selector, anywhere },
     );
   // Picks that find nothing to do (no handle on screen, a hidden control) do not count.
   for (let i = 0; done < SOAK && i < SOAK * 4; i++) {
@@ -177,7 +177,8 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
     } else if (kind < 0.75) {
       // Keys on a focused handle or control of the widget.
       const selector = '[data-handle], .ib-widget-body input, .ib-widget-body button, .ib-widget-body select';
-      const focusables = await onScreen(id, selector);
+      // Focusing scrolls the target into view, so it may be anywhere on the page.
+      const focusables = await onScreen(id, selector, true);
       if (focusables.length === 0) continue;
       const { i: index } = focusables[Math.floor(random() * focusables.length)];
       await page.evaluate(({ wid, sel, index }) => document.querySelectorAll<HTMLElement>(`[data-widget="${wid}"] :is(${sel})`)[index]?.focus(), { wid: id, sel: selector, index });
