@@ -283,16 +283,18 @@ describe('sampling every frame', () => {
 
 describe('a track as text (the URL form)', () => {
   const limits = { maxKeys: 20, maxFrame: 7200, min: -1000, max: 1000 };
+  // Rounded to the text's 3 decimals; + 0 makes −0 (e.g. −0.0004 rounded) the 0 that the text reads back.
+  const r3 = (x: number) => Number(x.toFixed(3)) + 0;
   const withParams = (k: Keyframe<number>, a: number, b: number): Keyframe<number> =>
     k.interpolation === 'tcb'
-      ? { ...k, tension: Number((a / 10).toFixed(3)), continuity: 0, bias: Number((b / 10).toFixed(3)) }
+      ? { ...k, tension: r3(a / 10), continuity: 0, bias: r3(b / 10) }
       : k.interpolation === 'hermite'
-        ? { ...k, tangentIn: Number(a.toFixed(3)), tangentOut: Number(b.toFixed(3)) }
+        ? { ...k, tangentIn: r3(a), tangentOut: r3(b) }
         : k.interpolation === 'bezier'
-          ? { ...k, handleIn: { frames: -3, value: Number(a.toFixed(3)) }, handleOut: { frames: 4, value: Number(b.toFixed(3)) } }
+          ? { ...k, handleIn: { frames: -3, value: r3(a) }, handleOut: { frames: 4, value: r3(b) } }
           : k;
   prop([keysArb(anyMode, 1, 8), uniform(-9, 9), uniform(-9, 9)])('reads back what it writes', (keys, a, b) => {
-    const t = track(keys.map((k) => withParams({ ...k, value: Number(k.value.toFixed(3)) }, a, b)));
+    const t = track(keys.map((k) => withParams({ ...k, value: r3(k.value) }, a, b)));
     const text = formatTrack(t);
     const back = parseTrack(text, limits);
     expect('track' in back && back.track).toEqual(t);
