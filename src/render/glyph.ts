@@ -54,7 +54,9 @@ export class OrientedGlyph {
   }
 
   set visible(v: boolean) {
+    if (v === this.group.visible) return;
     this.group.visible = v;
+    this.view.invalidate();
   }
 
   dispose(): void {

@@ -9,13 +9,20 @@ import type { View } from './view';
 export class GroundGrid {
   readonly object: GridHelper;
 
-  constructor(view: View, theme: Theme, size = 10, step = 1) {
+  constructor(
+    private readonly view: View,
+    theme: Theme,
+    size = 10,
+    step = 1,
+  ) {
     this.object = new GridHelper(size, Math.round(size / step), theme.axis, theme.gridMajor);
     this.object.renderOrder = -10;
     view.scene.add(view.scope.object(this.object));
   }
 
   set visible(v: boolean) {
+    if (v === this.object.visible) return;
     this.object.visible = v;
+    this.view.invalidate();
   }
 }

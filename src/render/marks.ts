@@ -85,7 +85,9 @@ export class Disc {
   }
 
   set visible(v: boolean) {
+    if (v === this.group.visible) return;
     this.group.visible = v;
+    this.view.invalidate();
   }
 
   dispose(): void {

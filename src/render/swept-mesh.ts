@@ -92,6 +92,7 @@ export class SweptMesh {
   set visible(v: boolean) {
     this.shown = v;
     for (const m of this.meshes) m.visible = v;
+    this.view.invalidate();
   }
 
   dispose(): void {

@@ -8,6 +8,16 @@ import { DISPOSED_BY_OWNER } from './scope';
 /** Beyond this a coordinate cannot be drawn usefully (Float32 positions; the shader's precision). */
 const DRAWABLE = 1e30;
 
+/** Segment (start xyz, end xyz) at out[o…] from the points at src[a…] and src[b…] (`dim` 2 or 3; z = 0 in 2D). */
+function writeSegment(out: Float32Array, o: number, src: ArrayLike<number>, a: number, b: number, dim: 2 | 3): void {
+  out[o] = src[a];
+  out[o + 1] = src[a + 1];
+  out[o + 2] = dim === 3 ? src[a + 2] : 0;
+  out[o + 3] = src[b];
+  out[o + 4] = src[b + 1];
+  out[o + 5] = dim === 3 ? src[b + 2] : 0;
+}
+
 /**
  * Write the segments of a polyline (`count` points, `dim` 2 or 3 per point in `src`) into `out` as
  * (start xyz, end xyz) sextuples, leaving out every segment that touches an undrawable point — a
@@ -23,12 +33,7 @@ export function writeSegmentsSkippingGaps(out: Float32Array, src: ArrayLike<numb
     if (ok && prevOk) {
       const p = a - dim;
       const o = written * 6;
-      out[o] = src[p];
-      out[o + 1] = src[p + 1];
-      out[o + 2] = dim === 3 ? src[p + 2] : 0;
-      out[o + 3] = src[a];
-      out[o + 4] = src[a + 1];
-      out[o + 5] = dim === 3 ? src[a + 2] : 0;
+      writeSegment(out, o, src, p, a, dim);
       written++;
     }
     prevOk = ok;
@@ -150,12 +155,7 @@ export class ThickLine {
       const a = i * dim;
       const b = a + dim;
       const o = i * 6;
-      seg[o] = src[a];
-      seg[o + 1] = src[a + 1];
-      seg[o + 2] = dim === 3 ? src[a + 2] : 0;
-      seg[o + 3] = src[b];
-      seg[o + 4] = src[b + 1];
-      seg[o + 5] = dim === 3 ? src[b + 2] : 0;
+      writeSegment(seg, o, src, a, b, dim);
     }
     this.geometry.instanceCount = Math.max(n - 1, 0);
     this.upload(Math.max(n - 1, 0));
@@ -190,12 +190,7 @@ export class ThickLine {
       for (let i = 0; i + 1 < m; i++) {
         const a = (line * m + i) * dim;
         const b = a + dim;
-        seg[o] = src[a];
-        seg[o + 1] = src[a + 1];
-        seg[o + 2] = dim === 3 ? src[a + 2] : 0;
-        seg[o + 3] = src[b];
-        seg[o + 4] = src[b + 1];
-        seg[o + 5] = dim === 3 ? src[b + 2] : 0;
+        writeSegment(seg, o, src, a, b, dim);
         o += 6;
       }
     }
@@ -258,12 +253,7 @@ export function writeSegmentPairs(out: Float32Array, src: ArrayLike<number>, cou
     const a = 2 * i * dim;
     const b = a + dim;
     const o = i * 6;
-    out[o] = src[a];
-    out[o + 1] = src[a + 1];
-    out[o + 2] = dim === 3 ? src[a + 2] : 0;
-    out[o + 3] = src[b];
-    out[o + 4] = src[b + 1];
-    out[o + 5] = dim === 3 ? src[b + 2] : 0;
+    writeSegment(out, o, src, a, b, dim);
   }
   return out;
 }
