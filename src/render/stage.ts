@@ -27,6 +27,8 @@ export class Stage {
   readonly unavailableReason: string | null;
   private readonly views = new Set<View>();
   private frameRequested = false;
+  /** The view whose beforeRender is running: what it invalidates is drawn in this same frame. */
+  private preparing: View | null = null;
   private contextLost = false;
   private frameCount = 0;
   /** Shader programs held for the page's lifetime (see keepPrograms). */
@@ -183,6 +185,8 @@ export class Stage {
    * drag in one view of a widget with four then draws one, not four.
    */
   requestRender(view?: View): void {
+    // A part laying itself out for the frame being drawn (an arrow head sized to the zoom) needs no next frame.
+    if (view && view === this.preparing) return;
     if (view) this.dirty.add(view);
     else this.fullFrame = true;
     if (this.paused || this.frameRequested || !this.renderer) return;
@@ -234,8 +238,10 @@ export class Stage {
       const bottom = rect.top + rect.height;
       if (bottom < 0 || rect.top > height || rect.left + rect.width < 0 || rect.left > width) continue;
       try {
+        this.preparing = view;
         view.layout(rect);
         view.beforeRender();
+        this.preparing = null;
         // three's viewport/scissor take CSS px with a bottom-left origin and apply the pixel ratio themselves.
         const x = rect.left;
         const y = height - bottom;
@@ -245,6 +251,7 @@ export class Stage {
         renderer.clear(true, true, false);
         renderer.render(view.scene, view.camera);
       } catch (err) {
+        this.preparing = null;
         // One widget's failure must not stop the others: this view is no longer drawn, and its widget's
         // frame is told (the app shows the failure there; see WIDGET_ERROR_EVENT).
         this.views.delete(view);
