@@ -162,6 +162,11 @@ export function numberField(scope: Scope, host: HTMLElement, o: NumberFieldOptio
   };
 }
 
+/** Show or hide an element, touching the DOM only on a change (a `hidden` set again still invalidates style). */
+export function setHidden(el: HTMLElement, hidden: boolean): void {
+  if (el.hidden !== hidden) el.hidden = hidden;
+}
+
 /** Append text where $…$ spans are typeset as TeX (no HTML parsing). */
 export function appendRichText(host: HTMLElement, text: string): void {
   const parts = text.split('$');

@@ -262,7 +262,11 @@ export class CurveEditor3D {
     this.polygon.setPoints(this.polygonBuffer, st.closed ? n + 1 : n, 3);
     this.closedBox?.set(st.closed);
     const preset = presetOf(st.points, st.closed);
-    for (const [id, b] of this.presetButtons) b.setAttribute('aria-pressed', String(id === preset));
+    // Written only when it changes: an attribute set to its own value still invalidates style (per move).
+    for (const [id, b] of this.presetButtons) {
+      const pressed = String(id === preset);
+      if (b.getAttribute('aria-pressed') !== pressed) b.setAttribute('aria-pressed', pressed);
+    }
     this.view.invalidate();
   }
 }
