@@ -55,7 +55,9 @@ export class ConvexFill {
     geometry.setAttribute('position', new BufferAttribute(this.positions, 3));
     geometry.setDrawRange(0, 0);
     const [rgb, alpha] = splitAlpha(color);
-    this.mesh = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(rgb), transparent: alpha < 1, opacity: alpha, depthTest: false, depthWrite: false, side: DoubleSide }));
+    // forceSinglePass: three draws a transparent double-sided material in two passes, flagging it for a new
+    // program each time (a shader-parameter pass per object per frame); a flat shape needs one.
+    this.mesh = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(rgb), transparent: alpha < 1, opacity: alpha, depthTest: false, depthWrite: false, side: DoubleSide, forceSinglePass: true }));
     this.mesh.frustumCulled = false;
     this.mesh.renderOrder = renderOrder;
     view.scene.add(this.mesh);

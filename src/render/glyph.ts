@@ -32,10 +32,12 @@ export class OrientedGlyph {
     DART.forEach(([x, y], i) => (i === 0 ? shape.moveTo(x, y) : shape.lineTo(x, y)));
     shape.closePath();
     const geometry = new ShapeGeometry(shape);
-    const halo = new Mesh(geometry, new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true, side: DoubleSide }));
+    // forceSinglePass: three draws a transparent double-sided material in two passes, flagging it for a new
+    // program each time (a shader-parameter pass per object per frame); a flat shape needs one.
+    const halo = new Mesh(geometry, new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true, side: DoubleSide, forceSinglePass: true }));
     halo.scale.setScalar(1.25);
     halo.position.x = -0.04;
-    const body = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(color), depthTest: false, transparent: true, side: DoubleSide }));
+    const body = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(color), depthTest: false, transparent: true, side: DoubleSide, forceSinglePass: true }));
     halo.renderOrder = 24;
     body.renderOrder = 25;
     this.group.add(halo, body);

@@ -46,7 +46,9 @@ export class Piece2D {
     shape.moveTo(outlinePts[0], outlinePts[1]);
     for (let i = 2; i < outlinePts.length; i += 2) shape.lineTo(outlinePts[i], outlinePts[i + 1]);
     const geometry = view.scope.gpu(new ShapeGeometry(shape));
-    this.material = view.scope.gpu(new MeshBasicMaterial({ color: options.fill ?? '#000000', transparent: true, opacity: options.opacity ?? 1, side: DoubleSide, depthTest: false }));
+    // forceSinglePass: three draws a transparent double-sided material in two passes, flagging it for a new
+    // program each time (a shader-parameter pass per object per frame); a flat shape needs one.
+    this.material = view.scope.gpu(new MeshBasicMaterial({ color: options.fill ?? '#000000', transparent: true, opacity: options.opacity ?? 1, side: DoubleSide, depthTest: false, forceSinglePass: true }));
     const mesh = new Mesh(geometry, this.material);
     mesh.renderOrder = options.renderOrder ?? 1;
     mesh.visible = options.fill !== null;

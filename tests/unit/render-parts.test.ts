@@ -89,3 +89,58 @@ describe('ThickLine gaps', () => {
     expect(Array.from(out)).toEqual([0, 0, 1, 1, 1, 2, 1, 1, 2, 2, 2, 3]);
   });
 });
+
+describe('layOutArrow (Arrow and ArrowSet draw with it)', () => {
+  it('puts the head at the tip, sized min(size, 0.6·length), and stops the shaft inside it (2D)', async () => {
+    const { Vector3 } = await import('three');
+    const { layOutArrow } = await import('../../src/render/marks');
+    const head = new Float32Array(18).fill(7);
+    const shaft = new Float32Array(12).fill(7);
+    // A 3-4-5 arrow from (1, 1): unit direction (0.6, 0.8); head 0.5 long (size), half-width 0.45·0.5.
+    expect(layOutArrow(new Vector3(0, 0, 1), new Vector3(1, 1, 0), new Vector3(4, 5, 0), 0.5, head, 9, shaft, 6)).toBe(true);
+    expect(Array.from(head.subarray(0, 9))).toEqual(Array(9).fill(7)); // writes at the offsets only
+    const base = [4 - 0.6 * 0.5, 5 - 0.8 * 0.5];
+    const side = [-0.8 * 0.225, 0.6 * 0.225]; // facing × axis = z × (0.6, 0.8)
+    expect([head[9], head[10], head[11]]).toBeVec([4, 5, 0], 1e-6);
+    expect([head[12], head[13], head[14]]).toBeVec([base[0] + side[0], base[1] + side[1], 0], 1e-6);
+    expect([head[15], head[16], head[17]]).toBeVec([base[0] - side[0], base[1] - side[1], 0], 1e-6);
+    expect(Array.from(shaft.subarray(6))).toBeVec([1, 1, 0, 4 - 0.6 * 0.4, 5 - 0.8 * 0.4, 0], 1e-6);
+    // A short arrow: the head is 60 % of it.
+    layOutArrow(new Vector3(0, 0, 1), new Vector3(0, 0, 0), new Vector3(0.5, 0, 0), 10, head, 0, shaft, 0);
+    expect([head[3], head[6]]).toBeVec([0.2, 0.2], 1e-6);
+  });
+
+  it('projects onto the plane facing the viewer and refuses an arrow pointing at it', async () => {
+    const { Vector3 } = await import('three');
+    const { layOutArrow } = await import('../../src/render/marks');
+    const head = new Float32Array(9);
+    const shaft = new Float32Array(6);
+    // Seen along −z: the z part of (0, 2, 5) is dropped, the head lies in z = tip.z's plane (side ẑ × ŷ = −x̂).
+    expect(layOutArrow(new Vector3(0, 0, 1), new Vector3(0, 0, 0), new Vector3(0, 2, 5), 0.4, head, 0, shaft, 0)).toBe(true);
+    expect([head[3], head[4], head[5]]).toBeVec([-0.18, 1.6, 5], 1e-6);
+    shaft.fill(3);
+    expect(layOutArrow(new Vector3(0, 0, 1), new Vector3(0, 0, 0), new Vector3(0, 0, 3), 0.4, head, 0, shaft, 0)).toBe(false);
+    expect(Array.from(shaft)).toEqual([3, 3, 3, 3, 3, 3]);
+  });
+});
+
+describe('materials in src/', () => {
+  it('a transparent double-sided material is drawn in one pass (forceSinglePass), not re-programmed twice per frame', async () => {
+    const { readdirSync, readFileSync } = await import('node:fs');
+    const { join } = await import('node:path');
+    const files = (readdirSync('src', { recursive: true }) as string[]).filter((f) => f.endsWith('.ts')).map((f) => join('src', f));
+    const offenders: string[] = [];
+    let seen = 0;
+    for (const file of files) {
+      const text = readFileSync(file, 'utf8');
+      for (const m of text.matchAll(/new Mesh\w*Material\(\{[^}]*\}/g)) {
+        const literal = m[0];
+        if (!/side: DoubleSide/.test(literal) || !/transparent/.test(literal)) continue;
+        seen++;
+        if (!/forceSinglePass: true/.test(literal)) offenders.push(`${file}: ${literal}`);
+      }
+    }
+    expect(seen).toBeGreaterThanOrEqual(4); // fill, piece2d, glyph ×2: the scan still finds them
+    expect(offenders).toEqual([]);
+  });
+});
