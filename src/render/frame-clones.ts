@@ -40,9 +40,10 @@ export class FrameClones {
     view.scope.add(this);
   }
 
-  /** Draw the same clones in another view too. */
+  /** Draw the same clones in another view too (its own material: see SweptMesh.showIn). */
   showIn(view: View): void {
-    const mesh = new InstancedMesh(this.geometry, this.material, this.capacity);
+    const material = this.meshes.length === 0 ? this.material : this.material.clone();
+    const mesh = new InstancedMesh(this.geometry, material, this.capacity);
     mesh.count = 0;
     mesh.frustumCulled = false;
     view.scene.add(mesh);
@@ -100,6 +101,7 @@ export class FrameClones {
     for (const m of this.meshes) {
       m.removeFromParent();
       m.dispose();
+      if (m.material !== this.material) (m.material as MeshLambertMaterial).dispose();
     }
     this.geometry.dispose();
     this.material.dispose();

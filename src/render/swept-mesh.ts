@@ -29,6 +29,8 @@ export class SweptMesh {
   private readonly front: MeshLambertMaterial;
   private readonly back: MeshLambertMaterial;
   private readonly meshes: Mesh[] = [];
+  /** The materials of the views after the first (see showIn). */
+  private readonly clones: MeshLambertMaterial[] = [];
   private readonly attributes: BufferAttribute[];
   private shown = true;
   private disposed = false;
@@ -62,9 +64,15 @@ export class SweptMesh {
     view.scope.add(this);
   }
 
-  /** Also draw this surface in another view's scene (shares geometry and materials; removed on dispose). */
+  /**
+   * Also draw this surface in another view's scene (shares the geometry; removed on dispose). Each view
+   * gets its own materials: a lit material shared by two scenes (two light set-ups) has three rebuild its
+   * shader parameters at every switch, twice a frame.
+   */
   showIn(view: View): void {
-    for (const material of [this.front, this.back]) {
+    const own = this.meshes.length === 0 ? [this.front, this.back] : [this.front.clone(), this.back.clone()];
+    if (this.meshes.length > 0) this.clones.push(...own);
+    for (const material of own) {
       const mesh = new Mesh(this.geometry, material);
       mesh.frustumCulled = false; // the bounds change with every drag
       mesh.visible = this.shown;
@@ -102,5 +110,6 @@ export class SweptMesh {
     this.geometry.dispose();
     this.front.dispose();
     this.back.dispose();
+    for (const m of this.clones) m.dispose();
   }
 }
