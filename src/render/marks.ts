@@ -158,41 +158,12 @@ export class Arrow {
     // Rewrite the buffers only when the arrow moved or the zoom changed (2D), not on every frame.
     if (v.kind === '2d' && size === this.laidOutSize) return;
     this.laidOutSize = size;
-    // The arrow's direction projected onto the plane facing the camera (in 2D that is the xy plane).
-    const facing = v.kind === '2d' ? FACING.set(0, 0, 1) : v.camera.getWorldDirection(FACING).negate();
-    const axis = AXIS.subVectors(this.tip, this.tail);
-    axis.addScaledVector(facing, -axis.dot(facing));
-    const len = axis.length();
-    const visible = this.shown && len > 1e-9 * Math.max(1, size);
+    const visible = this.shown && layOutArrow(facingOf(v), this.tail, this.tip, size, this.headPositions, 0, SHAFT, 0);
     this.head.visible = visible;
     this.shaft.visible = visible;
     if (!visible) return;
-    axis.multiplyScalar(1 / len);
-    const side = SIDE.crossVectors(facing, axis);
-    // Head length is at most 60% of the arrow, so short vectors still read as arrows.
-    const h = Math.min(size, len * 0.6);
-    const w = h * 0.45;
-    const base = BASE.copy(this.tip).addScaledVector(axis, -h);
-    const p = this.headPositions;
-    p[0] = this.tip.x;
-    p[1] = this.tip.y;
-    p[2] = this.tip.z;
-    p[3] = base.x + side.x * w;
-    p[4] = base.y + side.y * w;
-    p[5] = base.z + side.z * w;
-    p[6] = base.x - side.x * w;
-    p[7] = base.y - side.y * w;
-    p[8] = base.z - side.z * w;
     (this.head.geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
-    // The shaft stops inside the head so its square end does not poke out of the point.
-    SHAFT_END.copy(this.tip).addScaledVector(axis, -h * 0.8);
-    SHAFT_TAIL[0] = this.tail.x;
-    SHAFT_TAIL[1] = this.tail.y;
-    SHAFT_TAIL[2] = this.tail.z;
-    SHAFT_TIP[0] = SHAFT_END.x;
-    SHAFT_TIP[1] = SHAFT_END.y;
-    SHAFT_TIP[2] = SHAFT_END.z;
-    this.shaft.setSegment(SHAFT_TAIL, SHAFT_TIP);
+    this.shaft.setSegments(SHAFT, 1, 3);
   }
 
   dispose(): void {
@@ -210,6 +181,169 @@ const FACING = new Vector3();
 const AXIS = new Vector3();
 const SIDE = new Vector3();
 const BASE = new Vector3();
-const SHAFT_END = new Vector3();
-const SHAFT_TAIL = [0, 0, 0];
-const SHAFT_TIP = [0, 0, 0];
+const SHAFT = new Float32Array(6);
+const TAIL = new Vector3();
+const TIP = new Vector3();
+
+/** The direction towards the viewer: the plane an arrow head lies in faces it (+z in a 2D view). */
+function facingOf(v: View): Vector3 {
+  return v.kind === '2d' ? FACING.set(0, 0, 1) : v.camera.getWorldDirection(FACING).negate();
+}
+
+/**
+ * One arrow's drawn geometry for a head `size` world units long: the head triangle (9 numbers at
+ * head[ho]: tip, then the two base corners) and the shaft's ends (6 at shaft[so]), the shaft stopping
+ * inside the head so its square end does not poke out of the point. The direction is the arrow's as seen
+ * (projected onto the plane facing the viewer); false, writing nothing, when it has none there.
+ */
+export function layOutArrow(
+  facing: Vector3,
+  tail: Vector3,
+  tip: Vector3,
+  size: number,
+  head: Float32Array,
+  ho: number,
+  shaft: Float32Array,
+  so: number,
+): boolean {
+  const axis = AXIS.subVectors(tip, tail);
+  axis.addScaledVector(facing, -axis.dot(facing));
+  const len = axis.length();
+  if (!(len > 1e-9 * Math.max(1, size))) return false;
+  axis.multiplyScalar(1 / len);
+  const side = SIDE.crossVectors(facing, axis);
+  // Head length is at most 60% of the arrow, so short vectors still read as arrows.
+  const h = Math.min(size, len * 0.6);
+  const w = h * 0.45;
+  const base = BASE.copy(tip).addScaledVector(axis, -h);
+  head[ho] = tip.x;
+  head[ho + 1] = tip.y;
+  head[ho + 2] = tip.z;
+  head[ho + 3] = base.x + side.x * w;
+  head[ho + 4] = base.y + side.y * w;
+  head[ho + 5] = base.z + side.z * w;
+  head[ho + 6] = base.x - side.x * w;
+  head[ho + 7] = base.y - side.y * w;
+  head[ho + 8] = base.z - side.z * w;
+  shaft[so] = tail.x;
+  shaft[so + 1] = tail.y;
+  shaft[so + 2] = tail.z;
+  shaft[so + 3] = tip.x - axis.x * h * 0.8;
+  shaft[so + 4] = tip.y - axis.y * h * 0.8;
+  shaft[so + 5] = tip.z - axis.z * h * 0.8;
+  return true;
+}
+
+/**
+ * Many arrows of one colour and width drawn as `Arrow`s are (the frames along a curve): one thick line
+ * holds every shaft and one mesh every head, so n arrows cost two draw calls instead of 2n. The first
+ * `count` arrows are drawn; `set` writes one in place. Laid out before a frame when something moved or
+ * (2D) the zoom changed, and every frame in 3D (the heads face the camera).
+ */
+export class ArrowSet {
+  private readonly shafts: ThickLine;
+  private readonly heads: Mesh<BufferGeometry, MeshBasicMaterial>;
+  private readonly headPositions: Float32Array;
+  private readonly shaftEnds: Float32Array;
+  /** Tail and tip of each arrow, xyz, one after the other. */
+  private readonly ends: Float64Array;
+  private readonly offRender: () => void;
+  private count = 0;
+  private shown = true;
+  private disposed = false;
+  private laidOutSize = NaN;
+
+  constructor(
+    private readonly view: View,
+    readonly capacity: number,
+    color: string,
+    width: number,
+    private readonly headPx = 13,
+  ) {
+    this.ends = new Float64Array(6 * capacity);
+    this.shaftEnds = new Float32Array(6 * capacity);
+    this.headPositions = new Float32Array(9 * capacity);
+    this.shafts = new ThickLine(view, 2 * capacity, { color, width, renderOrder: 5 });
+    this.shafts.setSegments(this.shaftEnds, 0, 3);
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new BufferAttribute(this.headPositions, 3));
+    geometry.setDrawRange(0, 0);
+    this.heads = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(color), depthTest: false, side: DoubleSide }));
+    this.heads.renderOrder = 6;
+    this.heads.frustumCulled = false;
+    view.scene.add(this.heads);
+    this.offRender = view.onBeforeRender((v) => this.layout(v));
+    view.scope.add(this);
+  }
+
+  /** Arrow i from tail to tip (2D or 3D points); no allocation. */
+  set(i: number, tail: ArrayLike<number>, tip: ArrayLike<number>): void {
+    if (!(i >= 0 && i < this.capacity)) throw new RangeError(`arrow ${i} is outside the set's ${this.capacity}`);
+    const e = this.ends;
+    const o = 6 * i;
+    e[o] = tail[0];
+    e[o + 1] = tail[1];
+    e[o + 2] = tail.length > 2 ? tail[2] : 0;
+    e[o + 3] = tip[0];
+    e[o + 4] = tip[1];
+    e[o + 5] = tip.length > 2 ? tip[2] : 0;
+    this.laidOutSize = NaN;
+    this.view.invalidate();
+  }
+
+  /** How many arrows are drawn (the first n set). */
+  setCount(n: number): void {
+    const c = Math.max(0, Math.min(Math.floor(n), this.capacity));
+    if (c === this.count) return;
+    this.count = c;
+    this.laidOutSize = NaN;
+    this.view.invalidate();
+  }
+
+  get drawn(): number {
+    return this.count;
+  }
+
+  set visible(v: boolean) {
+    if (v === this.shown) return;
+    this.shown = v;
+    this.laidOutSize = NaN;
+    this.view.invalidate();
+  }
+
+  private layout(v: View): void {
+    const size = this.headPx * v.worldPerPixelAt(TIP.set(0, 0, 0));
+    if (v.kind === '2d' && size === this.laidOutSize) return;
+    this.laidOutSize = size;
+    const facing = facingOf(v);
+    const e = this.ends;
+    // Arrows without a direction on screen are left out: the ones drawn are packed at the front.
+    let drawn = 0;
+    if (this.shown) {
+      for (let i = 0; i < this.count; i++) {
+        const o = 6 * i;
+        TAIL.set(e[o], e[o + 1], e[o + 2]);
+        TIP.set(e[o + 3], e[o + 4], e[o + 5]);
+        const s = v.kind === '2d' ? size : this.headPx * v.worldPerPixelAt(TIP);
+        if (layOutArrow(facing, TAIL, TIP, s, this.headPositions, 9 * drawn, this.shaftEnds, 6 * drawn)) drawn++;
+      }
+    }
+    this.shafts.setSegments(this.shaftEnds, drawn, 3);
+    this.heads.geometry.setDrawRange(0, 3 * drawn);
+    const position = this.heads.geometry.getAttribute('position') as BufferAttribute;
+    position.clearUpdateRanges();
+    position.addUpdateRange(0, 9 * drawn);
+    position.needsUpdate = true;
+    this.heads.visible = drawn > 0;
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.offRender();
+    this.shafts.dispose();
+    this.heads.removeFromParent();
+    this.heads.geometry.dispose();
+    this.heads.material.dispose();
+  }
+}

@@ -1,7 +1,8 @@
 import { frenetFrame, parallelTransportSteps, rotateAboutAxis, type TransportStep } from '../../core';
 import type { Scope } from '../../render/scope';
 import { GroundGrid } from '../../render/ground';
-import { Arrow, Disc } from '../../render/marks';
+import { Dots } from '../../render/dots';
+import { Arrow, ArrowSet } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
 import { button, numberField, setRichText } from '../../ui/controls';
@@ -177,9 +178,10 @@ export default defineWidget({
     // ---- Drawn parts (pools for up to MAX_N + 1 samples) ----------------------------------------------
     const curve = new ThickLine(view, CURVE_SAMPLES, { color: theme.curve, width: 2, opacity: 0.8, renderOrder: 1 });
     const curveBuf = new Float32Array(3 * CURVE_SAMPLES);
-    const dots = Array.from({ length: MAX_N + 1 }, () => new Disc(view, theme.curve, 3.5));
-    const tangentArrows = Array.from({ length: MAX_N + 1 }, () => new Arrow(view, theme.symbol.T, theme.auxWidth, 10));
-    const normalArrows = Array.from({ length: MAX_N + 1 }, () => new Arrow(view, theme.symbol.V, theme.auxWidth + 0.5, 11));
+    // The samples and their frames: instanced sets, so N = 40 costs the draw calls of N = 2 (a drag redraws them all).
+    const dots = new Dots(view, MAX_N + 1, { radius: 3.5, color: theme.curve, renderOrder: 20 });
+    const tangentArrows = new ArrowSet(view, MAX_N + 1, theme.symbol.T, theme.auxWidth, 10);
+    const normalArrows = new ArrowSet(view, MAX_N + 1, theme.symbol.V, theme.auxWidth + 0.5, 11);
     const bArrow = new Arrow(view, theme.symbol.B, theme.auxWidth + 1);
     const nextTangent = new Arrow(view, theme.symbol.ghost, theme.auxWidth, 10);
     const moving = new Arrow(view, theme.symbol.V, theme.auxWidth + 1.5, 13);
@@ -269,16 +271,15 @@ export default defineWidget({
       const part = stepPart(k, n);
       // How many normals are known: V⃗₀ … V⃗_done.
       const done = part.kind === 'input' ? 0 : part.kind === 'output' ? n : part.i + (part.kind === 'rotate' ? 1 : 0);
-      for (let m = 0; m <= MAX_N; m++) {
-        const shown = m <= n;
-        dots[m].visible = shown;
-        tangentArrows[m].visible = shown;
-        normalArrows[m].visible = shown && m <= done;
-        if (!shown) continue;
-        dots[m].setPosition(xs[m]);
-        tangentArrows[m].set(xs[m], at(xs[m], ts[m], T_LEN, tmp));
-        if (m <= done) normalArrows[m].set(xs[m], at(xs[m], normals[m], V_LEN, tmp));
+      for (let m = 0; m <= n; m++) {
+        dots.setPosition(m, xs[m]);
+        tangentArrows.set(m, xs[m], at(xs[m], ts[m], T_LEN, tmp));
+        if (m <= done) normalArrows.set(m, xs[m], at(xs[m], normals[m], V_LEN, tmp));
       }
+      dots.setCount(n + 1);
+      tangentArrows.setCount(n + 1);
+      normalArrows.setCount(done + 1);
+      view.invalidate();
       labels.V0.setPosition(tip0);
       const inLoop = part.kind === 'cross' || part.kind === 'angle' || part.kind === 'rotate';
       const step = inLoop ? steps[part.i] : null;
