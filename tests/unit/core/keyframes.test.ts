@@ -200,16 +200,26 @@ describe('Hermite and Bezier keys', () => {
         expect(x).toBeGreaterThanOrEqual(last - 1e-12);
         last = x;
       }
-      // The parameter of frame f by bisection on the curve's time (a second solver), then its value.
+      // The parameter of frame f by bisection on the curve's time (a second solver), then its value. Where
+      // time is nearly flat (a handle on its key: x′ = 0) the rounded x(s) equals f over a range of s, and
+      // y changes across it: the value must lie on the curve within the parameters of f ∓ 1e-12·span.
       const f = u * span;
-      let lo = 0;
-      let hi2 = 1;
-      for (let k = 0; k < 60; k++) {
-        const mid = (lo + hi2) / 2;
-        if (bezierPoint(ctrl, mid)[0] < f) lo = mid;
-        else hi2 = mid;
-      }
-      expect(sampleTrack(t, f)).toBeVec(bezierPoint(ctrl, (lo + hi2) / 2)[1], 1e-6);
+      const parameterOf = (frame: number) => {
+        let lo = 0;
+        let hi2 = 1;
+        for (let k = 0; k < 60; k++) {
+          const mid = (lo + hi2) / 2;
+          if (bezierPoint(ctrl, mid)[0] < frame) lo = mid;
+          else hi2 = mid;
+        }
+        return (lo + hi2) / 2;
+      };
+      const sA = parameterOf(f - 1e-12 * span);
+      const sB = parameterOf(f + 1e-12 * span);
+      const ys = [0, 0.25, 0.5, 0.75, 1].map((w) => bezierPoint(ctrl, sA + w * (sB - sA))[1]);
+      const got = sampleTrack(t, f);
+      expect(got).toBeGreaterThanOrEqual(Math.min(...ys) - 1e-6);
+      expect(got).toBeLessThanOrEqual(Math.max(...ys) + 1e-6);
     },
   );
 });
