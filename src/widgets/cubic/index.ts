@@ -15,6 +15,7 @@ import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
 import { button, choice, numberField, setRichText, type ChoiceControl, type NumberField } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { HandleLayer, type Handle } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
@@ -469,41 +470,8 @@ export default defineWidget({
           plotQy[k] = tmpQ[1];
         }
         curveLine.setPointsWithGaps(curveSamples, CURVE_SAMPLES, 2);
-        plot.setSeriesData(0, plotXs, plotQx, CURVE_SAMPLES);
-        plot.setSeriesData(1, plotXs, plotQy, CURVE_SAMPLES);
-        // The plot's y range follows the curve in nice steps (not on every move of a drag).
-        let lo = Infinity;
-        let hi = -Infinity;
-        for (let k = 0; k < CURVE_SAMPLES; k++) {
-          lo = Math.min(lo, plotQx[k], plotQy[k]);
-          hi = Math.max(hi, plotQx[k], plotQy[k]);
-        }
-        const step = niceStep(Math.max(hi - lo, 0.5) / 4);
-        const range = [Math.floor(lo / step - 0.5) * step, Math.ceil(hi / step + 0.5) * step] as const;
-        const key = `${range[0]},${range[1]}`;
-        if (key !== plotRange) {
-          plotRange = key;
-          plot.setDomain(null, range);
-        }
-        for (const u of UNKNOWNS) {
-          form.set(`${u}x`, st[u][0], 3);
-          form.set(`${u}y`, st[u][1], 3);
-        }
+        plotStale = true;
       }
-      // Coefficient fields: the pinned unknowns are read-only (the system determines them).
-      const pivots = factor && pins.length > 0 ? factor.pivots : null;
-      UNKNOWNS.forEach((u, r) => {
-        for (let axis = 0; axis < 2; axis++) {
-          const field = coeffFields[u][axis];
-          field.set(st[u][axis]);
-          const disabled = pivots !== null && pivots.includes(r);
-          if (field.input.disabled !== disabled) {
-            field.input.disabled = disabled;
-            field.input.setAttribute('aria-label', fill(disabled ? s.coefficientPinned : s.coefficientLabel, { name: u, axis: axis === 0 ? 'x' : 'y', power: POWERS[r] }));
-          }
-        }
-      });
-
       // The pins: handles, arrows, the system's numbers.
       pins.forEach((p, i) => {
         evalInto(tmpQ, st, p.t, false);
@@ -517,17 +485,6 @@ export default defineWidget({
           arrows[i].set(tmpQ, tip);
           arrows[i].visible = true;
         } else arrows[i].visible = false;
-        pinControls[i].kind.set(p.kind);
-        pinControls[i].t.set(p.t);
-        if (system) {
-          cubicConstraintRow(p.kind, p.t, row4);
-          for (let c = 0; c < 4; c++) {
-            const cell = system.a(i, c);
-            if (cell) system.formula.set(cell, row4[c], 3);
-          }
-          system.formula.set(system.b(i, 0), p.value[0], 3);
-          system.formula.set(system.b(i, 1), p.value[1], 3);
-        }
       });
       for (let i = pins.length; i < MAX_PINS; i++) {
         arrows[i].visible = false;
@@ -551,16 +508,74 @@ export default defineWidget({
       pinTangentButton.disabled = full;
       clearButton.disabled = pins.length === 0;
 
-      // Q(t) and the cursor.
+      // Q(t).
       evalInto(tmpQ, st, st.t, false);
       qDisc.setPosition(tmpQ);
       qLabel.setPosition(tmpQ);
+      param.sync(st.t);
+      view.invalidate();
+      panels.request();
+    }
+
+    // The side panels and the formulas (SVG and text: style, layout and paint) follow a drag every third
+    // move and once at its end; the curve view follows every move.
+    let plotStale = true;
+    const panels = new GestureThrottle(() => {
+      const st = store.state;
+      if (plotStale) {
+        plotStale = false;
+        plot.setSeriesData(0, plotXs, plotQx, CURVE_SAMPLES);
+        plot.setSeriesData(1, plotXs, plotQy, CURVE_SAMPLES);
+        // The plot's y range follows the curve in nice steps (not on every move of a drag).
+        let lo = Infinity;
+        let hi = -Infinity;
+        for (let k = 0; k < CURVE_SAMPLES; k++) {
+          lo = Math.min(lo, plotQx[k], plotQy[k]);
+          hi = Math.max(hi, plotQx[k], plotQy[k]);
+        }
+        const step = niceStep(Math.max(hi - lo, 0.5) / 4);
+        const range = [Math.floor(lo / step - 0.5) * step, Math.ceil(hi / step + 0.5) * step] as const;
+        const key = `${range[0]},${range[1]}`;
+        if (key !== plotRange) {
+          plotRange = key;
+          plot.setDomain(null, range);
+        }
+      }
+      for (const u of UNKNOWNS) {
+        form.set(`${u}x`, st[u][0], 3);
+        form.set(`${u}y`, st[u][1], 3);
+      }
+      // Coefficient fields: the pinned unknowns are read-only (the system determines them).
+      const pivots = factor && pins.length > 0 ? factor.pivots : null;
+      UNKNOWNS.forEach((u, r) => {
+        for (let axis = 0; axis < 2; axis++) {
+          const field = coeffFields[u][axis];
+          field.set(st[u][axis]);
+          const disabled = pivots !== null && pivots.includes(r);
+          if (field.input.disabled !== disabled) {
+            field.input.disabled = disabled;
+            field.input.setAttribute('aria-label', fill(disabled ? s.coefficientPinned : s.coefficientLabel, { name: u, axis: axis === 0 ? 'x' : 'y', power: POWERS[r] }));
+          }
+        }
+      });
+      // The pins' rows and the system's numbers.
+      pins.forEach((p, i) => {
+        pinControls[i].kind.set(p.kind);
+        pinControls[i].t.set(p.t);
+        if (!system) return;
+        cubicConstraintRow(p.kind, p.t, row4);
+        for (let c = 0; c < 4; c++) {
+          const cell = system.a(i, c);
+          if (cell) system.formula.set(cell, row4[c], 3);
+        }
+        system.formula.set(system.b(i, 0), p.value[0], 3);
+        system.formula.set(system.b(i, 1), p.value[1], 3);
+      });
+      evalInto(tmpQ, st, st.t, false);
       cursorValues[0] = tmpQ[0];
       cursorValues[1] = tmpQ[1];
       plot.setCursor(st.t, cursorValues);
-      param.sync(st.t);
-      view.invalidate();
-    }
+    });
     let prevPins: Pin[] = [];
     function syncControls(): void {
       update(store.state, store.state);

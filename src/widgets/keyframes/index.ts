@@ -22,6 +22,7 @@ import { Grid2D } from '../../render/grid';
 import { Piece2D } from '../../render/piece2d';
 import { View } from '../../render/view';
 import { button, checkbox, numberField, setRichText, type NumberField } from '../../ui/controls';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { GraphEditor, type GraphChannel, type GraphKey } from '../../ui/graph-editor';
 import { fill, pick } from '../../ui/i18n';
 import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
@@ -187,6 +188,15 @@ export default defineWidget({
         }
       }
       for (const c of which) sampleTrackInto(samples[c], st[c], n);
+      pathState = st;
+      path.request();
+    }
+
+    // The hand's path poses the arm at every frame (1800 by default): under a drag it follows every third
+    // move and the end, while the arm at the current frame and the graph follow every move.
+    let pathState: KeyframesState = initial;
+    const path = new GestureThrottle(() => {
+      const n = frames;
       for (let f = 0; f < n; f++) {
         pose(samples.sx[f], samples.sy[f], samples.alpha[f], samples.beta[f]);
         applyToPointInto(hand, A, HAND);
@@ -195,11 +205,11 @@ export default defineWidget({
         pathDots.setXYZ(f, hand[0], hand[1], 0);
       }
       pathDots.setCount(n);
-      const kf = keyFrames(CHANNELS.map((c) => st[c]));
+      const kf = keyFrames(CHANNELS.map((c) => pathState[c]));
       keyDots.setCount(kf.length);
       kf.forEach((f, i) => keyDots.setXYZ(i, handPath[2 * f], handPath[2 * f + 1], 0));
       view.invalidate();
-    }
+    });
 
     function drawPose(st: KeyframesState): void {
       const f = st.frame;

@@ -21,7 +21,7 @@ import { addStudioLights } from '../../render/parts';
 import { SweptMesh } from '../../render/swept-mesh';
 import { View } from '../../render/view';
 import { ColorLegend } from '../../ui/color-legend';
-import { appendRichText, button, checkbox, choice, numberField } from '../../ui/controls';
+import { appendRichText, button, checkbox, choice, numberField, setHidden } from '../../ui/controls';
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
 import { HandleLayer } from '../../ui/handles';
 import { GestureThrottle } from '../../ui/gesture-throttle';
@@ -516,14 +516,15 @@ export default defineWidget({
       const st = swept;
       const frame = st.frame as FrameId;
       const showSeam = st.closed && frame !== 'frenet';
-      holonomyPrefix.hidden = holonomyValue.hidden = !showSeam;
-      holonomySuffixFixed.hidden = !showSeam || !st.seam;
-      holonomySuffixOpen.hidden = !showSeam || st.seam;
-      frenetClosed.hidden = !(st.closed && frame === 'frenet');
+      setHidden(holonomyPrefix, !showSeam);
+      setHidden(holonomyValue, !showSeam);
+      setHidden(holonomySuffixFixed, !showSeam || !st.seam);
+      setHidden(holonomySuffixOpen, !showSeam || st.seam);
+      setHidden(frenetClosed, !(st.closed && frame === 'frenet'));
       const deg = formatNumber((holonomy * 180) / Math.PI, 1, '') + '°';
       if (holonomyValue.textContent !== deg) holonomyValue.textContent = deg;
-      seamWrap.hidden = !st.closed || frame === 'frenet';
-      if (threeNote) threeNote.hidden = frame !== 'three';
+      setHidden(seamWrap, !st.closed || frame === 'frenet');
+      if (threeNote) setHidden(threeNote, frame !== 'three');
       const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
       if (warning.textContent !== note) warning.textContent = note;
     });
@@ -535,16 +536,24 @@ export default defineWidget({
     }
 
     /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
-    function ride(st: RibbonState): void {
-      const at = sampleAt(st.s * length);
-      const i = framedNear(at);
+    /** The plots' cursors at s (their values change under a control-point drag: SVG, so every third move). */
+    let cursorS = 0;
+    const plotCursors = new GestureThrottle(() => {
+      const s = cursorS;
+      const at = sampleAt(s * length);
       cursorValues[0] = kappa[at];
       cursorValues[1] = tau[at];
-      kappaPlot.setCursor(st.s * length, cursorValues);
+      kappaPlot.setCursor(s * length, cursorValues);
       const k = Math.round((at * (PLOT_N - 1)) / (N - 1));
       cursorValues[0] = angle[k];
       cursorValues[1] = intTau[plotIndex(k)] + angleOffset;
-      anglePlot.setCursor(st.s * length, cursorValues);
+      anglePlot.setCursor(s * length, cursorValues);
+    });
+    function ride(st: RibbonState): void {
+      const at = sampleAt(st.s * length);
+      const i = framedNear(at);
+      cursorS = st.s;
+      plotCursors.request();
       param.sync(st.s);
       if (st.bank) rollEditor?.setCursor(st.s);
       if (i < 0) return;
@@ -577,8 +586,8 @@ export default defineWidget({
         computeCurve();
       }
       if (curve || prev.frame !== st.frame || prev.shape !== st.shape || prev.seam !== st.seam || prev.clones !== st.clones || prev.bank !== st.bank || prev.roll !== st.roll) sweep(st, !prev || prev.bank !== st.bank || prev.roll !== st.roll);
-      rollHost.hidden = !st.bank;
-      if (rollEditor) rollEditor.note.hidden = !st.bank;
+      setHidden(rollHost, !st.bank);
+      if (rollEditor) setHidden(rollEditor.note, !st.bank);
       ride(st);
       frameChoice.set(st.frame as FrameId);
       shapeChoice.set(st.shape as 'ribbon' | 'tube');
