@@ -234,8 +234,9 @@ export default defineWidget({
     const captionText = scope.element(areas.caption, 'p');
 
     // ---- Linking -------------------------------------------------------------------------------------
-    // Every part's L and W and the fields (style, layout and paint of 96 cells) follow a drag every third
-    // move and at its end; the 3D view follows every move.
+    // Every part's L and W and the fields (style, layout and paint of 96 cells) follow a drag every sixth
+    // move (10 a second at 60 fps: a table of 96 numbers is not read faster) and at its end; the 3D view
+    // follows every move.
     const numbers = new GestureThrottle(() => {
       for (const p of PARTS) {
         const W = worlds.get(p)!;
@@ -250,7 +251,7 @@ export default defineWidget({
       }
       const t = store.state[tKey(store.state.part as Part)];
       tFields.forEach((f, j) => f.set(t[j]));
-    });
+    }, 6);
 
     function update(st: HammerState, prev?: HammerState): void {
       const rel = st.rel as RelativeTo;
