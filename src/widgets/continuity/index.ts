@@ -17,6 +17,7 @@ import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
 import { button, checkbox, setRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { HandleLayer } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
@@ -310,6 +311,63 @@ export default defineWidget({
           previous = angle;
         }
       }
+      // The comb: teeth and the line through their tips, per segment (not joined across the joint).
+      curvatureCombInto(comb, spline, TEETH, COMB_SCALE, COMB_MAX);
+      combTeeth.setSegments(comb, 2 * TEETH, 2);
+      for (let k = 0; k < 2; k++) {
+        for (let m = 0; m + 1 < TEETH; m++) {
+          const from = 4 * (k * TEETH + m) + 2; // the tip of tooth m
+          const o = 4 * (k * (TEETH - 1) + m);
+          edgePairs[o] = comb[from];
+          edgePairs[o + 1] = comb[from + 1];
+          edgePairs[o + 2] = comb[from + 4];
+          edgePairs[o + 3] = comb[from + 5];
+        }
+      }
+      combEdge.setSegments(edgePairs, 2 * (TEETH - 1), 2);
+
+      // Tangents from both sides of the joint, at a third: P3 → P3 + (P3 − P2) and P4 → P5.
+      const [p2, p3, p4, p5] = [pts[2], pts[3], pts[4], pts[5]];
+      tip[0] = p3[0] + (p3[0] - p2[0]);
+      tip[1] = p3[1] + (p3[1] - p2[1]);
+      arrowIn.set(p3, tip);
+      arrowLabels[0].setPosition(tip);
+      arrowOut.set(p4, p5);
+      arrowLabels[1].setPosition(p5);
+      for (let i = 0; i < 8; i++) labels[i].setPosition(pts[i]);
+      labels[4].visible = !joined(p3, p4);
+      report = continuity(spline, 1);
+      klass = continuityClass(report);
+      panels.request();
+    }
+
+    function update(st: ContinuityState, prev?: ContinuityState): void {
+      if (!prev || prev.points !== st.points) updateGeometry(st);
+      if (!prev || prev.comb !== st.comb) {
+        combTeeth.visible = st.comb;
+        combEdge.visible = st.comb;
+        combToggle.set(st.comb);
+      }
+      spline.point(st.u, q);
+      spline.derivative(st.u, 1, dq);
+      qTip[0] = q[0] + dq[0] * ARROW_SCALE;
+      qTip[1] = q[1] + dq[1] * ARROW_SCALE;
+      object.setPosition(q);
+      objectVelocity.set(q, qTip);
+      param.sync(st.u);
+      cursorU = st.u;
+      speedAtU[0] = Math.hypot(dq[0], dq[1]);
+      panels.request();
+      view.invalidate();
+    }
+    let cursorU = 0;
+    const speedAtU = [0];
+    const angleAtU = [0];
+    // The plots, the derivative formulas, the table and the verdict are DOM: under a drag they follow every
+    // third move and its end (the curve view follows every move).
+    const panels = new GestureThrottle(() => {
+      const pts = store.state.points;
+      const [p1, p2, p3, p4, p5, p6] = [pts[1], pts[2], pts[3], pts[4], pts[5], pts[6]];
       let top = 0;
       let lo = Infinity;
       let hi = -Infinity;
@@ -331,41 +389,12 @@ export default defineWidget({
       }
       speedPlot.setSeriesData(0, plotX, speeds);
       directionPlot.setSeriesData(0, plotX, angles);
-
-      // The comb: teeth and the line through their tips, per segment (not joined across the joint).
-      curvatureCombInto(comb, spline, TEETH, COMB_SCALE, COMB_MAX);
-      combTeeth.setSegments(comb, 2 * TEETH, 2);
-      for (let k = 0; k < 2; k++) {
-        for (let m = 0; m + 1 < TEETH; m++) {
-          const from = 4 * (k * TEETH + m) + 2; // the tip of tooth m
-          const o = 4 * (k * (TEETH - 1) + m);
-          edgePairs[o] = comb[from];
-          edgePairs[o + 1] = comb[from + 1];
-          edgePairs[o + 2] = comb[from + 4];
-          edgePairs[o + 3] = comb[from + 5];
-        }
-      }
-      combEdge.setSegments(edgePairs, 2 * (TEETH - 1), 2);
-
-      // Tangents from both sides of the joint, at a third: P3 → P3 + (P3 − P2) and P4 → P5.
-      const [p1, p2, p3, p4, p5, p6] = [pts[1], pts[2], pts[3], pts[4], pts[5], pts[6]];
-      tip[0] = p3[0] + (p3[0] - p2[0]);
-      tip[1] = p3[1] + (p3[1] - p2[1]);
-      arrowIn.set(p3, tip);
-      arrowLabels[0].setPosition(tip);
-      arrowOut.set(p4, p5);
-      arrowLabels[1].setPosition(p5);
-      for (let i = 0; i < 8; i++) labels[i].setPosition(pts[i]);
-      labels[4].visible = !joined(p3, p4);
       for (let j = 0; j < 2; j++) {
         formula.set(CELLS[j], 3 * (p3[j] - p2[j]));
         formula.set(CELLS[2 + j], 3 * (p5[j] - p4[j]));
         formula.set(CELLS[4 + j], 6 * (p1[j] - 2 * p2[j] + p3[j]));
         formula.set(CELLS[6 + j], 6 * (p4[j] - 2 * p5[j] + p6[j]));
       }
-
-      report = continuity(spline, 1);
-      klass = continuityClass(report);
       const { jumps } = report;
       const holds = { c0: report.c0, g1: report.g1, c1: report.c1, c2: report.c2 };
       table.set('c0', 'jump', jumps.position.toFixed(2));
@@ -380,30 +409,13 @@ export default defineWidget({
       const sentence = { C2: s.classC2, C1: s.classC1, G1: s.classG1, C0: fill(s.classC0, { angle }), none: s.classNone }[klass];
       setRichText(status, sentence);
       status.dataset.class = klass;
-    }
-
-    function update(st: ContinuityState, prev?: ContinuityState): void {
-      if (!prev || prev.points !== st.points) updateGeometry(st);
-      if (!prev || prev.comb !== st.comb) {
-        combTeeth.visible = st.comb;
-        combEdge.visible = st.comb;
-        combToggle.set(st.comb);
-      }
-      spline.point(st.u, q);
-      spline.derivative(st.u, 1, dq);
-      qTip[0] = q[0] + dq[0] * ARROW_SCALE;
-      qTip[1] = q[1] + dq[1] * ARROW_SCALE;
-      object.setPosition(q);
-      objectVelocity.set(q, qTip);
-      param.sync(st.u);
-      const speed = Math.hypot(dq[0], dq[1]);
-      speedPlot.setCursor(st.u, [speed]);
+      speedPlot.setCursor(cursorU, speedAtU);
       // The direction at u on the plotted (unwrapped) branch.
-      const k = Math.min(Math.floor(st.u), 1);
-      const m = Math.round((st.u - k) * (PLOT_PER_SEGMENT - 1));
-      directionPlot.setCursor(st.u, [angles[k * PLOT_PER_SEGMENT + m]]);
-      view.invalidate();
-    }
+      const k = Math.min(Math.floor(cursorU), 1);
+      const m = Math.round((cursorU - k) * (PLOT_PER_SEGMENT - 1));
+      angleAtU[0] = angles[k * PLOT_PER_SEGMENT + m];
+      directionPlot.setCursor(cursorU, angleAtU);
+    });
     update(store.state);
     scope.onDispose(
       store.subscribe((st, prev) => {

@@ -5,8 +5,9 @@ import { OrientedGlyph } from '../../render/glyph';
 import { Grid2D } from '../../render/grid';
 import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
-import { button, checkbox, choice, setRichText } from '../../ui/controls';
+import { button, checkbox, choice, setHidden, setRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { HandleLayer } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
@@ -171,8 +172,6 @@ export default defineWidget({
     /** The speed series, computed per update and drawn once per frame at most (flushSpeeds). */
     const speedSeries = TIMINGS.map(() => new Float64Array(PLOT_SAMPLES));
     let speedTop = 0;
-    let speedFrame = 0;
-    scope.onDispose(() => cancelAnimationFrame(speedFrame));
     const cursorSpeeds = new Float64Array(3);
 
     // ---- Formula (typeset per timing, numbers live) ---------------------------------------------------
@@ -218,9 +217,8 @@ export default defineWidget({
       path.setPoints(samples, sampleCount, 2);
     }
 
-    /** The speed plot's SVG from the latest series: rewriting three 161-point paths is the plot's cost, so once per frame. */
+    /** The speed plot's SVG from the latest series: rewriting three 161-point paths is the plot's cost. */
     function flushSpeeds(): void {
-      speedFrame = 0;
       for (let i = 0; i < TIMINGS.length; i++) plot.setSeriesData(i, null, speedSeries[i], PLOT_SAMPLES);
       // A nice ceiling, so the axis does not creep with every pixel of a drag.
       const step = niceStep(Math.max(speedTop, 1e-6) / 4);
@@ -238,11 +236,7 @@ export default defineWidget({
         }
       }
       speedTop = top;
-      // The first drawing is immediate (the widget opens complete); later ones are coalesced to the next frame.
-      if (!plotDrawn) {
-        plotDrawn = true;
-        flushSpeeds();
-      } else if (speedFrame === 0) speedFrame = requestAnimationFrame(flushSpeeds);
+      speedPlot.request();
       plot.emphasize(TIMINGS.indexOf(st.timing as TimingId));
       // Under t as time every segment takes the same time: the joints are at equal times (redrawn only
       // when they change, not per drag move).
@@ -254,7 +248,8 @@ export default defineWidget({
       }
     }
     let shownMarkers = -1;
-    let plotDrawn = false;
+    // The plot and the formula's numbers are DOM: under a drag they follow every third move and its end.
+    const speedPlot = new GestureThrottle(flushSpeeds);
 
     function placeDots(st: MotionState): void {
       const timing = timings[st.timing as TimingId];
@@ -278,6 +273,24 @@ export default defineWidget({
       return Math.hypot(dx, dy) > 1e-12 ? Math.atan2(dy, dx) : heading;
     }
 
+    const readoutAt = { time: 0, u: 0, x: 0, y: 0 };
+    const readout = new GestureThrottle(() => {
+      const st = store.state;
+      const { time, u } = readoutAt;
+      const tau = time / SECONDS;
+      const timing = timings[st.timing as TimingId];
+      for (let i = 0; i < TIMINGS.length; i++) cursorSpeeds[i] = timings[TIMINGS[i]].speedAt(tau) / SECONDS;
+      plot.setCursor(time, cursorSpeeds);
+      put('f', Math.round(time * FPS), 0);
+      put('tau', tau, 3);
+      put('n', spline.segmentCount, 0);
+      put('L', arc.length);
+      put('e', EASINGS[st.ease as EasingName].value(tau), 3);
+      put('s', timing.distanceAt(tau));
+      put('t', u, 3);
+      put('qx', readoutAt.x);
+      put('qy', readoutAt.y);
+    });
     let shownUsed = '';
     function update(st: MotionState, prev?: MotionState): void {
       const pathChanged = !prev || prev.points !== st.points || prev.curve !== st.curve || prev.ease !== st.ease;
@@ -306,7 +319,7 @@ export default defineWidget({
         }
       }
       if (!prev || timingChanged || prev.ease !== st.ease) buildFormula(st.timing as TimingId, st.ease as EasingName);
-      easeChoice.element.hidden = st.timing !== 'ease';
+      setHidden(easeChoice.element, st.timing !== 'ease');
 
       // The object at the current time.
       const tau = st.time / SECONDS;
@@ -318,17 +331,11 @@ export default defineWidget({
       const frame = Math.round(st.time * FPS);
       const frameText = fill(s.frame, { f: frame, n: FRAMES });
       if (frameOut.textContent !== frameText) frameOut.textContent = frameText;
-      for (let i = 0; i < TIMINGS.length; i++) cursorSpeeds[i] = timings[TIMINGS[i]].speedAt(tau) / SECONDS;
-      plot.setCursor(st.time, cursorSpeeds);
-      put('f', frame, 0);
-      put('tau', tau, 3);
-      put('n', spline.segmentCount, 0);
-      put('L', arc.length);
-      put('e', EASINGS[st.ease as EasingName].value(tau), 3);
-      put('s', timing.distanceAt(tau));
-      put('t', u, 3);
-      put('qx', q[0]);
-      put('qy', q[1]);
+      readoutAt.time = st.time;
+      readoutAt.u = u;
+      readoutAt.x = q[0];
+      readoutAt.y = q[1];
+      readout.request();
 
       param.sync(st.time);
       loopToggle.set(st.loop);

@@ -7,6 +7,7 @@ import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
 import { button, setRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { HandleLayer } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
@@ -422,14 +423,20 @@ export default defineWidget({
       parametricView.invalidate();
     }
     function updateProbe(st: ParametricState): void {
-      const [px, py] = st.probe;
+      probeAt = st.probe;
+      probeText.request();
+      implicitView.invalidate();
+    }
+    // f(x, y) at the dragged probe: text (layout and a repaint), so every third move of a drag and its end.
+    let probeAt: readonly number[] = initial.probe;
+    const probeText = new GestureThrottle(() => {
+      const [px, py] = probeAt;
       const fv = f(px, py);
       implicitFormula.set('px2', px);
       implicitFormula.set('py2', py);
       implicitFormula.set('f', fv);
       setRichText(implicitNote, Math.abs(fv) < 5e-3 ? s.onCurve : fv < 0 ? s.inside : s.outside);
-      implicitView.invalidate();
-    }
+    });
     function updateCustom(st: ParametricState, textChanged: boolean): void {
       // The typed curve, resampled only when its text changes.
       if (textChanged) {

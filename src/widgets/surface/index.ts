@@ -6,8 +6,9 @@ import { Arrow } from '../../render/marks';
 import { SurfaceMesh } from '../../render/surface-mesh';
 import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
-import { button, checkbox, choice, setRichText } from '../../ui/controls';
+import { button, checkbox, choice, setHidden, setRichText } from '../../ui/controls';
 import { Formula } from '../../ui/formula';
+import { GestureThrottle } from '../../ui/gesture-throttle';
 import { HandleLayer, type Handle, type KeyStep } from '../../ui/handles';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
@@ -327,6 +328,20 @@ export default defineWidget({
       netLines.visible = controlNet;
     }
 
+    // The formula's numbers (Q, its derivatives and normal at the cursor) are text: under a drag every third
+    // move and its end; the view follows every move. liveVectors hold the values of the last update.
+    let cursorHasNormal = true;
+    const numbers = new GestureThrottle(() => {
+      const st = store.state;
+      formula.set('u', st.u, 3);
+      formula.set('v', st.v, 3);
+      for (const [name, value] of liveVectors) {
+        formula.set(`${name}x`, value[0]);
+        formula.set(`${name}y`, value[1]);
+        formula.set(`${name}z`, value[2]);
+      }
+      if (!cursorHasNormal) for (const c of ['nx', 'ny', 'nz']) formula.setText(c, '—');
+    });
     let shownWarning = '';
     function update(st: SurfaceState, prev?: SurfaceState): void {
       const M = st.basis === 'bezier' ? BEZIER : B_SPLINE;
@@ -362,7 +377,7 @@ export default defineWidget({
       patchB.mesh.visible = st.second;
       for (let k = 16; k < 28; k++) netHandles[k].visible = st.second;
       seamLine.visible = st.second;
-      seamHost.hidden = !st.second;
+      setHidden(seamHost, !st.second);
 
       // The cursor: Q(u, v), its tangents and normal, and the two iso-curves through it.
       patchPoint(M, st.net, st.u, st.v, q);
@@ -398,14 +413,8 @@ export default defineWidget({
         seamArrowB.set(seamB, tip);
       }
 
-      formula.set('u', st.u, 3);
-      formula.set('v', st.v, 3);
-      for (const [name, value] of liveVectors) {
-        formula.set(`${name}x`, value[0]);
-        formula.set(`${name}y`, value[1]);
-        formula.set(`${name}z`, value[2]);
-      }
-      if (!hasNormal) for (const c of ['nx', 'ny', 'nz']) formula.setText(c, '—');
+      cursorHasNormal = hasNormal;
+      numbers.request();
 
       basisChoice.set(st.basis as 'bezier' | 'bspline');
       sliderU.set(st.u);
@@ -413,7 +422,7 @@ export default defineWidget({
       netToggle.set(st.controlNet);
       secondToggle.set(st.second);
       c1Toggle.set(st.c1);
-      c1Toggle.input.disabled = !st.second;
+      if (c1Toggle.input.disabled !== !st.second) c1Toggle.input.disabled = !st.second;
       const notes = [
         !hasNormal ? s.noNormal : degenerate > 0 ? s.degenerate : '',
         st.second && st.basis === 'bspline' ? s.bsplineSeam : st.second ? (st.c1 ? s.seamC1 : s.seamC0) : st.basis === 'bspline' ? s.bsplineSingle : '',
