@@ -1,5 +1,6 @@
 import { formatNumber, formatTick, niceStep } from '../core/format';
 import type { Scope } from '../render/scope';
+import { afterGesture, inGesture } from './interaction';
 import { renderTex } from './tex';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -68,6 +69,9 @@ export class Plot {
   private xDomain: [number, number];
   private yDomain: [number, number];
   private markers: number[] = [];
+  /** The domain last asked for during a drag (applied exactly when the drag ends), and whether that is booked. */
+  private heldDomain: { x: readonly [number, number] | null; y: readonly [number, number] | null } | null = null;
+  private holding = false;
   private width = 0;
   private height = 0;
   private cursorX = 0;
@@ -176,6 +180,22 @@ export class Plot {
     const usable = (d: readonly [number, number] | null) => (d && Number.isFinite(d[0]) && Number.isFinite(d[1]) ? d : null);
     xDomain = usable(xDomain);
     yDomain = usable(yDomain);
+    if (inGesture()) {
+      // Under a drag the axes only widen, to keep the data in view: a new range rebuilds the axes (an SVG
+      // re-layout) and makes the ticks twitch under the pointer. The exact range follows when the drag ends.
+      this.heldDomain = { x: xDomain ?? this.heldDomain?.x ?? null, y: yDomain ?? this.heldDomain?.y ?? null };
+      if (!this.holding) {
+        this.holding = true;
+        afterGesture(() => {
+          this.holding = false;
+          const held = this.heldDomain;
+          this.heldDomain = null;
+          if (held) this.setDomain(held.x, held.y);
+        });
+      }
+      xDomain = xDomain && widened(this.xDomain, xDomain);
+      yDomain = yDomain && widened(this.yDomain, yDomain);
+    }
     const same = (!xDomain || (xDomain[0] === this.xDomain[0] && xDomain[1] === this.xDomain[1])) && (!yDomain || (yDomain[0] === this.yDomain[0] && yDomain[1] === this.yDomain[1]));
     if (same) return;
     if (xDomain) this.xDomain = [xDomain[0], xDomain[1]];
@@ -371,4 +391,10 @@ export class Plot {
     this.ro.disconnect();
     this.element.remove();
   }
+}
+
+/** The union of two ranges, or null when `next` lies within `current` (nothing to widen). */
+function widened(current: readonly [number, number], next: readonly [number, number]): [number, number] | null {
+  if (next[0] >= current[0] && next[1] <= current[1]) return null;
+  return [Math.min(current[0], next[0]), Math.max(current[1], next[1])];
 }
