@@ -303,13 +303,15 @@ describe('two patches across a shared edge', () => {
     const seam = patchSeam(BEZIER, a, b);
     expect(seam.position).toBeVec(0, 1e-9);
     expect(seam.derivative).toBeVec(0, 1e-9);
-    // Independently of patchDerivative: the one-sided difference quotients across the seam agree.
-    const h = 1e-6;
-    for (const v of [0.1, 0.5, 0.8]) {
-      const left = sub(patchPoint(BEZIER, a, 1, v), patchPoint(BEZIER, a, 1 - h, v)).map((x) => x / h);
-      const right = sub(patchPoint(BEZIER, b, h, v), patchPoint(BEZIER, b, 0, v)).map((x) => x / h);
-      expect(right).toBeVec(left, 1e-4);
-    }
+    // Independently of patchDerivative: the one-sided difference quotients across the seam agree. Second
+    // order ((−3Q₀ + 4Q_h − Q_2h) / 2h, error O(h²·Q‴)): a first-order quotient's error h/2·Q″ reached the
+    // tolerance for nets spanning [−10, 10] (fast-check found 1.00000008e-4).
+    const h = 1e-4;
+    const quotient = (net: number[][], u0: number, dir: 1 | -1, v: number) => {
+      const q0 = patchPoint(BEZIER, net, u0, v), q1 = patchPoint(BEZIER, net, u0 + dir * h, v), q2 = patchPoint(BEZIER, net, u0 + 2 * dir * h, v);
+      return q0.map((x, c) => (dir * (-3 * x + 4 * q1[c] - q2[c])) / (2 * h));
+    };
+    for (const v of [0.1, 0.5, 0.8]) expect(quotient(b, 0, 1, v)).toBeVec(quotient(a, 1, -1, v), 1e-4);
   });
 
   it('a kink of known size: legs f = A3j − A2j and e = B1j − A3j constant give the jump 3|e − f| along the whole seam', () => {
