@@ -8,12 +8,13 @@ import type { WidgetHost } from './widget-host';
 
 /**
  * Printed handouts of the lecture page (loaded on first use through src/app/print-hooks.ts). On paper the
- * shared WebGL canvas is useless, so every view of every widget gets a still: its scene drawn again offscreen
- * at PRINT_SCALE × its CSS size (src/render/snapshot.ts, as Export PNG does) and shown as an <img> in the
- * view's host, under the view's DOM overlay (labels, ticks), which prints as it is, as do plots and formulas.
- * The figure (a widget's first view) has the widget's description as its alternative text, every other view
- * its own label. `:root.ib-print` switches to the handout layout (src/app/print.css) on screen as on paper,
- * so the views have the same size when their stills are drawn as when they are printed.
+ * shared WebGL canvas is useless, so every widget gets ONE still picture: each of its views drawn again
+ * offscreen at PRINT_SCALE × its CSS size (src/render/snapshot.ts, as Export PNG does) and composed onto one
+ * canvas at the views' places within the widget, shown as one <img> with the widget's description as its
+ * alternative text. The DOM of the widget (view titles, labels and ticks over the views, plots, formulas,
+ * caption) prints as it is, over and around the picture. `:root.ib-print` switches to the handout layout
+ * (src/app/print.css) on screen as on paper, so the views have the same size when their stills are drawn as
+ * when they are printed.
  */
 export const PRINT_SCALE = 2;
 /** The class on <html> that shows the handout layout. */
@@ -30,64 +31,125 @@ export interface PrintContext {
 
 const root = () => document.documentElement;
 
-/** A view drawn offscreen at PRINT_SCALE as PNG data (synchronous: beforeprint allows nothing later). */
-function stillUrl(stage: Stage, view: View): string | null {
-  const renderer = stage.renderer;
-  if (!renderer) return null;
-  const { width, height, data } = renderViewPixels(renderer, view, PRINT_SCALE);
-  const canvas = document.createElement('canvas');
-  canvas.width = width;
-  canvas.height = height;
-  canvas.getContext('2d')!.putImageData(new ImageData(data, width, height), 0, 0);
-  return canvas.toDataURL('image/png');
+/** The nearest element that contains all of `elements` (the element itself when there is one). */
+function commonAncestor(elements: readonly HTMLElement[]): HTMLElement {
+  let anchor = elements[0];
+  while (anchor.parentElement && !elements.every((e) => anchor.contains(e))) anchor = anchor.parentElement;
+  return anchor;
 }
 
 /**
- * Draw a still of every view of every mounted widget now, at the views' current (handout layout) size.
- * Widgets not mounted get their description in words instead. Returns the number of stills.
+ * One widget's views drawn offscreen at PRINT_SCALE and composed into one PNG (synchronous: beforeprint
+ * allows nothing later), with the box it covers in viewport CSS px (the union of the views' border boxes).
+ *
+ * Why the views keep their places rather than being laid out side by side: the labels, ticks and view titles
+ * are DOM that prints over each view (and must stay where the widget put them: on `p0`, on the axis), and on
+ * paper the picture then reads like the screen the students saw, each view under its own title. Between the
+ * views the picture is transparent, so whatever the widget shows there (a legend, a title) prints through.
+ * null without WebGL2 or when no view could be drawn.
+ */
+function composeStill(stage: Stage, views: readonly View[], rects: readonly DOMRect[]): { url: string; box: DOMRect } | null {
+  const renderer = stage.renderer;
+  if (!renderer || views.length === 0) return null;
+  const left = Math.min(...rects.map((r) => r.left));
+  const top = Math.min(...rects.map((r) => r.top));
+  const box = new DOMRect(left, top, Math.max(...rects.map((r) => r.right)) - left, Math.max(...rects.map((r) => r.bottom)) - top);
+  const stills = views.map((view, i) => ({
+    ...renderViewPixels(renderer, view, PRINT_SCALE),
+    x: Math.round((rects[i].left - left) * PRINT_SCALE),
+    y: Math.round((rects[i].top - top) * PRINT_SCALE),
+    // The view host's rounded corners, which clip the canvas on screen.
+    radius: Number.parseFloat(getComputedStyle(view.element).borderTopLeftRadius) || 0,
+  }));
+  const canvas = document.createElement('canvas');
+  canvas.width = Math.max(...stills.map((s) => s.x + s.width));
+  canvas.height = Math.max(...stills.map((s) => s.y + s.height));
+  const c = canvas.getContext('2d');
+  if (!c) return null;
+  if (stills.length === 1) {
+    // One view: its pixels as they are (its host clips the corners, as it clips the canvas).
+    c.putImageData(new ImageData(stills[0].data, stills[0].width, stills[0].height), 0, 0);
+  } else {
+    const piece = document.createElement('canvas');
+    const p = piece.getContext('2d');
+    if (!p) return null;
+    for (const s of stills) {
+      piece.width = s.width;
+      piece.height = s.height;
+      p.putImageData(new ImageData(s.data, s.width, s.height), 0, 0);
+      c.save();
+      c.beginPath();
+      c.roundRect(s.x, s.y, s.width, s.height, s.radius * PRINT_SCALE);
+      c.clip();
+      c.drawImage(piece, s.x, s.y);
+      c.restore();
+    }
+  }
+  return { url: canvas.toDataURL('image/png'), box };
+}
+
+/** The description in words, where a widget has no picture (not mounted yet, or no WebGL2). */
+function describe(host: WidgetHost, description: string): void {
+  const p = document.createElement('p');
+  p.className = 'ib-print-missing';
+  p.textContent = description;
+  host.body.before(p);
+}
+
+/**
+ * Draw one still of every mounted widget now, at its views' current (handout layout) size. Widgets not
+ * mounted, or without a picture (no WebGL2), get their description in words instead. Returns the number of
+ * stills (pictures).
  */
 export function renderStills(ctx: PrintContext): number {
   let count = 0;
   for (const host of ctx.hosts()) {
-    host.frame.querySelector('.ib-print-missing')?.remove();
+    for (const old of host.frame.querySelectorAll('img.ib-print-still, .ib-print-missing')) old.remove();
     const description = host.entry.strings[ctx.lang].description;
     if (!host.mounted) {
-      const p = document.createElement('p');
-      p.className = 'ib-print-missing';
-      p.textContent = description;
-      host.body.before(p);
+      describe(host, description);
       continue;
     }
     fitFormulas(host.body);
-    ctx.stage.viewsWithin(host.body).forEach((view, i) => {
+    const views: View[] = [];
+    const rects: DOMRect[] = [];
+    for (const view of ctx.stage.viewsWithin(host.body)) {
       const rect = view.element.getBoundingClientRect();
-      if (rect.width < 1 || rect.height < 1) return; // a view its widget hides: nothing to print
+      if (rect.width < 1 || rect.height < 1) continue; // a view its widget hides: nothing to print
       // Views off screen have not been laid out at this size yet (the stage lays out what it draws).
       view.layout(rect);
-      const url = stillUrl(ctx.stage, view);
-      if (!url) return;
-      let img = view.element.querySelector<HTMLImageElement>(':scope > img.ib-print-still');
-      if (!img) {
-        img = document.createElement('img');
-        img.className = 'ib-print-still';
-        view.element.prepend(img);
-      }
-      img.alt = i === 0 ? description : (view.element.getAttribute('aria-label') ?? description);
-      img.dataset.figure = String(i === 0);
-      // The stage draws a view over its element's border box; the still covers the same pixels.
-      img.style.left = `${-view.element.clientLeft}px`;
-      img.style.top = `${-view.element.clientTop}px`;
-      img.style.width = `${rect.width}px`;
-      img.style.height = `${rect.height}px`;
-      img.src = url;
-      count++;
-    });
+      views.push(view);
+      rects.push(rect);
+    }
+    const still = composeStill(ctx.stage, views, rects);
+    if (!still) {
+      describe(host, description);
+      continue;
+    }
+    // One view: the still sits in the view's host, as the canvas did. Several: in the element holding them
+    // all (the widget's layout grid), under the views' hosts and their labels.
+    const anchor = commonAncestor(views.map((v) => v.element));
+    if (views.length > 1 && getComputedStyle(anchor).position === 'static') anchor.classList.add('ib-print-anchor');
+    const origin = anchor.getBoundingClientRect();
+    const img = document.createElement('img');
+    img.className = 'ib-print-still';
+    img.alt = description;
+    img.dataset.views = String(views.length);
+    // The stage draws a view over its element's border box; the still covers the same pixels.
+    img.style.left = `${still.box.left - origin.left - anchor.clientLeft + anchor.scrollLeft}px`;
+    img.style.top = `${still.box.top - origin.top - anchor.clientTop + anchor.scrollTop}px`;
+    img.style.width = `${still.box.width}px`;
+    img.style.height = `${still.box.height}px`;
+    img.src = still.url;
+    anchor.prepend(img);
+    count++;
   }
   return count;
 }
 
 function removeStills(): void {
   for (const el of document.querySelectorAll('img.ib-print-still, .ib-print-missing')) el.remove();
+  for (const el of document.querySelectorAll('.ib-print-anchor')) el.classList.remove('ib-print-anchor');
   for (const el of document.querySelectorAll<HTMLElement>('.ib-print-fitted')) unfit(el);
 }
 
