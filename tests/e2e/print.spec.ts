@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { writeFileSync } from 'node:fs';
 import { inflateSync } from 'node:zlib';
 import { CHAPTERS } from '../../src/widgets/chapters';
 import { WIDGETS } from '../../src/widgets/registry';
@@ -181,7 +182,8 @@ test('?print: one still per widget at 2× with its description as alt, controls 
 
   const printing = Date.now();
   const pdf = await page.pdf({ preferCSSPageSize: true });
-  await testInfo.attach('handout.pdf', { body: pdf, contentType: 'application/pdf' });
+  // Kept in test-results/ to look at.
+  writeFileSync(testInfo.outputPath('handout.pdf'), pdf);
   console.log(`print.spec: handout ready after ${ready} ms, PDF in ${Date.now() - printing} ms`);
   const { pages, images } = readPdf(pdf);
   const pictures = images.filter((i) => !i.mask);
