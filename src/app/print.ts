@@ -121,7 +121,13 @@ export function renderStills(ctx: PrintContext): number {
       views.push(view);
       rects.push(rect);
     }
-    const still = composeStill(ctx.stage, views, rects);
+    let still: ReturnType<typeof composeStill> = null;
+    try {
+      still = composeStill(ctx.stage, views, rects);
+    } catch (e) {
+      // A lost context or a failed draw costs this widget its picture, not the handout (its text still prints).
+      console.warn(`Print: no picture of ${host.entry.id}:`, e);
+    }
     if (!still) {
       describe(host, description);
       continue;
