@@ -1,4 +1,4 @@
-import { CircleGeometry, Color, InstancedMesh, Matrix4, MeshBasicMaterial, Quaternion, RingGeometry, Vector3 } from 'three';
+import { CircleGeometry, Color, Group, InstancedMesh, Matrix4, MeshBasicMaterial, type Object3D, Quaternion, RingGeometry, Vector3 } from 'three';
 import type { View } from './view';
 
 export interface DotsOptions {
@@ -13,6 +13,13 @@ export interface DotsOptions {
   readonly outline?: boolean;
   /** Segments of each dot's circle (default 24); a few px wide dot needs far fewer. */
   readonly segments?: number;
+  /** Inner radius of the ring, as a fraction of the dot's (default 0.78; hollow 0.7). */
+  readonly ringInner?: number;
+  /**
+   * Draw the dots in a group of this render order (three sorts a group's objects after every object of a
+   * lower group order, whatever their own render order): handle discs sit above the whole scene this way.
+   */
+  readonly layer?: number;
 }
 
 /**
@@ -26,7 +33,10 @@ export class Dots {
   private fill: InstancedMesh<CircleGeometry, MeshBasicMaterial>;
   private ring: InstancedMesh<RingGeometry, MeshBasicMaterial>;
   private positions: Float64Array;
+  /** 1 where a dot is drawn, 0 where it is hidden (a zero-size instance: the others keep their places). */
+  private shown: Uint8Array;
   private room: number;
+  private readonly parent: Object3D;
   private count = 0;
   private dirty = true;
   private laidOutScale = NaN;
@@ -42,6 +52,14 @@ export class Dots {
   ) {
     this.room = Math.max(1, Math.ceil(capacity));
     this.positions = new Float64Array(this.room * 3);
+    this.shown = new Uint8Array(this.room).fill(1);
+    if (options.layer === undefined) this.parent = view.scene;
+    else {
+      const group = new Group();
+      group.renderOrder = options.layer;
+      view.scene.add(group);
+      this.parent = group;
+    }
     this.colored = options.hollow ? 'ring' : 'fill';
     this.baseColor = new Color(options.color);
     [this.fill, this.ring] = this.allocate(this.room);
@@ -54,7 +72,7 @@ export class Dots {
     const order = this.options.renderOrder ?? 8;
     const segments = this.options.segments ?? 24;
     const fill = new InstancedMesh(new CircleGeometry(1, segments), new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true }), room);
-    const ring = new InstancedMesh(new RingGeometry(hollow ? 0.7 : 0.78, 1, segments), new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true }), room);
+    const ring = new InstancedMesh(new RingGeometry(this.options.ringInner ?? (hollow ? 0.7 : 0.78), 1, segments), new MeshBasicMaterial({ color: '#ffffff', depthTest: false, transparent: true }), room);
     // Both meshes share one matrix buffer (written once per layout).
     ring.instanceMatrix = fill.instanceMatrix;
     const target = hollow ? ring : fill;
@@ -64,7 +82,7 @@ export class Dots {
     for (const m of [fill, ring]) {
       m.count = this.count;
       m.frustumCulled = false;
-      this.view.scene.add(m);
+      this.parent.add(m);
     }
     ring.visible = this.options.outline ?? true;
     return [fill, ring];
@@ -107,6 +125,16 @@ export class Dots {
     this.dirty = true;
   }
 
+  /** Show or hide dot i alone (the others keep their indices). */
+  setShownAt(i: number, v: boolean): void {
+    if (i >= this.room) this.grow(i + 1);
+    const flag = v ? 1 : 0;
+    if (this.shown[i] === flag) return;
+    this.shown[i] = flag;
+    this.dirty = true;
+    this.view.invalidate();
+  }
+
   /** Colour of dot i (the disc, or the ring of hollow dots). Not for per-frame use (parses the string). */
   setColor(i: number, color: string): void {
     if (i >= this.room) this.grow(i + 1);
@@ -128,6 +156,8 @@ export class Dots {
     while (room < n) room *= 2;
     const positions = new Float64Array(room * 3);
     positions.set(this.positions);
+    const shown = new Uint8Array(room).fill(1);
+    shown.set(this.shown);
     const target = this.colored === 'ring' ? this.ring : this.fill;
     const colors: Color[] = [];
     for (let i = 0; i < this.room; i++) {
@@ -139,6 +169,7 @@ export class Dots {
     this.release();
     this.room = room;
     this.positions = positions;
+    this.shown = shown;
     [this.fill, this.ring] = this.allocate(room);
     const next = this.colored === 'ring' ? this.ring : this.fill;
     colors.forEach((c, i) => next.setColorAt(i, c));
@@ -156,9 +187,10 @@ export class Dots {
     this.laidOutScale = scale;
     this.dirty = false;
     const ps = this.positions;
+    const shown = this.shown;
     for (let i = 0; i < this.count; i++) {
       TMP_POS.set(ps[3 * i], ps[3 * i + 1], ps[3 * i + 2]);
-      const s = is3d ? this.options.radius * v.worldPerPixelAt(TMP_POS) : scale;
+      const s = shown[i] === 0 ? 0 : is3d ? this.options.radius * v.worldPerPixelAt(TMP_POS) : scale;
       TMP_MATRIX.compose(TMP_POS, is3d ? v.camera.quaternion : IDENTITY, TMP_SCALE.set(s, s, s));
       this.fill.setMatrixAt(i, TMP_MATRIX);
     }
@@ -181,6 +213,7 @@ export class Dots {
     this.disposed = true;
     this.offRender();
     this.release();
+    if (this.parent !== this.view.scene) this.parent.removeFromParent();
   }
 }
 

@@ -21,16 +21,86 @@ export interface DiscState {
 }
 
 /**
+ * The ring around a point for hover, focus and drag (more opaque when focused, most when dragged), of
+ * constant screen size, facing the camera in 3D. Shown only while one of the three holds.
+ */
+export class Halo {
+  readonly group = new Group();
+  private readonly ring: Mesh<RingGeometry, MeshBasicMaterial>;
+  private readonly offRender: () => void;
+  private state: DiscState = { hover: false, focus: false, active: false };
+  private shown = true;
+  private disposed = false;
+
+  constructor(
+    private readonly view: View,
+    color: string,
+    /** The radius of the point it surrounds, in CSS px (the ring is 1.25–1.75 times that). */
+    private radiusPx: number,
+  ) {
+    this.ring = new Mesh(new RingGeometry(1.25, 1.75, 48), new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.35 }));
+    this.ring.renderOrder = 19;
+    this.group.renderOrder = 20;
+    this.group.visible = false;
+    this.group.add(this.ring);
+    this.offRender = view.onBeforeRender((v) => {
+      if (!this.group.visible) return;
+      this.group.scale.setScalar(this.radiusPx * v.worldPerPixelAt(this.group.position));
+      if (v.kind === '3d') this.group.quaternion.copy(v.camera.quaternion);
+    });
+    view.scene.add(this.group);
+  }
+
+  setPosition(p: ArrayLike<number>): void {
+    this.group.position.set(p[0], p[1], p.length > 2 ? p[2] : 0);
+  }
+
+  setRadius(px: number): void {
+    this.radiusPx = px;
+  }
+
+  setState(state: DiscState): void {
+    if (state.hover === this.state.hover && state.focus === this.state.focus && state.active === this.state.active) return;
+    this.state = state;
+    this.ring.material.opacity = state.active ? 0.55 : state.focus ? 0.45 : 0.3;
+    this.refresh();
+  }
+
+  /** False hides the halo whatever the state (its point is hidden). */
+  set shownWithPoint(v: boolean) {
+    if (v === this.shown) return;
+    this.shown = v;
+    this.refresh();
+  }
+
+  private refresh(): void {
+    const v = this.shown && (this.state.hover || this.state.focus || this.state.active);
+    if (v === this.group.visible) return;
+    this.group.visible = v;
+    this.view.invalidate();
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.offRender();
+    this.group.removeFromParent();
+    this.ring.geometry.dispose();
+    this.ring.material.dispose();
+  }
+}
+
+/**
  * A filled disc of constant screen size (radius in CSS px) at a world point, with a halo ring for hover,
- * focus and drag. Pure display: the interaction lives in the DOM proxy (src/ui/handles.ts).
+ * focus and drag. Pure display. Many handles in one view share instanced discs instead
+ * (src/render/handle-discs.ts): a Disc is three objects to draw.
  */
 export class Disc {
   readonly group = new Group();
   private readonly fill: Mesh<CircleGeometry, MeshBasicMaterial>;
   private readonly outline: Mesh<RingGeometry, MeshBasicMaterial>;
-  private readonly halo: Mesh<RingGeometry, MeshBasicMaterial>;
+  private readonly halo: Halo;
   private readonly offRender: () => void;
-  private state: DiscState = { hover: false, focus: false, active: false };
   private disposed = false;
 
   constructor(
@@ -45,18 +115,13 @@ export class Disc {
       new MeshBasicMaterial({ color: hollow ? '#ffffff' : color, depthTest: false, transparent: true }),
     );
     this.outline = new Mesh(
-      new RingGeometry(hollow ? 0.72 : 0.82, 1, 40),
+      new RingGeometry(hollow ? HOLLOW_RING_INNER : RING_INNER, 1, 40),
       new MeshBasicMaterial({ color: hollow ? color : '#ffffff', depthTest: false, transparent: true }),
     );
-    this.halo = new Mesh(
-      new RingGeometry(1.25, 1.75, 48),
-      new MeshBasicMaterial({ color: options.focusColor ?? color, depthTest: false, transparent: true, opacity: 0.35 }),
-    );
+    this.halo = new Halo(view, options.focusColor ?? color, radiusPx);
     this.fill.renderOrder = 20;
     this.outline.renderOrder = 21;
-    this.halo.renderOrder = 19;
-    this.halo.visible = false;
-    this.group.add(this.halo, this.fill, this.outline);
+    this.group.add(this.fill, this.outline);
     this.group.renderOrder = 20;
     this.offRender = view.onBeforeRender((v) => {
       // Constant pixel size (and, in 3D, facing the camera).
@@ -70,21 +135,20 @@ export class Disc {
 
   setPosition(p: ArrayLike<number>): void {
     this.group.position.set(p[0], p[1], p.length > 2 ? p[2] : 0);
+    this.halo.setPosition(p);
   }
 
   setRadius(px: number): void {
     this.radiusPx = px;
+    this.halo.setRadius(px);
   }
 
   setState(state: DiscState): void {
-    if (state.hover === this.state.hover && state.focus === this.state.focus && state.active === this.state.active) return;
-    this.state = state;
-    this.halo.visible = state.hover || state.focus || state.active;
-    this.halo.material.opacity = state.active ? 0.55 : state.focus ? 0.45 : 0.3;
-    this.view.invalidate();
+    this.halo.setState(state);
   }
 
   set visible(v: boolean) {
+    this.halo.shownWithPoint = v;
     if (v === this.group.visible) return;
     this.group.visible = v;
     this.view.invalidate();
@@ -94,13 +158,18 @@ export class Disc {
     if (this.disposed) return;
     this.disposed = true;
     this.offRender();
+    this.halo.dispose();
     this.group.removeFromParent();
-    for (const m of [this.fill, this.outline, this.halo]) {
+    for (const m of [this.fill, this.outline]) {
       m.geometry.dispose();
       m.material.dispose();
     }
   }
 }
+
+/** Inner radius of a disc's white ring, and of a hollow disc's coloured ring (fractions of its radius). */
+export const RING_INNER = 0.82;
+export const HOLLOW_RING_INNER = 0.72;
 
 /**
  * An arrow from a tail to a tip point: a thick shaft and a filled head of constant size in CSS px. In a 2D

@@ -1,6 +1,6 @@
 import { Vector2, Vector3 } from 'three';
 import { formatNumber } from '../core/format';
-import { Disc } from '../render/marks';
+import { HandleDisc } from '../render/handle-discs';
 import { HIT_RADIUS_PX, type Theme } from '../render/theme';
 import type { View } from '../render/view';
 import type { Constraint } from './constraints';
@@ -80,7 +80,8 @@ function arrowMove(e: KeyboardEvent, is3d: boolean, out: number[]): boolean {
 const MOVE = [0, 0, 0];
 
 /**
- * A draggable point: a WebGL disc (display) plus a DOM proxy over it (interaction). The proxy is
+ * A draggable point: a WebGL disc (display: a slot in its view's shared handle discs) plus a DOM proxy over it
+ * (interaction). The proxy is
  * focusable, labelled, moved by arrow keys and by Pointer Events with pointer capture (mouse, pen, touch);
  * its hit area is a circle of HIT_RADIUS_PX (times --ib-hit-scale in a slide scaled down). In a 2D view the
  * point cannot leave the visible area; in a 3D view it is dragged in the plane through it facing the camera.
@@ -91,7 +92,7 @@ const MOVE = [0, 0, 0];
 export class Handle {
   readonly proxy: HTMLElement;
   private readonly description: HTMLElement;
-  private readonly disc: Disc;
+  private readonly disc: HandleDisc;
   private readonly dim: number;
   private readonly screen = new Vector2();
   private readonly world = new Vector3();
@@ -119,7 +120,7 @@ export class Handle {
   ) {
     this.dim = spec.get().length;
     this.label = spec.label;
-    this.disc = new Disc(view, spec.color, spec.hollow ? theme.handleRadius * 0.85 : theme.handleRadius, {
+    this.disc = new HandleDisc(view, spec.color, spec.hollow ? theme.handleRadius * 0.85 : theme.handleRadius, {
       hollow: spec.hollow,
       focusColor: theme.focus,
     });

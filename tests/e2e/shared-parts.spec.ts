@@ -15,6 +15,25 @@ interface PartsProbe {
 }
 const probe = (page: Page, id: string) => widgetProbe<PartsProbe>(page, id);
 const focused = (page: Page) => page.evaluate(() => document.activeElement?.getAttribute('data-handle') ?? null);
+/**
+ * Handle discs drawn (non-zero instances of the view's shared instanced discs, src/render/handle-discs.ts)
+ * and the draw calls of a frame.
+ */
+const discs = (page: Page) =>
+  page.evaluate(() => {
+    type Inst = { isInstancedMesh?: boolean; parent: { renderOrder: number } | null; geometry: { type: string }; count: number; instanceMatrix: { array: ArrayLike<number> } };
+    const stage = (window.__inbetween as unknown as { stage: { renderNow(): void; renderer: { info: { render: { calls: number } } }; eachView(f: (v: { scene: { traverse(f: (o: Inst) => void): void } }) => void): void } }).stage;
+    stage.renderNow();
+    let drawn = 0;
+    stage.eachView((v) =>
+      v.scene.traverse((o) => {
+        if (!o.isInstancedMesh || o.parent?.renderOrder !== 20 || o.geometry.type !== 'CircleGeometry') return;
+        const e = o.instanceMatrix.array;
+        for (let i = 0; i < o.count; i++) if (Math.hypot(e[16 * i], e[16 * i + 1], e[16 * i + 2]) > 0) drawn++;
+      }),
+    );
+    return { drawn, calls: stage.renderer.info.render.calls };
+  });
 const labels = (page: Page) => page.locator('[data-handle]').evaluateAll((els) => els.map((e) => e.getAttribute('aria-label')));
 
 test.describe('point lists', () => {
@@ -23,6 +42,8 @@ test.describe('point lists', () => {
     const frame = await openWidget(page, 'fixture-parts', { points: '-3,0;0,2;3,0' });
     expect((await widgetState<PartsState>(page, 'fixture-parts')).points).toEqual([[-3, 0], [0, 2], [3, 0]]);
     expect(await labels(page)).toEqual(['P0', 'P1', 'P2']);
+    const three = await discs(page);
+    expect(three.drawn).toBe(3);
 
     // The button inserts after the focused point, halfway to the next, and focuses the new one.
     await page.locator('[data-handle="P0"]').focus();
@@ -50,6 +71,12 @@ test.describe('point lists', () => {
     await frame.getByRole('button', { name: /add a control point/i }).click();
     await expect(frame.getByRole('button', { name: /add a control point/i })).toBeDisabled();
     expect((await widgetState<PartsState>(page, 'fixture-parts')).points).toHaveLength(6);
+    // Six handles draw six discs in as many draw calls as three did (one instanced disc and ring per view).
+    await page.locator('[data-handle="P0"]').focus();
+    const six = await discs(page);
+    expect(six.drawn).toBe(6);
+    await page.locator('[data-handle="P0"]').blur();
+    expect((await discs(page)).calls).toBe(three.calls);
 
     // Delete removes the focused point; focus moves to its neighbour; labels renumber.
     await page.locator('[data-handle="P1"]').focus();
@@ -63,6 +90,8 @@ test.describe('point lists', () => {
     await page.keyboard.press('Delete'); // refused at the minimum of 2
     expect((await widgetState<PartsState>(page, 'fixture-parts')).points).toHaveLength(2);
     await expect(frame.locator('.ib-points-status')).toContainText('At least 2');
+    // The removed points' discs are no longer drawn.
+    expect((await discs(page)).drawn).toBe(2);
 
     // The list round-trips through the address bar.
     await dragHandle(page, 'P0', 30, -20);
