@@ -81,39 +81,57 @@ export class Formula<Cell extends string = string> {
     return [...this.cells.keys()];
   }
 
-  /** Size every slot for its widest number and put each number's box over its slot, on its baseline. */
+  /**
+   * Size every slot for its widest number and put each number's box over its slot, on its baseline.
+   * All writes, then all reads, twice: two layouts per formula. (Reading a box between the writes for
+   * each cell laid the whole page out twice per cell — most of transforms' time to its first frame.)
+   */
   private place(): void {
     if (!this.element.isConnected) return;
-    const probe = document.createElement('span');
-    probe.className = 'ib-cell-probe';
-    // Slots first (they change the formula's layout), then read every box once.
+    const probes = new Map<string, HTMLElement>();
+    const probeIn = (name: string, parent: HTMLElement) => {
+      let probe = probes.get(name);
+      if (!probe) {
+        probe = document.createElement('span');
+        probe.className = 'ib-cell-probe';
+        probes.set(name, probe);
+      }
+      parent.appendChild(probe);
+    };
+    // 1. Write: the slots' widest text (it changes the formula's layout), a baseline probe in each.
     for (const [name, slot] of this.slots) {
       slot.textContent = this.widest ?? widestLike(this.cells.get(name)!.textContent ?? '');
       slot.classList.add('ib-cell-slot-placed');
+      probeIn(name, slot);
     }
+    // 2. Read: every slot's box and baseline.
     const origin = this.element.getBoundingClientRect();
-    const baselines = new Map<string, number>();
+    const scrollLeft = this.element.scrollLeft;
+    const boxes = new Map<string, { left: number; top: number; width: number; height: number; baseline: number }>();
     for (const [name, slot] of this.slots) {
-      slot.appendChild(probe);
       const box = slot.getBoundingClientRect();
-      baselines.set(name, probe.getBoundingClientRect().top - origin.top);
-      probe.remove();
-      const cell = this.cells.get(name)!;
+      boxes.set(name, { left: box.left, top: box.top, width: box.width, height: box.height, baseline: probes.get(name)!.getBoundingClientRect().top - origin.top });
+    }
+    // 3. Write: each number's box over its slot, a probe in each number.
+    for (const [name, cell] of this.cells) {
+      const box = boxes.get(name)!;
       const style = cell.style;
-      style.left = `${(box.left - origin.left + this.element.scrollLeft).toFixed(2)}px`;
+      style.left = `${(box.left - origin.left + scrollLeft).toFixed(2)}px`;
       style.width = `${box.width.toFixed(2)}px`;
       style.top = `${(box.top - origin.top).toFixed(2)}px`;
       style.height = style.lineHeight = `${box.height.toFixed(2)}px`;
-      style.fontSize = slot.style.fontSize;
+      style.fontSize = this.slots.get(name)!.style.fontSize;
       cell.hidden = box.width <= 0;
+      if (cell.hidden) probes.get(name)!.remove();
+      else probeIn(name, cell);
     }
-    // Then move each number so that its baseline lies on its slot's (fonts differ in ascent and descent).
-    for (const [name, cell] of this.cells) {
-      if (cell.hidden) continue;
-      cell.appendChild(probe);
-      const off = baselines.get(name)! - (probe.getBoundingClientRect().top - origin.top);
-      probe.remove();
-      cell.style.top = `${(parseFloat(cell.style.top) + off).toFixed(2)}px`;
+    // 4. Read: each number's baseline; 5. write: move it onto its slot's (fonts differ in ascent and descent).
+    const offsets = new Map<string, number>();
+    for (const [name, cell] of this.cells) if (!cell.hidden) offsets.set(name, boxes.get(name)!.baseline - (probes.get(name)!.getBoundingClientRect().top - origin.top));
+    for (const probe of probes.values()) probe.remove();
+    for (const [name, off] of offsets) {
+      const box = boxes.get(name)!;
+      this.cells.get(name)!.style.top = `${(box.top - origin.top + off).toFixed(2)}px`;
     }
   }
 
