@@ -186,6 +186,9 @@ function localizeHeader(): void {
 function start(): void {
   applyThemeClass();
   attributeInputErrors(document);
+  // An embed's widget code is fetched and compiled while the WebGL context is created (a few hundred ms
+  // under SwiftShader); the host's own load() later gets the same module from the browser's module map.
+  if (embedId !== null) void widgetById(embedId, testMode)?.load().catch(() => undefined);
   const stage = sharedStage();
   const help = createHelpOverlay(document, lang);
   localizeHeader();

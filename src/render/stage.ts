@@ -52,6 +52,13 @@ export class Stage {
     const canvas = doc.createElement('canvas');
     canvas.className = 'ib-stage-canvas';
     canvas.setAttribute('aria-hidden', 'true');
+    // Created at the viewport's size (CSS px; draw() sets the pixel ratio): a drawing buffer resized from the
+    // default 300 × 150 is allocated twice, and the first frame waits for both.
+    const win0 = doc.defaultView;
+    if (win0 && win0.innerWidth > 0 && win0.innerHeight > 0) {
+      canvas.width = win0.innerWidth;
+      canvas.height = win0.innerHeight;
+    }
     // preserveDrawingBuffer: a frame redraws only the views that changed; the others keep their pixels.
     const gl = canvas.getContext('webgl2', { antialias: true, alpha: true, premultipliedAlpha: true, preserveDrawingBuffer: true });
     if (!gl) {
