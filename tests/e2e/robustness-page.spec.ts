@@ -199,16 +199,21 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
   expect(done).toBe(SOAK);
   expect(await page.evaluate(() => window.__inbetween.nonFinite())).toEqual([]);
   for (const id of ids) expect(await page.evaluate((wid) => window.__inbetween.failed(wid), id), `${id} still running`).toBe(false);
-  // Still answering input within a frame: a key on a focused handle moves it by the next frame.
-  await page.goto('./?test=1#hermite');
+  // The soaked page itself still answers input within a frame: a key on a focused handle moves it by the
+  // next frame (left when the soak left it against the view's right edge).
+  await page.locator('[data-widget="hermite"]').scrollIntoViewIfNeeded();
   await waitForWidget(page, 'hermite');
   const moved = await page.evaluate(async () => {
-    const h = document.querySelector<HTMLElement>('[data-widget="hermite"] [data-handle]')!;
+    const h = document.querySelector<HTMLElement>('[data-widget="hermite"] [data-handle="p0"]')!;
     h.focus();
-    const before = JSON.stringify(window.__inbetween.state('hermite'));
-    h.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true }));
-    await new Promise((r) => requestAnimationFrame(r));
-    return JSON.stringify(window.__inbetween.state('hermite')) !== before;
+    for (const key of ['ArrowRight', 'ArrowLeft']) {
+      // p0 only: the soak may have left t playing.
+      const before = JSON.stringify(window.__inbetween.state('hermite')!.p0);
+      h.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true }));
+      await new Promise((r) => requestAnimationFrame(r));
+      if (JSON.stringify(window.__inbetween.state('hermite')!.p0) !== before) return true;
+    }
+    return false;
   });
   expect(moved).toBe(true);
   expect(problems).toEqual([]);
