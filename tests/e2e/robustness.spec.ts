@@ -47,6 +47,24 @@ function degenerateParams(schema: Record<string, FieldInfo>): Record<string, str
   return out;
 }
 
+/** Resolves once the window has delivered every message posted before (they arrive in order): no fixed sleep. */
+function messagesDelivered(page: Page): Promise<void> {
+  return page.evaluate(
+    () =>
+      new Promise<void>((resolve) => {
+        const marker = `inbetween-test-flush-${Math.random()}`;
+        const onMessage = (e: MessageEvent) => {
+          if (e.data !== marker) return;
+          window.removeEventListener('message', onMessage);
+          // The app's own listener for the last junk message ran in an earlier task; one more frame for its effects.
+          requestAnimationFrame(() => resolve());
+        };
+        window.addEventListener('message', onMessage);
+        window.postMessage(marker, '*');
+      }),
+  );
+}
+
 async function pollutionAndInjection(page: Page): Promise<{ pwned: unknown; polluted: unknown; images: number; scripts: number }> {
   return page.evaluate(() => ({
     pwned: window.__pwned,
@@ -114,7 +132,7 @@ for (const { id } of WIDGETS) {
       ];
       for (const m of junk) window.postMessage(m, '*');
     });
-    await page.evaluate(() => new Promise((r) => setTimeout(r, 100)));
+    await messagesDelivered(page);
     expect(await page.evaluate((wid) => JSON.stringify(window.__inbetween.state(wid)), id)).toBe(before);
     expect((await pollutionAndInjection(page)).polluted).toBeUndefined();
 
@@ -168,10 +186,12 @@ for (const { id } of WIDGETS) {
     const handles = frame.locator('[data-handle]');
     const count = Math.min(await handles.count(), 12);
     for (let i = 0; i < count; i++) {
-      const h = handles.nth(i);
-      if (!(await h.isVisible())) continue;
-      const box = await h.boundingBox();
-      if (!box || box.width === 0) continue;
+      // Visible and its box in one round trip (read before each drag: a drag can move the other handles).
+      const box = await handles.nth(i).evaluate((el) => {
+        const r = el.getBoundingClientRect();
+        return el.checkVisibility({ visibilityProperty: true }) && r.width > 0 && r.height > 0 ? { x: r.left, y: r.top, width: r.width, height: r.height } : null;
+      });
+      if (!box) continue;
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
       await page.mouse.down();
       await page.mouse.move(cx, cy, { steps: 3 });
@@ -183,7 +203,7 @@ for (const { id } of WIDGETS) {
     // 5. Degenerate settings through the deck protocol: coincident points, zero vectors and lengths.
     const degenerate = degenerateParams(schema);
     await page.evaluate((state) => window.postMessage({ type: 'inbetween:setState', state }, '*'), degenerate);
-    await page.evaluate(() => new Promise((r) => setTimeout(r, 100)));
+    await messagesDelivered(page);
     const framesBefore = await page.evaluate(() => window.__inbetween.frames());
     await page.evaluate(() => window.__inbetween.renderNow());
     await settle(page);
