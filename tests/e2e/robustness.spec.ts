@@ -1,4 +1,4 @@
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type CDPSession, type Page } from '@playwright/test';
 import { WIDGETS } from '../../src/widgets/registry';
 import { settle, waitForWidget, watchConsole } from './helpers';
 
@@ -78,6 +78,77 @@ async function schemaOf(from: Page, id: string): Promise<Record<string, FieldInf
   return schema;
 }
 
+/** The page's V8 heap after a full collection: in use, and in use but for V8's compiled code. */
+interface HeapFigure {
+  used: number;
+  code: number;
+  withoutCode: number;
+}
+
+type TraceEvent = { ph: string; pid: number; ts: number; args?: { dumps?: { allocators?: Record<string, { attrs: Record<string, { value: string }> }> } } };
+
+/**
+ * Heap figures through Chromium's memory-infra dumps (`Tracing.requestMemoryDump`, V8's heap by space;
+ * a heap snapshot of one widget takes 15–25 s). `code` is V8's code_space and trusted_space: machine code
+ * (InstructionStream) and what only compiled code uses — Code headers, bytecode, relocation and
+ * source-position tables, deoptimisation data — never an object of the page. V8 compiles a function again,
+ * in a faster tier, as it grows hot, so mounting a widget 50 times adds code every time a new tier is
+ * reached. `withoutCode` is every other space but the young generation, which a full collection empties
+ * (what the page allocates between the collection and the dump lands there). Call `take()` at each point,
+ * then `end()` for the figures in order.
+ */
+async function heapFigures(cdp: CDPSession): Promise<{ take(): Promise<void>; end(): Promise<HeapFigure[]> }> {
+  const events: TraceEvent[] = [];
+  const collect = (e: { value: Array<Record<string, unknown>> }) => events.push(...(e.value as unknown as TraceEvent[]));
+  cdp.on('Tracing.dataCollected', collect);
+  // Only the dumps asked for, at the 'background' level of detail: it has V8's spaces and is a tenth of
+  // a 'light' dump (the protocol types the config's values as strings).
+  const memoryDumpConfig = { triggers: [], allowed_dump_modes: ['background'] } as unknown as Record<string, string>;
+  await cdp.send('Tracing.start', {
+    traceConfig: { includedCategories: ['disabled-by-default-memory-infra'], excludedCategories: ['*'], memoryDumpConfig },
+    transferMode: 'ReportEvents',
+  });
+  const used: number[] = [];
+  return {
+    async take() {
+      await cdp.send('HeapProfiler.collectGarbage');
+      await cdp.send('HeapProfiler.collectGarbage');
+      used.push((await cdp.send('Runtime.getHeapUsage')).usedSize);
+      const { success } = await cdp.send('Tracing.requestMemoryDump', { deterministic: false, levelOfDetail: 'background' });
+      if (!success) throw new Error('memory dump failed');
+    },
+    async end() {
+      const complete = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
+      await cdp.send('Tracing.end');
+      await complete;
+      cdp.off('Tracing.dataCollected', collect);
+      const spaces = (d: TraceEvent) => {
+        const out = new Map<string, number>();
+        for (const [name, { attrs }] of Object.entries(d.args?.dumps?.allocators ?? {})) {
+          const space = /^v8\/main\/heap\/([a-z_]+)$/.exec(name)?.[1];
+          if (space) out.set(space, parseInt(attrs.allocated_objects_size?.value ?? '0', 16));
+        }
+        return out;
+      };
+      const sum = (d: TraceEvent, keep: (space: string) => boolean) => [...spaces(d)].reduce((s, [name, size]) => (keep(name) ? s + size : s), 0);
+      const isCode = (space: string) => /^(code|trusted)_/.test(space);
+      const isYoung = (space: string) => space.startsWith('new_');
+      // A dump covers every process: this page's renderer is the one whose V8 spaces add up to its heap.
+      const dumps = events.filter((e) => e.ph === 'v' && spaces(e).has('code_space'));
+      const ofPid = (pid: number) => dumps.filter((d) => d.pid === pid).sort((a, b) => a.ts - b.ts);
+      const miss = (pid: number) => ofPid(pid).reduce((s, d, i) => s + Math.abs(sum(d, (n) => !isYoung(n)) - (used[i] ?? 0)), 0);
+      const pids = [...new Set(dumps.map((d) => d.pid))].sort((a, b) => miss(a) - miss(b));
+      const own = ofPid(pids[0]!);
+      if (own.length !== used.length) throw new Error(`${own.length} memory dumps for ${used.length} points`);
+      return own.map((d, i) => {
+        const figure = { used: used[i]!, code: sum(d, isCode), withoutCode: sum(d, (n) => !isCode(n) && !isYoung(n)) };
+        expect(Math.abs(figure.code + figure.withoutCode - figure.used), `the dump's V8 spaces against the heap in use, ${JSON.stringify(figure)}`).toBeLessThan(figure.used * 0.02);
+        return figure;
+      });
+    },
+  };
+}
+
 for (const { id } of WIDGETS) {
   test(`${id}: a hostile link, junk messages, 50 mount/dispose cycles, degenerate geometry`, async ({ page }) => {
     test.setTimeout(180_000);
@@ -119,14 +190,16 @@ for (const { id } of WIDGETS) {
     expect((await pollutionAndInjection(page)).polluted).toBeUndefined();
 
     // 3. Mount and dispose 50 times: the renderer's geometries and textures come back to their counts after
-    // every cycle, and the JS heap does not keep growing. The first cycles warm V8 and KaTeX up (measured:
-    // +15–25 % over the first 25 cycles, then +0.05 MB per 25 at 100 cycles), so the heap is compared
-    // between cycle 25 and cycle 50: a leak grows linearly, warm-up does not.
+    // every cycle, and the JS heap after cycle 50 is within 10 % of the heap after the first cycle, counted
+    // without V8's compiled code (heapFigures): V8 adds 0.8–1.3 MB of it over the 50 cycles (15–24 % of the
+    // page's heap; heap snapshots: InstructionStream, TrustedByteArray, Code, deoptimisation data) as the
+    // mount path grows hot. The rest moved −6 … +7 % in every widget (measured; it holds V8's share too:
+    // feedback vectors, optimised code's dependency lists, the number→string cache); one mount's DOM kept
+    // alive is +130 %. DOM nodes and event listeners must not grow at all.
     const cdp = await page.context().newCDPSession(page);
-    const heap = async () => {
-      await cdp.send('HeapProfiler.collectGarbage');
-      await cdp.send('HeapProfiler.collectGarbage');
-      return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+    const domCounts = async () => {
+      const { nodes, jsEventListeners } = await cdp.send('Memory.getDOMCounters');
+      return { nodes, jsEventListeners };
     };
     const cycle = (n: number) =>
       page.evaluate(
@@ -143,21 +216,23 @@ for (const { id } of WIDGETS) {
       );
     await page.evaluate(() => window.__inbetween.renderNow());
     const start = await page.evaluate(() => window.__inbetween.memory());
+    const heap = await heapFigures(cdp);
     expect(await cycle(1)).toEqual(start);
+    await heap.take();
+    const domAfterFirst = await domCounts();
     // Mounted again, a widget reuses the shader programs it compiled (no compile per mount).
     await page.evaluate(() => window.__inbetween.newPrograms());
     expect(await cycle(19)).toEqual(start);
     expect(await page.evaluate(() => window.__inbetween.newPrograms()), 'shader programs compiled by 19 more mounts').toBe(0);
-    // Each heap figure is the lower of two five cycles apart: a collection can leave a few hundred KB
-    // (measured ±0.3 MB of 6 MB), a leak is in both.
-    const h20 = await heap();
-    expect(await cycle(5)).toEqual(start);
-    const afterWarmUp = Math.min(h20, await heap());
-    expect(await cycle(20)).toEqual(start);
-    const h45 = await heap();
-    expect(await cycle(5)).toEqual(start);
-    const afterAll = Math.min(h45, await heap());
-    expect(afterAll, `heap ${afterWarmUp} → ${afterAll} bytes from cycle 25 to 50`).toBeLessThanOrEqual(afterWarmUp * 1.1);
+    expect(await cycle(30)).toEqual(start);
+    await heap.take();
+    const domAfterAll = await domCounts();
+    const [first, last] = await heap.end();
+    const mb = (bytes: number) => (bytes / 2 ** 20).toFixed(2);
+    const report = `heap without V8's compiled code ${mb(first!.withoutCode)} → ${mb(last!.withoutCode)} MB from cycle 1 to 50 (in all ${mb(first!.used)} → ${mb(last!.used)} MB)`;
+    expect(last!.withoutCode, report).toBeLessThanOrEqual(first!.withoutCode * 1.1);
+    expect(domAfterAll.nodes, 'DOM nodes after 50 cycles').toBeLessThanOrEqual(domAfterFirst.nodes);
+    expect(domAfterAll.jsEventListeners, 'event listeners after 50 cycles').toBeLessThanOrEqual(domAfterFirst.jsEventListeners);
     await waitForWidget(page, id);
 
     // 4. Every handle dragged onto one point (the middle of the first view), with the mouse.
