@@ -93,9 +93,8 @@ type TraceEvent = { ph: string; pid: number; ts: number; args?: { dumps?: { allo
  * (InstructionStream) and what only compiled code uses — Code headers, bytecode, relocation and
  * source-position tables, deoptimisation data — never an object of the page. V8 compiles a function again,
  * in a faster tier, as it grows hot, so mounting a widget 50 times adds code every time a new tier is
- * reached. `withoutCode` is every other space but the young generation, which a full collection empties
- * (what the page allocates between the collection and the dump lands there). Call `take()` at each point,
- * then `end()` for the figures in order.
+ * reached. `withoutCode` is the heap in use after the collection less that code. Call `take()` at each
+ * point, then `end()` for the figures in order.
  */
 async function heapFigures(cdp: CDPSession): Promise<{ take(): Promise<void>; end(): Promise<HeapFigure[]> }> {
   const events: TraceEvent[] = [];
@@ -141,9 +140,12 @@ async function heapFigures(cdp: CDPSession): Promise<{ take(): Promise<void>; en
       const own = ofPid(pids[0]!);
       if (own.length !== used.length) throw new Error(`${own.length} memory dumps for ${used.length} points`);
       return own.map((d, i) => {
-        const figure = { used: used[i]!, code: sum(d, isCode), withoutCode: sum(d, (n) => !isCode(n) && !isYoung(n)) };
-        expect(Math.abs(figure.code + figure.withoutCode - figure.used), `the dump's V8 spaces against the heap in use, ${JSON.stringify(figure)}`).toBeLessThan(figure.used * 0.02);
-        return figure;
+        // The heap in use is read right after the collection; the dump comes later, with what the page
+        // allocated meanwhile (up to 0.3 MB measured), so only the code is taken from it.
+        const code = sum(d, isCode);
+        const dumped = sum(d, (n) => !isYoung(n));
+        expect(Math.abs(dumped - used[i]!), `the dump's V8 spaces (${dumped}) against the heap in use (${used[i]})`).toBeLessThan(used[i]! * 0.1);
+        return { used: used[i]!, code, withoutCode: used[i]! - code };
       });
     },
   };
