@@ -96,7 +96,7 @@ type TraceEvent = { ph: string; pid: number; ts: number; args?: { dumps?: { allo
  * reached. `withoutCode` is the heap in use after the collection less that code. Call `take()` at each
  * point, then `end()` for the figures in order.
  */
-async function heapFigures(cdp: CDPSession): Promise<{ take(): Promise<void>; end(): Promise<HeapFigure[]> }> {
+async function heapFigures(page: Page, cdp: CDPSession): Promise<{ take(): Promise<void>; end(): Promise<HeapFigure[]> }> {
   const events: TraceEvent[] = [];
   const collect = (e: { value: Array<Record<string, unknown>> }) => events.push(...(e.value as unknown as TraceEvent[]));
   cdp.on('Tracing.dataCollected', collect);
@@ -110,6 +110,9 @@ async function heapFigures(cdp: CDPSession): Promise<{ take(): Promise<void>; en
   const used: number[] = [];
   return {
     async take() {
+      // Two frames first: a disposed mount's pending requestAnimationFrame callbacks (a Formula placing its
+      // numbers, a plot) hold it until the next frame — 30 cycles in one task left 30 of them alive.
+      await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
       await cdp.send('HeapProfiler.collectGarbage');
       await cdp.send('HeapProfiler.collectGarbage');
       used.push((await cdp.send('Runtime.getHeapUsage')).usedSize);
@@ -218,7 +221,7 @@ for (const { id } of WIDGETS) {
       );
     await page.evaluate(() => window.__inbetween.renderNow());
     const start = await page.evaluate(() => window.__inbetween.memory());
-    const heap = await heapFigures(cdp);
+    const heap = await heapFigures(page, cdp);
     expect(await cycle(1)).toEqual(start);
     await heap.take();
     const domAfterFirst = await domCounts();
@@ -232,6 +235,7 @@ for (const { id } of WIDGETS) {
     const [first, last] = await heap.end();
     const mb = (bytes: number) => (bytes / 2 ** 20).toFixed(2);
     const report = `heap without V8's compiled code ${mb(first!.withoutCode)} → ${mb(last!.withoutCode)} MB from cycle 1 to 50 (in all ${mb(first!.used)} → ${mb(last!.used)} MB)`;
+    test.info().annotations.push({ type: 'heap', description: report });
     expect(last!.withoutCode, report).toBeLessThanOrEqual(first!.withoutCode * 1.1);
     expect(domAfterAll.nodes, 'DOM nodes after 50 cycles').toBeLessThanOrEqual(domAfterFirst.nodes);
     expect(domAfterAll.jsEventListeners, 'event listeners after 50 cycles').toBeLessThanOrEqual(domAfterFirst.jsEventListeners);
