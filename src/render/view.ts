@@ -59,6 +59,8 @@ export class View {
    * disposed with the view, before the view itself.
    */
   readonly scope = new Scope();
+  private held = false;
+  private heldChange = false;
   /** DOM layer above the canvas for handle proxies and labels (positioned in local px). */
   readonly overlay: HTMLElement;
   readonly scene = new Scene();
@@ -157,9 +159,30 @@ export class View {
     this.emptyDoubleClick = fn;
   }
 
-  /** Ask the stage for a frame that redraws this view. */
+  /** Ask the stage for a frame that redraws this view (later, while held). */
   invalidate(): void {
+    if (this.held) {
+      this.heldChange = true;
+      return;
+    }
     this.stage.requestRender(this);
+  }
+
+  /**
+   * Hold this view's redraws: invalidations wait for `release()` (a secondary view that may lag a drag in
+   * another view by a frame or two, as the secondary DOM does). A full frame (layout, resize) still draws it.
+   */
+  hold(): void {
+    this.held = true;
+  }
+
+  /** Stop holding; draw what changed meanwhile. */
+  release(): void {
+    this.held = false;
+    if (this.heldChange) {
+      this.heldChange = false;
+      this.invalidate();
+    }
   }
 
   onLayout(fn: (view: View) => void): () => void {

@@ -5,13 +5,18 @@
 let active = 0;
 const waiting = new Set<() => void>();
 
+/** On the root during a gesture: labels get their own compositor layers then (src/app/style.css). */
+export const GESTURE_CLASS = 'ib-in-gesture';
+
 export function gestureStarted(): void {
   active++;
+  if (active === 1 && typeof document !== 'undefined') document.documentElement.classList.add(GESTURE_CLASS);
 }
 
 export function gestureEnded(): void {
   active = Math.max(0, active - 1);
   if (active > 0) return;
+  if (typeof document !== 'undefined') document.documentElement.classList.remove(GESTURE_CLASS);
   const fns = [...waiting];
   waiting.clear();
   for (const fn of fns) fn();

@@ -25,6 +25,7 @@ import { appendRichText, button, checkbox, choice, numberField, setHidden } from
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
 import { HandleLayer } from '../../ui/handles';
 import { GestureThrottle } from '../../ui/gesture-throttle';
+import { inGesture } from '../../ui/interaction';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
 import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
@@ -344,6 +345,7 @@ export default defineWidget({
     let sweeps = 0;
     let rmfStale = true;
     const plots = new GestureThrottle(() => refreshPlots());
+    const riderFollows = new GestureThrottle(() => rider.release());
     const cursorValues = [0, 0];
     const tmpA = [0, 0, 0], tmpB = [0, 0, 0], tmpC = [0, 0, 0];
 
@@ -581,6 +583,9 @@ export default defineWidget({
 
     function update(st: RibbonState, prev?: RibbonState): void {
       const curve = !prev || prev.points !== st.points || prev.closed !== st.closed;
+      // Under a control-point drag the rider view follows every third move (its second render of the
+      // 4096-sample ribbon was a fifth of a move); scrubbing s moves it every move.
+      if (curve && inGesture()) rider.hold();
       if (curve) {
         editor.sync();
         computeCurve();
@@ -595,6 +600,7 @@ export default defineWidget({
       bankBox.set(st.bank);
       clonesField.set(st.clones);
       view.invalidate();
+      riderFollows.request();
     }
     update(store.state);
     scope.onDispose(
