@@ -63,7 +63,7 @@ export class Dots {
     this.colored = options.hollow ? 'ring' : 'fill';
     this.baseColor = new Color(options.color);
     [this.fill, this.ring] = this.allocate(this.room);
-    this.offRender = view.onBeforeRender((v) => this.layout(v));
+    this.offRender = view.onLateBeforeRender((v) => this.layout(v));
     view.scope.add(this);
   }
 

@@ -78,6 +78,8 @@ export class View {
   private userMoved = false;
   private readonly layoutListeners = new Set<(view: View) => void>();
   private readonly renderListeners = new Set<(view: View) => void>();
+  /** Run after every `onBeforeRender` listener: parts drawing points that others place in theirs. */
+  private readonly lateRenderListeners = new Set<(view: View) => void>();
   private readonly cleanups: Array<() => void> = [];
   private readonly controls: OrbitControls | null = null;
   private readonly detach: () => void;
@@ -195,6 +197,15 @@ export class View {
     return () => this.renderListeners.delete(fn);
   }
 
+  /**
+   * Like `onBeforeRender`, after all of its listeners: `Dots` lays its instances out here, so points that
+   * handles place in their own before-render step are drawn where they are in this frame, not the last.
+   */
+  onLateBeforeRender(fn: (view: View) => void): () => void {
+    this.lateRenderListeners.add(fn);
+    return () => this.lateRenderListeners.delete(fn);
+  }
+
   /** Called by the stage with the element's client rect before drawing. */
   layout(rect: { width: number; height: number }): void {
     const w = Math.round(rect.width);
@@ -210,6 +221,7 @@ export class View {
     // Orbit controls move the camera without updating its matrices; overlays project with them.
     this.camera.updateMatrixWorld();
     for (const fn of this.renderListeners) fn(this);
+    for (const fn of this.lateRenderListeners) fn(this);
   }
 
   /** Fit the home bounds into the view (2D), keeping unit aspect ratio, and redraw. */
@@ -372,6 +384,7 @@ export class View {
     for (const off of this.cleanups.splice(0)) off();
     this.layoutListeners.clear();
     this.renderListeners.clear();
+    this.lateRenderListeners.clear();
     this.overlay.remove();
     this.element.querySelector('.ib-no-webgl')?.remove();
     this.scene.clear();
