@@ -7,7 +7,7 @@ import type { View } from './view';
  * calls however many handles; a `Disc` per handle is three objects to draw — ribbon's fifteen control
  * points were thirty draw calls per frame). Pure display: the interaction is the handle's DOM proxy
  * (src/ui/handles.ts). A view has one set per radius and style (filled or hollow); a handle takes a slot
- * with `handleDisc` and gives it back with `dispose`. The halo (hover, focus, drag) stays one object per
+ * by constructing a `HandleDisc` and gives it back with `dispose`. The halo (hover, focus, drag) stays one object per
  * handle: it is drawn only while shown, for one or two handles at a time.
  */
 class HandleDiscSet {
