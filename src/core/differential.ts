@@ -62,22 +62,29 @@ export function minimumSpeed(spline: Spline): SlowestPoint {
   let best = Infinity;
   const GRID = 32;
   const f = new Float64Array(GRID + 1);
+  // One coefficient buffer for every segment: a curve editor calls this on every drag move.
+  const coefficients = [0, 1, 2, 3].map(() => new Array<number>(dim).fill(0));
+  const [a, b, c] = coefficients;
+  const speed2 = (t: number) => {
+    let sum = 0;
+    for (let j = 0; j < dim; j++) {
+      const v = (3 * a[j] * t + 2 * b[j]) * t + c[j];
+      sum += v * v;
+    }
+    return sum;
+  };
+  const r = (Math.sqrt(5) - 1) / 2;
   for (let s = 0; s < segs; s++) {
-    const [a, b, c] = spline.segmentCoefficients(s);
-    const speed2 = (t: number) => {
-      let sum = 0;
-      for (let j = 0; j < dim; j++) {
-        const v = (3 * a[j] * t + 2 * b[j]) * t + c[j];
-        sum += v * v;
-      }
-      return sum;
-    };
+    spline.segmentCoefficients(s, coefficients);
     for (let g = 0; g <= GRID; g++) f[g] = speed2(g / GRID);
     for (let g = 0; g <= GRID; g++) {
       if ((g > 0 && f[g - 1] < f[g]) || (g < GRID && f[g + 1] < f[g])) continue; // not a sampled local minimum
+      if (f[g] < best) {
+        best = f[g];
+        bestU = s + g / GRID;
+      }
       // Golden-section search on the neighbouring intervals.
       let lo = Math.max(0, (g - 1) / GRID), hi = Math.min(1, (g + 1) / GRID);
-      const r = (Math.sqrt(5) - 1) / 2;
       let x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
       let f1 = speed2(x1), f2 = speed2(x2);
       for (let iter = 0; iter < 60 && hi - lo > 1e-12; iter++) {
@@ -87,11 +94,13 @@ export function minimumSpeed(spline: Spline): SlowestPoint {
           lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = speed2(x2);
         }
       }
-      for (const [t, v] of [[g / GRID, f[g]], [x1, f1], [x2, f2]]) {
-        if (v < best) {
-          best = v;
-          bestU = s + t;
-        }
+      if (f1 < best) {
+        best = f1;
+        bestU = s + x1;
+      }
+      if (f2 < best) {
+        best = f2;
+        bestU = s + x2;
       }
     }
   }

@@ -73,9 +73,14 @@ export function framingCurve(points: readonly (readonly number[])[], closed: boo
  * 1e-6 of it is far below what a drag can aim for, yet far above rounding.
  */
 export function curveProblem(points: readonly (readonly number[])[], closed: boolean): 'stationary' | null {
+  return splineProblem(framingCurve(points, closed), points);
+}
+
+/** curveProblem for the curve already built from these points. */
+function splineProblem(spline: Spline, points: readonly (readonly number[])[]): 'stationary' | null {
   let size = 0;
   for (const p of points) for (const q of points) size = Math.max(size, Math.abs(p[0] - q[0]), Math.abs(p[1] - q[1]), Math.abs(p[2] - q[2]));
-  return minimumSpeed(framingCurve(points, closed)).speed <= 1e-6 * Math.max(1, size) ? 'stationary' : null;
+  return minimumSpeed(spline).speed <= 1e-6 * Math.max(1, size) ? 'stationary' : null;
 }
 
 /** Which preset these points are exactly, if any. */
@@ -144,6 +149,8 @@ export class CurveEditor3D {
   private readonly s: (typeof STRINGS)['en'];
   private built: CurveState | null = null;
   private refused = false;
+  /** The curve of the last accepted proposal, for sync() to reuse (built once per drag move, not twice). */
+  private checked: { readonly points: readonly (readonly number[])[]; readonly closed: boolean; readonly spline: Spline } | null = null;
 
   constructor(
     scope: Scope,
@@ -210,7 +217,8 @@ export class CurveEditor3D {
 
   /** Try a new curve: applied if it has a tangent everywhere, else refused with a notice. */
   propose(points: number[][], closed: boolean): boolean {
-    if (curveProblem(points, closed)) {
+    const spline = framingCurve(points, closed);
+    if (splineProblem(spline, points)) {
       this.options.notify([this.s.stationary]);
       this.refused = true;
       this.closedBox?.set(this.options.get().closed);
@@ -220,6 +228,7 @@ export class CurveEditor3D {
       this.options.notify([]);
       this.refused = false;
     }
+    this.checked = { points, closed, spline }; // sync() takes it rather than building it again
     this.options.set({ points, closed });
     return true;
   }
@@ -254,7 +263,9 @@ export class CurveEditor3D {
     const st = this.options.get();
     if (this.built && this.built.points === st.points && this.built.closed === st.closed) return;
     this.built = { points: st.points, closed: st.closed };
-    this.current = framingCurve(st.points, st.closed);
+    const checked = this.checked;
+    this.checked = null;
+    this.current = checked && checked.points === st.points && checked.closed === st.closed ? checked.spline : framingCurve(st.points, st.closed);
     this.list.sync();
     const n = st.points.length;
     st.points.forEach((p, i) => this.polygonBuffer.set(p, 3 * i));

@@ -244,13 +244,15 @@ export class Plot {
     this.drawCursor();
   }
 
+  // Indexed rather than destructured: sx and sy run per point of every series on every redraw, and an
+  // array pattern allocates an iterator until the function is optimised.
   private sx(x: number): number {
-    const [x0, x1] = this.xDomain;
+    const x0 = this.xDomain[0], x1 = this.xDomain[1];
     return MARGIN.left + ((x - x0) / (x1 - x0 || 1)) * (this.width - MARGIN.left - MARGIN.right);
   }
 
   private sy(y: number): number {
-    const [y0, y1] = this.yDomain;
+    const y0 = this.yDomain[0], y1 = this.yDomain[1];
     // Off-scale values are pinned just outside the frame (an SVG coordinate must stay finite).
     const v = Number.isFinite(y) ? Math.min(Math.max(y, y0 - (y1 - y0)), y1 + (y1 - y0)) : y0;
     return MARGIN.top + ((y1 - v) / (y1 - y0 || 1)) * (this.height - MARGIN.top - MARGIN.bottom);
@@ -302,7 +304,7 @@ export class Plot {
 
   private drawSeries(i: number): void {
     if (this.width === 0) return;
-    const [x0, x1] = this.xDomain;
+    const x0 = this.xDomain[0], x1 = this.xDomain[1];
     const ys = this.ys[i];
     const xs = this.xs[i];
     const n = this.counts[i];
