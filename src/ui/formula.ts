@@ -17,6 +17,27 @@ import { renderTex } from './tex';
  * KaTeX's nested inline boxes re-laid out the whole document (measured: ~3.5 ms per move of a Hermite
  * drag) — and a matrix's columns no longer jitter as signs and digits change.
  */
+/** What to run when web fonts finish loading: every live formula's placement. */
+const onFontsLoaded = new Set<() => void>();
+let listeningForFonts = false;
+
+/**
+ * Run `fn` whenever the document's web fonts finish loading (a new formula's glyphs may start a load of a
+ * KaTeX face); returns the unsubscribe. One `loadingdone` listener for all formulas, not
+ * `document.fonts.ready` per formula: reading `ready` lays the whole page out (Chromium updates style and
+ * layout to find new loads), which was a forced layout per formula on every mount.
+ */
+function whenFontsLoad(fn: () => void): () => void {
+  if (!listeningForFonts && typeof document.fonts?.addEventListener === 'function') {
+    listeningForFonts = true;
+    document.fonts.addEventListener('loadingdone', () => {
+      for (const f of onFontsLoaded) f();
+    });
+  }
+  onFontsLoaded.add(fn);
+  return () => onFontsLoaded.delete(fn);
+}
+
 export class Formula<Cell extends string = string> {
   readonly element: HTMLElement;
   /** The placeholders in the typeset formula, by cell name. */
@@ -49,11 +70,9 @@ export class Formula<Cell extends string = string> {
     const layer = document.createElement('div');
     layer.className = 'ib-formula-cells';
     layer.setAttribute('aria-hidden', 'true');
-    // The numbers' size is that of KaTeX's own digits in each slot (read once, before they are replaced).
     host.appendChild(this.element);
     for (const [name, slot] of this.slots) {
       slot.classList.add('ib-cell-slot');
-      slot.style.fontSize = getComputedStyle(slot.querySelector('.mord') ?? slot).fontSize;
       const cell = document.createElement('span');
       cell.className = 'ib-cell';
       cell.dataset.cell = name;
@@ -70,7 +89,7 @@ export class Formula<Cell extends string = string> {
       if (!scope.isDisposed) this.place();
     };
     requestAnimationFrame(place);
-    document.fonts?.ready.then(place, () => undefined);
+    scope.onDispose(whenFontsLoad(place));
     const ro = new ResizeObserver(place);
     ro.observe(this.element);
     scope.onDispose(() => ro.disconnect());
@@ -107,10 +126,13 @@ export class Formula<Cell extends string = string> {
     // 2. Read: every slot's box and baseline.
     const origin = this.element.getBoundingClientRect();
     const scrollLeft = this.element.scrollLeft;
-    const boxes = new Map<string, { left: number; top: number; width: number; height: number; baseline: number }>();
+    const boxes = new Map<string, { left: number; top: number; width: number; height: number; baseline: number; fontSize: string }>();
     for (const [name, slot] of this.slots) {
       const box = slot.getBoundingClientRect();
-      boxes.set(name, { left: box.left, top: box.top, width: box.width, height: box.height, baseline: probes.get(name)!.getBoundingClientRect().top - origin.top });
+      // The number's size is its slot's, that of KaTeX's digits there (read here, with the layout, rather
+      // than at construction, where it recomputed the page's style once per formula on every mount).
+      const fontSize = getComputedStyle(slot).fontSize;
+      boxes.set(name, { left: box.left, top: box.top, width: box.width, height: box.height, baseline: probes.get(name)!.getBoundingClientRect().top - origin.top, fontSize });
     }
     // 3. Write: each number's box over its slot, a probe in each number.
     for (const [name, cell] of this.cells) {
@@ -120,7 +142,7 @@ export class Formula<Cell extends string = string> {
       style.width = `${box.width.toFixed(2)}px`;
       style.top = `${(box.top - origin.top).toFixed(2)}px`;
       style.height = style.lineHeight = `${box.height.toFixed(2)}px`;
-      style.fontSize = this.slots.get(name)!.style.fontSize;
+      style.fontSize = box.fontSize;
       cell.hidden = box.width <= 0;
       if (cell.hidden) probes.get(name)!.remove();
       else probeIn(name, cell);
