@@ -134,6 +134,28 @@ export function armPoseInto(outA: Matrix, outB: Matrix, params: ArmParams, posit
   }
 }
 
+/**
+ * Where a point of the forearm A goes in the finished pose: A·h for h in A's model coordinates, in closed
+ * form — A = T(S)·R(−β)·T(−b)·T(c)·R(α)·T(−a), so A·h = S + R(−β)·(c − b + R(α)·(h − a)). The same point
+ * as applying armPoseInto's A (position 6), without the six matrix products: a keyframed arm traces its
+ * hand's path through every frame of the animation. Writes out[0], out[1]; out may alias h.
+ */
+export function armPointInto(out: number[], params: ArmParams, h: ReadonlyVec): number[] {
+  checkParams(params);
+  assertVector('h', h, 2);
+  if (!Array.isArray(out) || out.length < 2) throw new RangeError('out must be an array of 2 numbers');
+  const { a, b, c, S } = params;
+  const ca = Math.cos(params.alpha), sa = Math.sin(params.alpha);
+  const cb = Math.cos(params.beta), sb = Math.sin(params.beta);
+  const px = h[0] - a[0], py = h[1] - a[1];
+  const qx = ca * px - sa * py + c[0] - b[0];
+  const qy = sa * px + ca * py + c[1] - b[1];
+  // R(−β): cos β, +sin β in the first row.
+  out[0] = S[0] + cb * qx + sb * qy;
+  out[1] = S[1] - sb * qx + cb * qy;
+  return out;
+}
+
 /** The matrix of a step's factor at fraction f of its parameter (f = 1: the whole step). */
 export function armFactorInto(out: Matrix, factor: ArmFactor, params: ArmParams, f = 1): Matrix {
   checkParams(params);

@@ -81,7 +81,7 @@ export {
   invert,
   invertInto,
 } from './matrix';
-export { ARM_DEFAULTS, ARM_STEP_COUNT, ARM_STEP_IDS, armConstruction, armFactorInto, armPoseInto } from './arm';
+export { ARM_DEFAULTS, ARM_STEP_COUNT, ARM_STEP_IDS, armConstruction, armFactorInto, armPointInto, armPoseInto } from './arm';
 export type { ArmFactor, ArmMoves, ArmParams, ArmPieceShape, ArmStep, ArmStepId } from './arm';
 export {
   ROBOT_HAMMER_PARTS,

@@ -52,6 +52,9 @@ test.describe('keyframes widget (embed mode)', () => {
     expect(p.keyFrames).toEqual([0, 360, 720, 1080, 1440, 1799]);
     expect(p.dots).toBe(1800);
     expect(p.path.length).toBe(3600);
+    // The drawn arm's hand (its matrix A applied to h) is on the path (A·h in closed form) at the current frame.
+    const { frame: shown } = await widgetState<{ frame: number }>(page, 'keyframes');
+    expect(Math.hypot(p.hand[0] - p.path[2 * shown], p.hand[1] - p.path[2 * shown + 1])).toBeLessThan(1e-3);
     await expect(frame.locator('.ib-timeline-summary')).toHaveText('1800 frames, 6 keys, 1794 generated');
     await expect(frame.locator('.ib-timeline-counter')).toHaveText('frame 437 / 1800 — inbetween');
     await expect(page).toHaveScreenshot('keyframes-embed.png');

@@ -2,6 +2,7 @@ import {
   ARM_DEFAULTS,
   INTERPOLATIONS,
   applyToPointInto,
+  armPointInto,
   armPoseInto,
   bezierHandlesInto,
   formatTrack,
@@ -198,8 +199,12 @@ export default defineWidget({
     const path = new GestureThrottle(() => {
       const n = frames;
       for (let f = 0; f < n; f++) {
-        pose(samples.sx[f], samples.sy[f], samples.alpha[f], samples.beta[f]);
-        applyToPointInto(hand, A, HAND);
+        // The hand alone, in closed form (no matrices): the same point as the drawn arm's A·h.
+        params.S[0] = samples.sx[f];
+        params.S[1] = samples.sy[f];
+        params.alpha = samples.alpha[f] * RAD;
+        params.beta = samples.beta[f] * RAD;
+        armPointInto(hand, params, HAND);
         handPath[2 * f] = hand[0];
         handPath[2 * f + 1] = hand[1];
         pathDots.setXYZ(f, hand[0], hand[1], 0);

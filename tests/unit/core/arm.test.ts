@@ -5,6 +5,7 @@ import {
   ARM_STEP_IDS,
   applyToPoint,
   armConstruction,
+  armPointInto,
   armPoseInto,
   identity,
   multiply,
@@ -127,3 +128,26 @@ describe('armConstruction input', () => {
 });
 const A0 = identity(3);
 const B0 = identity(3);
+
+describe('armPointInto: a forearm point in the finished pose, in closed form', () => {
+  prop([params, point(2)])('is the matrix product T(S)·R(−β)·T(−b)·T(c)·R(α)·T(−a) applied to h', (p, h) => {
+    const A = multiply(T(p.S), rotate2(-p.beta), T(p.b, -1), T(p.c), rotate2(p.alpha), T(p.a, -1));
+    expect(armPointInto([0, 0], p, h)).toBeVec(applyToPoint(A, h), 1e-9);
+  });
+  prop([params, point(2)])('writes into out and may alias h', (p, h) => {
+    const expected = armPointInto([0, 0], p, h);
+    const out = [h[0], h[1]];
+    expect(armPointInto(out, p, out)).toBe(out);
+    expect(out).toBeVec(expected, 1e-12);
+  });
+  it('hand-computed: a = b = c = 0, S = (2, 1), α = β = 90° takes (1, 0) to (3, 1); the elbow a goes to S + R(−β)(c − b)', () => {
+    expect(armPointInto([0, 0], { a: [0, 0], b: [0, 0], c: [0, 0], S: [2, 1], alpha: Math.PI / 2, beta: Math.PI / 2 }, [1, 0])).toBeVec([3, 1]);
+    // β = 90°: R(−90°) takes c − b = (1, 0) to (0, −1).
+    expect(armPointInto([0, 0], { a: [5, 5], b: [-1, 0], c: [0, 0], S: [2, 1], alpha: 0.7, beta: Math.PI / 2 }, [5, 5])).toBeVec([2, 0]);
+  });
+  it('refuses bad input with a message', () => {
+    const p = { a: [0, 0], b: [0, 0], c: [0, 0], S: [0, 0], alpha: 0, beta: 0 };
+    expect(() => armPointInto([0, 0], { ...p, alpha: NaN }, [1, 0])).toThrow(/alpha/);
+    expect(() => armPointInto([0, 0], p, [1])).toThrow(/h/);
+  });
+});
