@@ -275,7 +275,7 @@ for (const { id } of WIDGETS) {
       if (!box) continue;
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
       await page.mouse.down();
-      await page.mouse.move(cx, cy, { steps: 3 });
+      await page.mouse.move(cx, cy, { steps: 2 }); // a press, a move on the way and one onto the point
       await page.mouse.up();
     }
     await settle(page);
