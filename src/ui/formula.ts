@@ -2,21 +2,6 @@ import { formatNumber } from '../core/format';
 import type { Scope } from '../render/scope';
 import { renderTex } from './tex';
 
-/**
- * A KaTeX formula typeset once, whose number cells (marked with `texCell(name)`) are then updated in place:
- * dragging a handle rewrites a few text nodes, not the whole formula.
- *
- * The cell names are declared (`cells`), so `set` is checked by the compiler, and the constructor checks
- * that the typeset TeX has exactly those cells (a typo in either place fails at once, not silently).
- *
- * The live numbers are not part of KaTeX's inline layout: once the formula is laid out (and again when
- * its fonts arrive or its size changes), each cell's place in the formula is filled with an invisible
- * placeholder as wide as its widest expected number (its first text with every digit a 0, one digit more
- * and a sign), and the number itself is an absolutely positioned, fully contained box over it, on the same
- * baseline. Changing a number then re-lays out and repaints only that small box — changing text inside
- * KaTeX's nested inline boxes re-laid out the whole document (measured: ~3.5 ms per move of a Hermite
- * drag) — and a matrix's columns no longer jitter as signs and digits change.
- */
 /** What to run when web fonts finish loading: every live formula's placement. */
 const onFontsLoaded = new Set<() => void>();
 let listeningForFonts = false;
@@ -38,6 +23,21 @@ function whenFontsLoad(fn: () => void): () => void {
   return () => onFontsLoaded.delete(fn);
 }
 
+/**
+ * A KaTeX formula typeset once, whose number cells (marked with `texCell(name)`) are then updated in place:
+ * dragging a handle rewrites a few text nodes, not the whole formula.
+ *
+ * The cell names are declared (`cells`), so `set` is checked by the compiler, and the constructor checks
+ * that the typeset TeX has exactly those cells (a typo in either place fails at once, not silently).
+ *
+ * The live numbers are not part of KaTeX's inline layout: once the formula is laid out (and again when
+ * its fonts arrive or its size changes), each cell's place in the formula is filled with an invisible
+ * placeholder as wide as its widest expected number (its first text with every digit a 0, one digit more
+ * and a sign), and the number itself is an absolutely positioned, fully contained box over it, on the same
+ * baseline. Changing a number then re-lays out and repaints only that small box — changing text inside
+ * KaTeX's nested inline boxes re-laid out the whole document (measured: ~3.5 ms per move of a Hermite
+ * drag) — and a matrix's columns no longer jitter as signs and digits change.
+ */
 export class Formula<Cell extends string = string> {
   readonly element: HTMLElement;
   /** The placeholders in the typeset formula, by cell name. */
