@@ -170,11 +170,16 @@ export default defineWidget({
     const params = { a: D.a, b: D.b, c: D.c, S: [0, 0], alpha: 0, beta: 0 };
     const hand = [0, 0];
 
-    function pose(sx: number, sy: number, alpha: number, beta: number): void {
+    /** The arm's parameters at one frame's samples (angles in degrees). */
+    function setParams(sx: number, sy: number, alpha: number, beta: number): void {
       params.S[0] = sx;
       params.S[1] = sy;
       params.alpha = alpha * RAD;
       params.beta = beta * RAD;
+    }
+
+    function pose(sx: number, sy: number, alpha: number, beta: number): void {
+      setParams(sx, sy, alpha, beta);
       armPoseInto(A, B, params, 6);
     }
 
@@ -200,10 +205,7 @@ export default defineWidget({
       const n = frames;
       for (let f = 0; f < n; f++) {
         // The hand alone, in closed form (no matrices): the same point as the drawn arm's A·h.
-        params.S[0] = samples.sx[f];
-        params.S[1] = samples.sy[f];
-        params.alpha = samples.alpha[f] * RAD;
-        params.beta = samples.beta[f] * RAD;
+        setParams(samples.sx[f], samples.sy[f], samples.alpha[f], samples.beta[f]);
         armPointInto(hand, params, HAND);
         handPath[2 * f] = hand[0];
         handPath[2 * f + 1] = hand[1];
