@@ -251,6 +251,8 @@ function start(): void {
       },
       failed: (id: string) => hostById(id)?.failed ?? null,
       schema: (id: string) => hostById(id)?.schema ?? null,
+      /** Any registered widget's state schema, its code loaded without mounting it (on any page of the app). */
+      loadSchema: async (id: string) => (await widgetById(id, testMode)?.load())?.schema ?? null,
       widgetIds: () => widgets(false).map((w) => w.id),
       /** The window sync's counts for a widget (null without `?sync=`). */
       syncStats: (id: string) => {

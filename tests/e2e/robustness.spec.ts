@@ -75,19 +75,19 @@ async function pollutionAndInjection(page: Page): Promise<{ pwned: unknown; poll
 }
 
 /**
- * Every widget's schema, read once per worker from one lecture page with every widget's module loaded
- * (a clean page load per widget only for this took about 2.5 s each).
+ * Every widget's schema, read once per worker: each widget's code loaded, none mounted, on a page of the
+ * app that shows no widget (the lecture page with every module loaded took 11–12 s; a page load per
+ * widget about 2.5 s each).
  */
 let schemas: Record<string, Record<string, FieldInfo>> | null = null;
 async function schemaOf(from: Page, id: string): Promise<Record<string, FieldInfo>> {
   if (!schemas) {
     const page = await from.context().newPage();
-    await page.goto('./?test=1');
-    await waitForWidget(page, WIDGETS[0].id);
+    await page.goto('./?test=1&embed=none');
+    await page.waitForFunction(() => window.__inbetween != null);
     schemas = await page.evaluate(async (ids) => {
-      const api = window.__inbetween as unknown as { hosts(): Array<{ load(): Promise<void> }>; schema(id: string): unknown };
-      await Promise.all(api.hosts().map((h) => h.load()));
-      return Object.fromEntries(ids.map((wid) => [wid, JSON.parse(JSON.stringify(api.schema(wid)))]));
+      const all = await Promise.all(ids.map(async (wid) => [wid, JSON.parse(JSON.stringify(await window.__inbetween.loadSchema(wid)))] as const));
+      return Object.fromEntries(all);
     }, WIDGETS.map((w) => w.id));
     await page.close();
   }
@@ -224,6 +224,9 @@ for (const { id } of WIDGETS) {
       const { nodes, jsEventListeners } = await cdp.send('Memory.getDOMCounters');
       return { nodes, jsEventListeners };
     };
+    // Every fifth mount, and the last, is drawn (three counts a geometry or texture once it is drawn, so a
+    // leak shows in the drawn cycles as in any other; drawing all 50 queued 50 full frames for SwiftShader,
+    // 1–3 s of the test's wait).
     const cycle = (n: number) =>
       page.evaluate(
         ({ wid, n }) => {
@@ -231,7 +234,7 @@ for (const { id } of WIDGETS) {
           for (let i = 0; i < n; i++) {
             host.unmount();
             host.mountFromUrl();
-            window.__inbetween.renderNow();
+            if (i % 5 === 4 || i === n - 1) window.__inbetween.renderNow();
           }
           return window.__inbetween.memory();
         },
