@@ -1,4 +1,6 @@
 import { expect, test } from '@playwright/test';
+import { CHAPTERS } from '../../src/widgets/chapters';
+import { WIDGETS } from '../../src/widgets/registry';
 import { embedUrl, openWidget, settle, waitForWidget, watchConsole, widgetState } from './helpers';
 
 /** The app around the widgets: the lecture page, present mode, and the slide-deck protocol. */
@@ -9,13 +11,30 @@ test.describe('lecture page', () => {
     test.setTimeout(240_000);
     const problems = watchConsole(page);
     await page.goto('./?test=1');
-    const ids = await page.locator('section.ib-widget-section').evaluateAll((els) => els.map((e) => e.id));
-    expect(ids.length).toBeGreaterThan(2);
-    expect(ids).toContain('hermite');
-    // Scroll through the lecture: each widget mounts as it comes near and draws.
+    // Every registered widget, in its chapter under the entry's title, the chapters in the lecture's order.
+    const placed = await page.locator('section.ib-widget-section').evaluateAll((els) =>
+      els.map((e) => {
+        const chapter = e.closest('section.ib-chapter');
+        return { id: e.id, title: e.querySelector(':scope > h3')?.textContent, chapter: chapter?.id, chapterTitle: chapter?.querySelector(':scope > h2')?.textContent };
+      }),
+    );
+    const ids = placed.map((p) => p.id);
+    expect([...ids].sort()).toEqual(WIDGETS.map((w) => w.id).sort());
+    for (const w of WIDGETS) {
+      const chapter = CHAPTERS.find((c) => c.id === w.chapter)!;
+      expect(placed.find((p) => p.id === w.id), w.id).toEqual({ id: w.id, title: w.strings.en.title, chapter: `ch-${w.chapter}`, chapterTitle: chapter.en.title });
+    }
+    const chapterOrder = [...new Set(placed.map((p) => p.chapter))];
+    expect(chapterOrder).toEqual(CHAPTERS.filter((c) => chapterOrder.includes(`ch-${c.id}`)).map((c) => `ch-${c.id}`));
+    // Scroll through the lecture: each widget mounts as it comes near, draws, and opens in its default state.
     for (const id of ids) {
       await page.locator(`section#${id}`).scrollIntoViewIfNeeded();
       await waitForWidget(page, id);
+      const { state, defaults } = await page.evaluate(async (wid) => {
+        const schema = (await window.__inbetween.loadSchema(wid)) as Record<string, { default: unknown }>;
+        return { state: window.__inbetween.state(wid), defaults: Object.fromEntries(Object.entries(schema).map(([k, f]) => [k, f.default])) };
+      }, id);
+      expect(state, `${id} opens in its default state`).toEqual(defaults);
     }
     expect(await page.locator('canvas').count()).toBe(1);
     const contexts = await page.evaluate(() => [...document.querySelectorAll('canvas')].filter((c) => c.getContext('webgl2') !== null).length);

@@ -206,16 +206,4 @@ test.describe('bezier widget (embed mode)', () => {
 
 test.describe('bezier widget on the lecture page', () => {
   test.use({ viewport: { width: 1280, height: 1000 } });
-  test('sits in the Bezier chapter', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./?test=1');
-    const chapter = page.locator('section.ib-widget-section#bezier');
-    await expect(chapter.locator('> h3')).toHaveText('Bezier curves and De Casteljau');
-    await expect(page.locator('section.ib-chapter#ch-bezier > h2')).toHaveText('Bezier curves');
-    await expect(page.locator('section.ib-chapter#ch-bezier section.ib-widget-section#bezier')).toHaveCount(1);
-    await chapter.scrollIntoViewIfNeeded();
-    await waitForWidget(page, 'bezier');
-    await expect(chapter.locator('[data-widget="bezier"] .ib-formula').first()).toContainText('M');
-    expect(problems).toEqual([]);
-  });
 });

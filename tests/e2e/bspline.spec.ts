@@ -146,16 +146,4 @@ test.describe('bspline widget (embed mode)', () => {
 
 test.describe('bspline widget on the lecture page', () => {
   test.use({ viewport: { width: 1280, height: 1000 } });
-  test('sits in the B-splines chapter', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./?test=1');
-    const chapter = page.locator('section.ib-widget-section#bspline');
-    await expect(chapter.locator('> h3')).toHaveText('Bezier of degree 10 versus B-spline');
-    await expect(page.locator('section.ib-chapter#ch-bspline > h2')).toHaveText('B-splines');
-    await expect(page.locator('section.ib-chapter#ch-bspline section.ib-widget-section#bspline')).toHaveCount(1);
-    await chapter.scrollIntoViewIfNeeded();
-    await waitForWidget(page, 'bspline');
-    await expect(chapter.locator('.ib-bspline-live')).toContainText('P5');
-    expect(problems).toEqual([]);
-  });
 });

@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { catmullRom, type CatmullRomEnds } from '../../src/core';
-import { dragHandle, openWidget, settle, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
+import { dragHandle, openWidget, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
 
 interface CatmullState {
   points: number[][];
@@ -181,17 +181,4 @@ test.describe('catmull-rom widget (embed mode)', () => {
 
 test.describe('catmull-rom on the lecture page', () => {
   test.use({ viewport: { width: 1280, height: 1000 } });
-  test('sits in its chapter, after Hermite', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./?test=1');
-    await expect(page.locator('section.ib-chapter#ch-catmull-rom > h2')).toHaveText('Catmull-Rom splines');
-    const section = page.locator('section.ib-widget-section#catmull-rom');
-    await expect(section.locator('> h3')).toHaveText('Catmull-Rom splines');
-    await section.scrollIntoViewIfNeeded();
-    await waitForWidget(page, ID);
-    await settle(page);
-    const ids = await page.locator('section.ib-chapter').evaluateAll((els) => els.map((e) => e.id));
-    expect(ids.indexOf('ch-catmull-rom')).toBeGreaterThan(ids.indexOf('ch-hermite'));
-    expect(problems).toEqual([]);
-  });
 });

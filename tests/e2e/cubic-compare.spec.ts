@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { differingPixels, dragHandle, openWidget, settle, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
+import { differingPixels, dragHandle, openWidget, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
 
 const ID = 'cubic-compare';
 const CURVES = ['natural', 'hermite', 'bezier', 'catmull', 'bspline'] as const;
@@ -122,17 +122,4 @@ test.describe('cubic-compare widget (embed mode)', () => {
 
 test.describe('cubic-compare on the lecture page', () => {
   test.use({ viewport: { width: 1280, height: 1000 } });
-  test('has its own chapter right after Catmull-Rom, as the slide “Parametric Cubic Curves” does', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./?test=1');
-    await expect(page.locator('section.ib-chapter#ch-cubic-compare > h2')).toHaveText('Parametric cubic curves: natural, Hermite, Bezier, Catmull-Rom');
-    const section = page.locator('section.ib-widget-section#cubic-compare');
-    await expect(section.locator('> h3')).toHaveText('Parametric cubic curves compared');
-    await section.scrollIntoViewIfNeeded();
-    await waitForWidget(page, ID);
-    await settle(page);
-    const ids = await page.locator('section.ib-chapter').evaluateAll((els) => els.map((e) => e.id));
-    expect(ids.indexOf('ch-cubic-compare')).toBe(ids.indexOf('ch-catmull-rom') + 1);
-    expect(problems).toEqual([]);
-  });
 });

@@ -126,7 +126,8 @@ test.describe('cubic widget (embed mode)', () => {
     expect(problems).toEqual([]);
   });
 
-  test('the copied link restores coefficients and pins; a malformed pin list is refused; on the lecture page', async ({ page, context }) => {
+  test('the copied link restores coefficients and pins; a malformed pin list is refused', async ({ page, context }) => {
+    const problems = watchConsole(page);
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     const frame = await openWidget(page, 'cubic', { pins: 'p,0,0,0;v,0,1,2;p,0.6,1,1', t: '0.25' });
     let p = await probe(page);
@@ -151,17 +152,6 @@ test.describe('cubic widget (embed mode)', () => {
     await openWidget(page, 'cubic', { pins: 'p,2,0,0' });
     await expect(page.locator('.ib-notice')).toContainText('could not be read');
     expect((await probe(page)).pins).toEqual([]);
-
-    const problems = watchConsole(page);
-    await page.setViewportSize({ width: 1280, height: 1000 });
-    await page.goto('./?test=1');
-    const section = page.locator('section.ib-chapter#ch-cubic section.ib-widget-section#cubic');
-    await expect(section.locator('> h3')).toHaveText('Cubic curves: four constraints determine a cubic');
-    await section.scrollIntoViewIfNeeded();
-    // The page mounts widgets as they scroll into view: on a busy machine that can take longer than an expect.
-    await expect(section.locator('.ib-view-host').first()).toBeVisible({ timeout: 60_000 });
-    await waitForWidget(page, 'cubic');
-    expect((await probe(page)).rank).toBe(2);
     expect(problems).toEqual([]);
   });
 });

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { differingPixels, dragHandle, openWidget, settle, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
+import { differingPixels, dragHandle, openWidget, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
 
 interface LinearState {
   keys: number[][];
@@ -138,7 +138,8 @@ test.describe('linear widget (embed mode)', () => {
     expect(p.object[1]).toBeCloseTo(p.frames[k0 + 1][1], 9);
   });
 
-  test('the copied link restores keys, frame rate, time and the overlay; the lecture page has it in its chapter', async ({ page, context }) => {
+  test('the copied link restores keys, frame rate, time and the overlay', async ({ page, context }) => {
+    const problems = watchConsole(page);
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     const frame = await openWidget(page, 'linear', { fps: '4', smooth: '1' });
     await page.locator('[data-handle="p4"]').focus();
@@ -161,18 +162,6 @@ test.describe('linear widget (embed mode)', () => {
     });
     expect(restored.keys[4][1]).toBeCloseTo(1.3 + 1, 9);
     expectClose((await probe(page)).frames, savedProbe.frames, 3);
-
-    const problems = watchConsole(page);
-    await page.setViewportSize({ width: 1280, height: 1000 });
-    await page.goto('./?test=1');
-    const section = page.locator('section.ib-chapter#ch-keyframing section.ib-widget-section#linear');
-    await expect(section.locator('> h3')).toHaveText('Linear interpolation between keyframes');
-    await section.scrollIntoViewIfNeeded();
-    // The page mounts widgets as they scroll into view: on a busy machine that can take longer than an expect.
-    await expect(section.locator('.ib-view-host').first()).toBeVisible({ timeout: 60_000 });
-    await waitForWidget(page, 'linear');
-    await settle(page);
-    expect((await probe(page)).frameCount).toBe(31);
     expect(problems).toEqual([]);
   });
 });

@@ -145,7 +145,8 @@ test.describe('parametric widget (embed mode)', () => {
     expect(problems).toEqual([]);
   });
 
-  test('the copied link restores t, the probe and the typed curve; a bad link keeps the default curve; on the lecture page', async ({ page, context }) => {
+  test('the copied link restores t, the probe and the typed curve; a bad link keeps the default curve', async ({ page, context }) => {
+    const problems = watchConsole(page);
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     const frame = await openWidget(page, 'parametric', { t: '4', x: 't cos(t)/(3pi)', y: 't sin(t)/(3pi)', to: '6pi', u: '10' });
     await frame.getByRole('textbox', { name: 'start of the interval of t' }).fill('pi');
@@ -169,17 +170,6 @@ test.describe('parametric widget (embed mode)', () => {
     await expect(page.locator('.ib-notice')).toContainText('x = “alert(1)”');
     expect((await state(page)).x).toBe('cos(t)');
     expectSamples(await probe(page), Math.cos, Math.sin, 0, 2 * Math.PI);
-
-    const problems = watchConsole(page);
-    await page.setViewportSize({ width: 1280, height: 1000 });
-    await page.goto('./?test=1');
-    const section = page.locator('section.ib-chapter#ch-parametric section.ib-widget-section#parametric');
-    await expect(section.locator('> h3')).toHaveText('Three forms of a curve, and what curve does this represent?');
-    await section.scrollIntoViewIfNeeded();
-    // The page mounts widgets as they scroll into view: on a busy machine that can take longer than an expect.
-    await expect(section.locator('.ib-view-host').first()).toBeVisible({ timeout: 60_000 });
-    await waitForWidget(page, 'parametric');
-    expect((await probe(page)).t).toBe(1);
     expect(problems).toEqual([]);
   });
 });
