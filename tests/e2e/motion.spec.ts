@@ -158,7 +158,12 @@ test.describe('motion widget (embed mode)', () => {
     // ';' steps one frame, ',' back one; K toggles play.
     await page.locator('.ib-widget').click({ position: { x: 5, y: 5 } });
     await page.keyboard.press(';');
-    expect((await widgetState<MotionState>(page, 'motion')).time).toBeCloseTo(Math.round(t1 * 30 + 1) / 30, 2);
+    // One frame on, onto the frame grid: t1 + 1/30 rounded to a frame. Test mode advances 1/60 s per animation
+    // frame, so t1 may lie halfway between two frames (either neighbour of the tie is right), and the value is
+    // kept to 3 decimals (up to 0.015 of a frame off the grid).
+    const stepped = (await widgetState<MotionState>(page, 'motion')).time * 30;
+    expect(Math.abs(stepped - Math.round(stepped))).toBeLessThan(0.02);
+    expect(Math.abs(stepped - (t1 * 30 + 1))).toBeLessThanOrEqual(0.52);
     await page.keyboard.press('k');
     await expect(frame.getByRole('button', { name: /pause the animation/i })).toBeVisible();
     await page.keyboard.press('k');
