@@ -250,7 +250,6 @@ function start(): void {
         return found;
       },
       failed: (id: string) => hostById(id)?.failed ?? null,
-      schema: (id: string) => hostById(id)?.schema ?? null,
       /** Any registered widget's state schema, its code loaded without mounting it (on any page of the app). */
       loadSchema: async (id: string) => (await widgetById(id, testMode)?.load())?.schema ?? null,
       widgetIds: () => widgets(false).map((w) => w.id),

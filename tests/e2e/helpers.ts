@@ -18,8 +18,6 @@ interface InbetweenHook {
   nonFinite(): string[];
   /** Whether the widget stopped after an error at run time (null: no such widget). */
   failed(id: string): boolean | null;
-  /** The widget's state schema (null until its code has loaded). */
-  schema(id: string): Record<string, unknown> | null;
   /** Any registered widget's state schema, its code loaded without mounting it (null: no such widget). */
   loadSchema(id: string): Promise<Record<string, unknown> | null>;
   /** The lecture's widget ids in order. */
