@@ -203,7 +203,3 @@ test.describe('bezier widget (embed mode)', () => {
     expect(problems).toEqual([]);
   });
 });
-
-test.describe('bezier widget on the lecture page', () => {
-  test.use({ viewport: { width: 1280, height: 1000 } });
-});

@@ -143,7 +143,3 @@ test.describe('bspline widget (embed mode)', () => {
     expect(await page.evaluate(() => window.__inbetween.memory())).toEqual({ geometries: 0, textures: 0 });
   });
 });
-
-test.describe('bspline widget on the lecture page', () => {
-  test.use({ viewport: { width: 1280, height: 1000 } });
-});

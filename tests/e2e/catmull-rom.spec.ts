@@ -178,7 +178,3 @@ test.describe('catmull-rom widget (embed mode)', () => {
     await expectCoreSamples(page);
   });
 });
-
-test.describe('catmull-rom on the lecture page', () => {
-  test.use({ viewport: { width: 1280, height: 1000 } });
-});

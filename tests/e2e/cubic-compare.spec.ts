@@ -119,7 +119,3 @@ test.describe('cubic-compare widget (embed mode)', () => {
     expect(await table(page)).toEqual(shown);
   });
 });
-
-test.describe('cubic-compare on the lecture page', () => {
-  test.use({ viewport: { width: 1280, height: 1000 } });
-});
