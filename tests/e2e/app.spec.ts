@@ -1,7 +1,7 @@
 import { expect, test } from '@playwright/test';
 import { CHAPTERS } from '../../src/widgets/chapters';
 import { WIDGETS } from '../../src/widgets/registry';
-import { embedUrl, openWidget, settle, waitForWidget, watchConsole, widgetState } from './helpers';
+import { embedUrl, openWidget, settle, waitForWidget, watchConsole, widgetSchemas, widgetState } from './helpers';
 
 /** The app around the widgets: the lecture page, present mode, and the slide-deck protocol. */
 
@@ -27,13 +27,13 @@ test.describe('lecture page', () => {
     const chapterOrder = [...new Set(placed.map((p) => p.chapter))];
     expect(chapterOrder).toEqual(CHAPTERS.filter((c) => chapterOrder.includes(`ch-${c.id}`)).map((c) => `ch-${c.id}`));
     // Scroll through the lecture: each widget mounts as it comes near, draws, and opens in its default state.
+    const schemas = await widgetSchemas(page, ids);
     for (const id of ids) {
       await page.locator(`section#${id}`).scrollIntoViewIfNeeded();
       await waitForWidget(page, id);
-      const { state, defaults } = await page.evaluate(async (wid) => {
-        const schema = (await window.__inbetween.loadSchema(wid)) as Record<string, { default: unknown }>;
-        return { state: window.__inbetween.state(wid), defaults: Object.fromEntries(Object.entries(schema).map(([k, f]) => [k, f.default])) };
-      }, id);
+      const defaults = Object.fromEntries(Object.entries(schemas[id]!).map(([k, f]) => [k, f.default]));
+      // Both as JSON, as widgetSchemas reads the schemas (a preset's −0 is then 0 on both sides).
+      const state = JSON.parse(JSON.stringify(await widgetState(page, id)));
       expect(state, `${id} opens in its default state`).toEqual(defaults);
     }
     expect(await page.locator('canvas').count()).toBe(1);

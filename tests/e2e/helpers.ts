@@ -72,6 +72,14 @@ export async function waitForWidget(page: Page, id: string): Promise<Locator> {
   return frame;
 }
 
+/** Widgets' state schemas (as JSON: field kinds, defaults, limits), their code loaded in `page` without mounting. */
+export function widgetSchemas<F = { kind: string; default: unknown }>(page: Page, ids: readonly string[]): Promise<Record<string, Record<string, F>>> {
+  return page.evaluate(async (list) => {
+    const all = await Promise.all(list.map(async (wid) => [wid, JSON.parse(JSON.stringify(await window.__inbetween.loadSchema(wid)))] as const));
+    return Object.fromEntries(all);
+  }, ids);
+}
+
 /** The widget's state as the app sees it. */
 export function widgetState<T = Record<string, unknown>>(page: Page, id: string): Promise<T> {
   return page.evaluate((wid) => window.__inbetween.state(wid), id) as Promise<T>;

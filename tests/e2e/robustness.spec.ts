@@ -1,6 +1,6 @@
 import { expect, test, type CDPSession, type Page } from '@playwright/test';
 import { WIDGETS } from '../../src/widgets/registry';
-import { settle, waitForWidget, watchConsole } from './helpers';
+import { settle, waitForWidget, watchConsole, widgetSchemas } from './helpers';
 
 /**
  * Reliability over every registered widget (the list comes from the registry, so a new widget is covered
@@ -85,10 +85,7 @@ async function schemaOf(from: Page, id: string): Promise<Record<string, FieldInf
     const page = await from.context().newPage();
     await page.goto('./?test=1&embed=none');
     await page.waitForFunction(() => window.__inbetween != null);
-    schemas = await page.evaluate(async (ids) => {
-      const all = await Promise.all(ids.map(async (wid) => [wid, JSON.parse(JSON.stringify(await window.__inbetween.loadSchema(wid)))] as const));
-      return Object.fromEntries(all);
-    }, WIDGETS.map((w) => w.id));
+    schemas = await widgetSchemas<FieldInfo>(page, WIDGETS.map((w) => w.id));
     await page.close();
   }
   const schema = schemas![id];
