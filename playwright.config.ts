@@ -26,6 +26,13 @@ export default defineConfig({
     deviceScaleFactor: 1,
     colorScheme: 'light',
     reducedMotion: 'reduce',
+    // One browser context and page per worker, reset by Playwright between tests (storage and cache of the
+    // visited origins cleared, routes, bindings and init scripts removed, viewport and emulation re-applied,
+    // the page navigated to about:blank; a test.use() with another deviceScaleFactor gets a fresh context).
+    // A new context and page cost ~1 s a test here and the first load in it 0.5 s more (a new renderer
+    // process): 111 tests went from 684 s to 640 s of wall time, from 1342 s to 1250 s of test time.
+    // So a test must not rely on state the reset keeps: granted permissions, window.name, history.
+    reuseContext: true,
     launchOptions: {
       executablePath: systemChromium,
       args: [
