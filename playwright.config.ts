@@ -26,7 +26,8 @@ export default defineConfig({
     deviceScaleFactor: 1,
     colorScheme: 'light',
     reducedMotion: 'reduce',
-    // One browser context and page per worker, reset by Playwright between tests (storage and cache of the
+    // One browser context and page per worker (experimental in Playwright 1.65, meant for component tests:
+    // it trades per-test isolation for speed), reset by Playwright between tests (storage and cache of the
     // visited origins cleared, routes, bindings and init scripts removed, viewport and emulation re-applied,
     // the page navigated to about:blank; a test.use() with another deviceScaleFactor gets a fresh context).
     // A new context and page cost ~1 s a test here and the first load in it 0.5 s more (a new renderer
