@@ -77,16 +77,15 @@ async function pollutionAndInjection(page: Page): Promise<{ pwned: unknown; poll
 /**
  * Every widget's schema, read once per worker: each widget's code loaded, none mounted, on a page of the
  * app that shows no widget (the lecture page with every module loaded took 11–12 s; a page load per
- * widget about 2.5 s each).
+ * widget about 2.5 s each). Read in the test's own page before it opens its hostile link: a second page
+ * would start a renderer process of its own.
  */
 let schemas: Record<string, Record<string, FieldInfo>> | null = null;
-async function schemaOf(from: Page, id: string): Promise<Record<string, FieldInfo>> {
+async function schemaOf(page: Page, id: string): Promise<Record<string, FieldInfo>> {
   if (!schemas) {
-    const page = await from.context().newPage();
     await page.goto('./?test=1&embed=none');
     await page.waitForFunction(() => window.__inbetween != null);
     schemas = await widgetSchemas<FieldInfo>(page, WIDGETS.map((w) => w.id));
-    await page.close();
   }
   const schema = schemas![id];
   if (!schema) throw new Error(`no schema for ${id}`);
