@@ -4,7 +4,11 @@ import { afterGesture, inGesture } from './interaction';
  * Secondary views (SVG plots, formula cells: style, layout and paint on the main thread) may lag a drag a
  * little while the 3D view follows every move: `request()` runs `fn` at once outside a gesture, and on
  * every `every`-th request during one — plus once when the gesture ends, so the last move is always shown.
+ * `every = AT_GESTURE_END` runs it on a gesture's first request and then only at its end.
  */
+/** A GestureThrottle's `every` for work that waits for the end of a gesture (after its first request). */
+export const AT_GESTURE_END = Infinity;
+
 export class GestureThrottle {
   private skipped = 0;
   private pending = false;

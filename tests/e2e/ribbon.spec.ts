@@ -76,7 +76,30 @@ test.describe('ribbon widget (embed mode)', () => {
     const s0 = await widgetState<RibbonState>(page, 'ribbon');
     const view = frame.locator('.ib-view-host').first();
     const before = await view.screenshot();
-    await dragHandle(page, 'P3', 50, -40);
+    // During the drag the plots and the readout wait, dimmed (redrawn every third move they kept the drag over
+    // its budget); the ribbon follows every move. When the point is let go they show the new curve.
+    const kappaPath = () => frame.locator('.ib-ribbon-plot path').first().getAttribute('d');
+    const formula = frame.locator('.ib-area-formula');
+    const plotBefore = await kappaPath();
+    const handle = (await page.locator('[data-handle="P3"]').first().boundingBox())!;
+    const hx = handle.x + handle.width / 2, hy = handle.y + handle.height / 2;
+    await page.mouse.move(hx, hy);
+    await page.mouse.down();
+    await page.mouse.move(hx + 10, hy - 8, { steps: 2 });
+    await settle(page);
+    const plotEarly = await kappaPath();
+    const sweepsEarly = (await probe(page)).sweeps;
+    await page.mouse.move(hx + 50, hy - 40, { steps: 6 });
+    await settle(page);
+    await expect(formula).toHaveClass(/ib-ribbon-waiting/);
+    expect(await kappaPath()).toBe(plotEarly);
+    expect((await probe(page)).sweeps).toBeGreaterThanOrEqual(sweepsEarly + 6);
+    await page.mouse.up();
+    await settle(page);
+    await expect(formula).not.toHaveClass(/ib-ribbon-waiting/);
+    const plotAfter = await kappaPath();
+    expect(plotAfter).not.toBe(plotEarly);
+    expect(plotAfter).not.toBe(plotBefore);
     const s1 = await widgetState<RibbonState>(page, 'ribbon');
     expect(s1.points[3]).not.toEqual(s0.points[3]);
     expect(s1.points[2]).toEqual(s0.points[2]);

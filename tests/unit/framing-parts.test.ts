@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { frenetFrame, minimumSpeed } from '../../src/core';
 import { DivergingScale, niceCeiling } from '../../src/render/colormap';
 import { CURVE_PRESETS, PRESET_IDS, curveProblem, framingCurve, presetOf } from '../../src/ui/curve-editor-3d';
-import { GestureThrottle } from '../../src/ui/gesture-throttle';
+import { AT_GESTURE_END, GestureThrottle } from '../../src/ui/gesture-throttle';
 import { gestureEnded, gestureStarted } from '../../src/ui/interaction';
 
 /** The shared parts of the curve-framing widgets that need no DOM: presets, the curve check, the colour scale. */
@@ -114,5 +114,21 @@ describe('GestureThrottle', () => {
     expect(runs).toBe(6);
     gestureEnded();
     expect(runs).toBe(7);
+  });
+
+  it('with AT_GESTURE_END: the first request of a gesture, then nothing until the gesture ends', () => {
+    let runs = 0;
+    const t = new GestureThrottle(() => runs++, AT_GESTURE_END);
+    gestureStarted();
+    for (let i = 0; i < 50; i++) t.request();
+    expect(runs).toBe(1);
+    gestureEnded();
+    expect(runs).toBe(2);
+    gestureStarted();
+    t.request(); // a gesture with one request: it ran, nothing is pending at the end
+    gestureEnded();
+    expect(runs).toBe(3);
+    t.request(); // outside a gesture: at once
+    expect(runs).toBe(4);
   });
 });

@@ -24,8 +24,8 @@ import { ColorLegend } from '../../ui/color-legend';
 import { appendRichText, button, checkbox, choice, numberField, setHidden } from '../../ui/controls';
 import { CURVE_PRESETS, CurveEditor3D } from '../../ui/curve-editor-3d';
 import { HandleLayer } from '../../ui/handles';
-import { GestureThrottle } from '../../ui/gesture-throttle';
-import { inGesture } from '../../ui/interaction';
+import { AT_GESTURE_END, GestureThrottle } from '../../ui/gesture-throttle';
+import { afterGesture, inGesture } from '../../ui/interaction';
 import { fill, pick } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
 import { caption, viewHost, viewTitle, widgetLayout } from '../../ui/layout';
@@ -344,7 +344,13 @@ export default defineWidget({
     let angleOffset = 0;
     let sweeps = 0;
     let rmfStale = true;
-    const plots = new GestureThrottle(() => refreshPlots());
+    // Under a control-point drag the plots, their cursors, the roll plot and the readout wait for the drag's
+    // end, dimmed meanwhile (.ib-ribbon-waiting); the 3D views and the ribbon's τ colours follow every move.
+    // Measured (bench:interaction, ribbon against the reference): any of them redrawn every third move kept
+    // the drag at 2.1–2.4×, over its 2× budget; deferred, 1.8–2.0×. A scrub of s moves the cursors as it goes.
+    const plots = new GestureThrottle(() => refreshPlots(), AT_GESTURE_END);
+    /** Whether the gesture under way changes the curve (a control-point drag), not just s. */
+    let curveDrag = false;
     const riderFollows = new GestureThrottle(() => rider.release());
     const cursorValues = [0, 0];
     const tmpA = [0, 0, 0], tmpB = [0, 0, 0], tmpC = [0, 0, 0];
@@ -415,7 +421,7 @@ export default defineWidget({
       absTau.sort();
       tauMax = niceCeiling(absTau[Math.floor(0.95 * (PLOT_N - 1))]);
       legend.setRange(tauMax);
-      plots.request(); // every third move of a drag (SVG is dear; the 3D views follow every move)
+      plots.request(); // at the end of a drag (SVG is dear; the 3D views follow every move)
     }
 
     /** The two plots' series and domains from the current samples. */
@@ -509,7 +515,7 @@ export default defineWidget({
         seamFirst.set(tmpA, tmpB);
         seamLast.set(tmpA, tmpC);
       }
-      readoutText.request(); // the text below: every third move of a drag (a text change lays the page out again)
+      readoutText.request(); // the text below: at the end of a drag (a text change lays the page out again)
     }
 
     /** The holonomy readout, the seam toggle's visibility and the undefined-frame note, for the current state. */
@@ -529,18 +535,17 @@ export default defineWidget({
       if (threeNote) setHidden(threeNote, frame !== 'three');
       const note = undefinedCount > 0 && frame === 'frenet' ? fill(s.undefinedFrames, { n: undefinedCount, total: N }) : '';
       if (warning.textContent !== note) warning.textContent = note;
-    });
+    }, AT_GESTURE_END);
 
-    const rollPlot = new GestureThrottle(() => drawRoll(swept));
+    const rollPlot = new GestureThrottle(() => drawRoll(swept), AT_GESTURE_END);
     /** The roll plot: its keys and the applied roll φ(s) at the plot's samples (degrees over s/L in %). */
     function drawRoll(st: RibbonState): void {
       rollEditor?.draw(st.roll, rolls, arc, length, N, PLOT_N);
     }
 
-    /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
-    /** The plots' cursors at s (their values change under a control-point drag: SVG, so every third move). */
+    /** The plots' cursors at s: every third move of a scrub of s, at the end of a control-point drag. */
     let cursorS = 0;
-    const plotCursors = new GestureThrottle(() => {
+    const drawCursors = () => {
       const s = cursorS;
       const at = sampleAt(s * length);
       cursorValues[0] = kappa[at];
@@ -550,12 +555,15 @@ export default defineWidget({
       cursorValues[0] = angle[k];
       cursorValues[1] = intTau[plotIndex(k)] + angleOffset;
       anglePlot.setCursor(s * length, cursorValues);
-    });
+    };
+    const plotCursors = new GestureThrottle(drawCursors);
+    const plotCursorsAtEnd = new GestureThrottle(drawCursors, AT_GESTURE_END);
+    /** The camera riding the curve, the frame arrows at it and the plots' cursors. */
     function ride(st: RibbonState): void {
       const at = sampleAt(st.s * length);
       const i = framedNear(at);
       cursorS = st.s;
-      plotCursors.request();
+      (curveDrag ? plotCursorsAtEnd : plotCursors).request();
       param.sync(st.s);
       if (st.bank) rollEditor?.setCursor(st.s);
       if (i < 0) return;
@@ -585,7 +593,19 @@ export default defineWidget({
       const curve = !prev || prev.points !== st.points || prev.closed !== st.closed;
       // Under a control-point drag the rider view follows every third move (its second render of the
       // 4096-sample ribbon was a fifth of a move); scrubbing s moves it every move.
-      if (curve && inGesture()) rider.hold();
+      if (curve && inGesture()) {
+        rider.hold();
+        if (!curveDrag) {
+          curveDrag = true;
+          areas.formula.classList.add('ib-ribbon-waiting');
+          readout.classList.add('ib-ribbon-waiting');
+          afterGesture(() => {
+            curveDrag = false;
+            areas.formula.classList.remove('ib-ribbon-waiting');
+            readout.classList.remove('ib-ribbon-waiting');
+          });
+        }
+      }
       if (curve) {
         editor.sync();
         computeCurve();
