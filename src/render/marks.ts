@@ -304,16 +304,20 @@ export function layOutArrow(
 }
 
 /**
- * Many arrows of one colour and width drawn as `Arrow`s are (the frames along a curve): one thick line
- * holds every shaft and one mesh every head, so n arrows cost two draw calls instead of 2n. The first
- * `count` arrows are drawn; `set` writes one in place. Laid out before a frame when something moved or
- * (2D) the zoom changed, and every frame in 3D (the heads face the camera).
+ * Many arrows of one width drawn as `Arrow`s are (the frames along a curve; the T̂, N̂, B̂ of one frame):
+ * one thick line holds every shaft and one mesh every head, so n arrows cost two draw calls instead of 2n.
+ * One colour for all, or one per arrow (`color` a list as long as the capacity). The first `count` arrows
+ * are drawn; `set` writes one in place. Laid out before a frame when something moved or (2D) the zoom
+ * changed, and every frame in 3D (the heads face the camera).
  */
 export class ArrowSet {
   private readonly shafts: ThickLine;
   private readonly heads: Mesh<BufferGeometry, MeshBasicMaterial>;
   private readonly headPositions: Float32Array;
   private readonly shaftEnds: Float32Array;
+  /** Per-arrow colours (null: one colour, the material's), and the heads' vertex colours. */
+  private readonly colors: readonly Color[] | null;
+  private readonly headColors: Float32Array | null;
   /** Tail and tip of each arrow, xyz, one after the other. */
   private readonly ends: Float64Array;
   private readonly offRender: () => void;
@@ -325,19 +329,27 @@ export class ArrowSet {
   constructor(
     private readonly view: View,
     readonly capacity: number,
-    color: string,
+    color: string | readonly string[],
     width: number,
     private readonly headPx = 13,
   ) {
+    const perArrow = typeof color !== 'string';
+    if (perArrow && color.length !== capacity) throw new RangeError(`ArrowSet of ${capacity} arrows given ${color.length} colours`);
+    this.colors = perArrow ? color.map((c) => new Color(c)) : null;
+    this.headColors = perArrow ? new Float32Array(9 * capacity) : null;
     this.ends = new Float64Array(6 * capacity);
     this.shaftEnds = new Float32Array(6 * capacity);
     this.headPositions = new Float32Array(9 * capacity);
-    this.shafts = new ThickLine(view, 2 * capacity, { color, width, renderOrder: 5 });
+    this.shafts = new ThickLine(view, 2 * capacity, { color: perArrow ? '#ffffff' : color, width, renderOrder: 5, segmentColors: perArrow });
     this.shafts.setSegments(this.shaftEnds, 0, 3);
     const geometry = new BufferGeometry();
     geometry.setAttribute('position', new BufferAttribute(this.headPositions, 3));
+    if (this.headColors) geometry.setAttribute('color', new BufferAttribute(this.headColors, 3));
     geometry.setDrawRange(0, 0);
-    this.heads = new Mesh(geometry, new MeshBasicMaterial({ color: new Color(color), depthTest: false, side: DoubleSide }));
+    const headMaterial = perArrow
+      ? new MeshBasicMaterial({ vertexColors: true, depthTest: false, side: DoubleSide })
+      : new MeshBasicMaterial({ color: new Color(color), depthTest: false, side: DoubleSide });
+    this.heads = new Mesh(geometry, headMaterial);
     this.heads.renderOrder = 6;
     this.heads.frustumCulled = false;
     view.scene.add(this.heads);
@@ -394,7 +406,9 @@ export class ArrowSet {
         TAIL.set(e[o], e[o + 1], e[o + 2]);
         TIP.set(e[o + 3], e[o + 4], e[o + 5]);
         const s = v.kind === '2d' ? size : this.headPx * v.worldPerPixelAt(TIP);
-        if (layOutArrow(facing, TAIL, TIP, s, this.headPositions, 9 * drawn, this.shaftEnds, 6 * drawn)) drawn++;
+        if (!layOutArrow(facing, TAIL, TIP, s, this.headPositions, 9 * drawn, this.shaftEnds, 6 * drawn)) continue;
+        if (this.colors) this.colorSlot(drawn, this.colors[i]);
+        drawn++;
       }
     }
     this.shafts.setSegments(this.shaftEnds, drawn, 3);
@@ -403,7 +417,24 @@ export class ArrowSet {
     position.clearUpdateRanges();
     position.addUpdateRange(0, 9 * drawn);
     position.needsUpdate = true;
+    if (this.headColors) {
+      const colors = this.heads.geometry.getAttribute('color') as BufferAttribute;
+      colors.clearUpdateRanges();
+      colors.addUpdateRange(0, 9 * drawn);
+      colors.needsUpdate = true;
+    }
     this.heads.visible = drawn > 0;
+  }
+
+  /** The drawn slot k (arrows without a direction are skipped, so slots and arrows differ) in arrow i's colour. */
+  private colorSlot(k: number, c: Color): void {
+    this.shafts.setSegmentColor(k, c);
+    const h = this.headColors!;
+    for (let o = 9 * k; o < 9 * k + 9; o += 3) {
+      h[o] = c.r;
+      h[o + 1] = c.g;
+      h[o + 2] = c.b;
+    }
   }
 
   dispose(): void {

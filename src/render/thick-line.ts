@@ -50,6 +50,8 @@ export interface ThickLineOptions {
   readonly renderOrder?: number;
   /** Hidden behind nearer surfaces (default true); false draws it over everything (a 3D mark that must stay readable). */
   readonly depthTest?: boolean;
+  /** Each segment its own colour (`setSegmentColor`; white until set) instead of `color`: marks of several colours in one draw call. */
+  readonly segmentColors?: boolean;
 }
 
 /**
@@ -64,6 +66,11 @@ export class ThickLine {
   // Both set by allocate().
   private segments!: Float32Array;
   private buffer!: InstancedInterleavedBuffer;
+  /** Start and end colour (linear rgb) per segment, with segmentColors (set by allocate()). */
+  private colors: Float32Array | null = null;
+  private colorBuffer: InstancedInterleavedBuffer | null = null;
+  private colorsChanged = false;
+  private readonly segmentColors: boolean;
   private disposed = false;
   private readonly offLayout: () => void;
   private room: number;
@@ -75,9 +82,12 @@ export class ThickLine {
   ) {
     if (!(capacity >= 2)) throw new RangeError(`ThickLine capacity must be at least 2, got ${capacity}`);
     this.room = Math.ceil(capacity);
+    this.segmentColors = options.segmentColors ?? false;
     this.geometry = this.allocate(this.room);
     this.material = new LineMaterial({
-      color: new Color(options.color).getHex(),
+      // With segment colours the material's colour multiplies them: white.
+      color: this.segmentColors ? 0xffffff : new Color(options.color).getHex(),
+      vertexColors: this.segmentColors,
       linewidth: options.width,
       transparent: (options.opacity ?? 1) < 1,
       opacity: options.opacity ?? 1,
@@ -100,13 +110,21 @@ export class ThickLine {
     return this.room;
   }
 
-  /** A geometry with room for `points` points, wired to fresh segment buffers. */
+  /** A geometry with room for `points` points, wired to fresh segment buffers (segment colours kept). */
   private allocate(points: number): LineGeometry {
     const geometry = new LineGeometry();
     this.segments = new Float32Array((points - 1) * 6);
     this.buffer = new InstancedInterleavedBuffer(this.segments, 6, 1);
     geometry.setAttribute('instanceStart', new InterleavedBufferAttribute(this.buffer, 3, 0));
     geometry.setAttribute('instanceEnd', new InterleavedBufferAttribute(this.buffer, 3, 3));
+    if (this.segmentColors) {
+      const colors = new Float32Array((points - 1) * 6).fill(1);
+      if (this.colors) colors.set(this.colors);
+      this.colors = colors;
+      this.colorBuffer = new InstancedInterleavedBuffer(colors, 6, 1);
+      geometry.setAttribute('instanceColorStart', new InterleavedBufferAttribute(this.colorBuffer, 3, 0));
+      geometry.setAttribute('instanceColorEnd', new InterleavedBufferAttribute(this.colorBuffer, 3, 3));
+    }
     geometry.instanceCount = 0;
     return geometry;
   }
@@ -125,6 +143,22 @@ export class ThickLine {
   private syncResolution(): void {
     // CSS-px resolution with a CSS-px width keeps the width constant across device pixel ratios.
     this.material.resolution.set(Math.max(this.view.size.x, 1), Math.max(this.view.size.y, 1));
+  }
+
+  /**
+   * Segment i drawn in `color` (a three.js Color: linear rgb, as materials use), with segmentColors. Written
+   * in place; uploaded with the next set of points. No allocation.
+   */
+  setSegmentColor(i: number, color: Readonly<Color>): void {
+    const c = this.colors;
+    if (!c) throw new Error('setSegmentColor needs a ThickLine made with segmentColors');
+    const o = 6 * i;
+    if (!(o >= 0 && o + 6 <= c.length)) throw new RangeError(`segment ${i} is outside the line's ${c.length / 6}`);
+    if (c[o] === color.r && c[o + 1] === color.g && c[o + 2] === color.b && c[o + 3] === color.r) return;
+    c[o] = c[o + 3] = color.r;
+    c[o + 1] = c[o + 4] = color.g;
+    c[o + 2] = c[o + 5] = color.b;
+    this.colorsChanged = true;
   }
 
   setColor(color: string): void {
@@ -203,6 +237,11 @@ export class ThickLine {
     this.buffer.clearUpdateRanges();
     this.buffer.addUpdateRange(0, Math.max(segments, 1) * 6);
     this.buffer.needsUpdate = true;
+    if (this.colorsChanged && this.colorBuffer) {
+      this.colorsChanged = false;
+      this.colorBuffer.clearUpdateRanges(); // all of it: a colour may have been set beyond the segments drawn now
+      this.colorBuffer.needsUpdate = true;
+    }
     // The stage redraws only views that asked: a changed line asks for its own.
     this.view.invalidate();
   }

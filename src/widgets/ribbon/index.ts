@@ -16,7 +16,7 @@ import {
 import { DivergingScale, niceCeiling } from '../../render/colormap';
 import { FrameClones } from '../../render/frame-clones';
 import { GroundGrid } from '../../render/ground';
-import { Arrow } from '../../render/marks';
+import { Arrow, ArrowSet } from '../../render/marks';
 import { addStudioLights } from '../../render/parts';
 import { SweptMesh } from '../../render/swept-mesh';
 import { View } from '../../render/view';
@@ -211,9 +211,9 @@ export default defineWidget({
     meshes.tube.showIn(rider);
     const clones = new FrameClones(view, 48, theme.symbol.V, theme.symbol.B);
     clones.showIn(rider);
-    const arrowT = new Arrow(view, theme.symbol.T, theme.auxWidth);
-    const arrowV = new Arrow(view, theme.symbol.V, theme.auxWidth);
-    const arrowU = new Arrow(view, theme.symbol.B, theme.auxWidth);
+    // The frame at s: T̂, V⃗ and T̂ × V⃗, one set (two draw calls, not six; each move of a drag draws them).
+    const frameArrows = new ArrowSet(view, 3, [theme.symbol.T, theme.symbol.V, theme.symbol.B], theme.auxWidth);
+    frameArrows.setCount(3);
     const labelT = new Label(view, '\\hat{\\mathbf{T}}', { color: theme.symbol.T, offset: [8, -10] });
     const labelV = new Label(view, '\\vec{\\mathbf{V}}', { color: theme.symbol.V, offset: [8, -10] });
     const labelU = new Label(view, '\\hat{\\mathbf{T}} \\times \\vec{\\mathbf{V}}', { color: theme.symbol.B, offset: [8, -10] });
@@ -579,13 +579,13 @@ export default defineWidget({
       rider.invalidate();
       for (let j = 0; j < 3; j++) tmpA[j] = pos[o + j];
       tmpB[0] = tmpA[0] + ARROW * tx; tmpB[1] = tmpA[1] + ARROW * ty; tmpB[2] = tmpA[2] + ARROW * tz;
-      arrowT.set(tmpA, tmpB);
+      frameArrows.set(0, tmpA, tmpB);
       labelT.setPosition(tmpB);
       tmpB[0] = tmpA[0] + ARROW * vx; tmpB[1] = tmpA[1] + ARROW * vy; tmpB[2] = tmpA[2] + ARROW * vz;
-      arrowV.set(tmpA, tmpB);
+      frameArrows.set(1, tmpA, tmpB);
       labelV.setPosition(tmpB);
       tmpB[0] = tmpA[0] + ARROW * ux; tmpB[1] = tmpA[1] + ARROW * uy; tmpB[2] = tmpA[2] + ARROW * uz;
-      arrowU.set(tmpA, tmpB);
+      frameArrows.set(2, tmpA, tmpB);
       labelU.setPosition(tmpB);
     }
 
