@@ -92,11 +92,15 @@ test.describe('ribbon widget (embed mode)', () => {
     await page.mouse.move(hx + 50, hy - 40, { steps: 6 });
     await settle(page);
     await expect(formula).toHaveClass(/ib-ribbon-waiting/);
+    const frameLabels = frame.locator('.ib-area-main .ib-label');
+    await expect(frameLabels).toHaveCount(3);
+    for (const label of await frameLabels.all()) await expect(label).toBeHidden(); // its arrows stay
     expect(await kappaPath()).toBe(plotEarly);
     expect((await probe(page)).sweeps).toBeGreaterThanOrEqual(sweepsEarly + 6);
     await page.mouse.up();
     await settle(page);
     await expect(formula).not.toHaveClass(/ib-ribbon-waiting/);
+    for (const label of await frameLabels.all()) await expect(label).toBeVisible();
     const plotAfter = await kappaPath();
     expect(plotAfter).not.toBe(plotEarly);
     expect(plotAfter).not.toBe(plotBefore);

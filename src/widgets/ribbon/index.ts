@@ -217,6 +217,7 @@ export default defineWidget({
     const labelT = new Label(view, '\\hat{\\mathbf{T}}', { color: theme.symbol.T, offset: [8, -10] });
     const labelV = new Label(view, '\\vec{\\mathbf{V}}', { color: theme.symbol.V, offset: [8, -10] });
     const labelU = new Label(view, '\\hat{\\mathbf{T}} \\times \\vec{\\mathbf{V}}', { color: theme.symbol.B, offset: [8, -10] });
+    const frameLabels = [labelT, labelV, labelU];
     const seamFirst = new Arrow(view, theme.symbol.V, theme.auxWidth + 1);
     const seamLast = new Arrow(view, theme.symbol.q, theme.auxWidth + 1);
     const scale = new DivergingScale(theme.diverging);
@@ -345,7 +346,8 @@ export default defineWidget({
     let sweeps = 0;
     let rmfStale = true;
     // Under a control-point drag the plots, their cursors, the roll plot and the readout wait for the drag's
-    // end, dimmed meanwhile (.ib-ribbon-waiting); the 3D views and the ribbon's τ colours follow every move.
+    // end, dimmed meanwhile (.ib-ribbon-waiting), and the frame's labels are hidden; the 3D views (the frame's
+    // arrows included) and the ribbon's τ colours follow every move.
     // Measured (bench:interaction, ribbon against the reference): any of them redrawn every third move kept
     // the drag at 2.1–2.4×, over its 2× budget; deferred, 1.8–2.0×. A scrub of s moves the cursors as it goes.
     const plots = new GestureThrottle(() => refreshPlots(), AT_GESTURE_END);
@@ -599,10 +601,13 @@ export default defineWidget({
           curveDrag = true;
           areas.formula.classList.add('ib-ribbon-waiting');
           readout.classList.add('ib-ribbon-waiting');
+          // The frame's labels too (DOM, moved per move: 0.1× of the budget); its arrows stay.
+          for (const label of frameLabels) label.visible = false;
           afterGesture(() => {
             curveDrag = false;
             areas.formula.classList.remove('ib-ribbon-waiting');
             readout.classList.remove('ib-ribbon-waiting');
+            for (const label of frameLabels) label.visible = true;
           });
         }
       }
