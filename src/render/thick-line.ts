@@ -154,7 +154,7 @@ export class ThickLine {
     if (!c) throw new Error('setSegmentColor needs a ThickLine made with segmentColors');
     const o = 6 * i;
     if (!(o >= 0 && o + 6 <= c.length)) throw new RangeError(`segment ${i} is outside the line's ${c.length / 6}`);
-    if (c[o] === color.r && c[o + 1] === color.g && c[o + 2] === color.b && c[o + 3] === color.r) return;
+    if (c[o] === color.r && c[o + 1] === color.g && c[o + 2] === color.b) return; // both ends are always written alike
     c[o] = c[o + 3] = color.r;
     c[o + 1] = c[o + 4] = color.g;
     c[o + 2] = c[o + 5] = color.b;

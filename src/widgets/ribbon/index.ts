@@ -591,6 +591,15 @@ export default defineWidget({
       labelU.setPosition(tmpB);
     }
 
+    /** A control-point drag starts or ends: the plots and readout dimmed, the frame's labels hidden, till its end. */
+    function setCurveDrag(on: boolean): void {
+      curveDrag = on;
+      areas.formula.classList.toggle('ib-ribbon-waiting', on);
+      readout.classList.toggle('ib-ribbon-waiting', on);
+      // The labels are DOM moved per move (0.1× of the budget); the frame's arrows stay.
+      for (const label of frameLabels) label.visible = !on;
+    }
+
     function update(st: RibbonState, prev?: RibbonState): void {
       const curve = !prev || prev.points !== st.points || prev.closed !== st.closed;
       // Under a control-point drag the rider view follows every third move (its second render of the
@@ -598,17 +607,8 @@ export default defineWidget({
       if (curve && inGesture()) {
         rider.hold();
         if (!curveDrag) {
-          curveDrag = true;
-          areas.formula.classList.add('ib-ribbon-waiting');
-          readout.classList.add('ib-ribbon-waiting');
-          // The frame's labels too (DOM, moved per move: 0.1× of the budget); its arrows stay.
-          for (const label of frameLabels) label.visible = false;
-          afterGesture(() => {
-            curveDrag = false;
-            areas.formula.classList.remove('ib-ribbon-waiting');
-            readout.classList.remove('ib-ribbon-waiting');
-            for (const label of frameLabels) label.visible = true;
-          });
+          setCurveDrag(true);
+          afterGesture(() => setCurveDrag(false));
         }
       }
       if (curve) {
