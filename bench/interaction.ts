@@ -7,8 +7,9 @@
  * land in its counters), warm up with a short drag, then press the mouse on the first grabbable
  * `[data-handle]` and make MOVES moves round a circle, waiting one animation frame after each. Main-thread
  * time is Chrome's Performance.getMetrics TaskDuration before and after, per move. Pages are measured in
- * ROUNDS rounds (reference, then every widget), so machine noise hits them alike; a widget's ratio is
- * taken against the reference of the same round, and medians are reported. Each round also measures the
+ * ROUNDS rounds; in a round the reference is measured first and again after every widget, and a widget's
+ * ratio is taken against the mean of the two references either side of it (so a machine that slows down
+ * over a round hits both alike); medians over the rounds are reported. Each round also measures the
  * harness alone (the same moves without a press), the floor under every figure. In the last round each
  * page makes one more, traced drag for the breakdown (bench/interaction/trace.ts); tracing slows the
  * page, so those figures are larger than the untraced ms/move — read them as shares.
@@ -330,7 +331,7 @@ interface Row {
   handle: string;
   skipped?: string;
   readonly runs: Run[];
-  /** The reference's run of the same round, per run (widgets only): ratios are taken within a round. */
+  /** Per run (widgets only), the mean of the reference runs just before and just after it: the ratios' yardstick. */
   readonly refs: Run[];
   trace?: Breakdown;
 }
@@ -352,13 +353,20 @@ async function main(): Promise<void> {
   try {
     for (let round = 0; round < ROUNDS; round++) {
       const traced = round === ROUNDS - 1;
-      const ref = await measure(browser, server.origin, REFERENCE, { traced, harness: true });
-      if ('skipped' in ref) throw new Error('the reference page has no handle');
-      reference.handle = ref.handle;
-      reference.runs.push(ref.run);
-      reference.trace = ref.trace ?? reference.trace;
-      harness.runs.push(ref.harness!);
-      const progress = [`reference ${ms(ref.run.ms)}`, `harness ${ms(ref.harness!.ms)}`];
+      // The reference is measured again after every widget, and a widget's ratio is taken against the two
+      // references either side of it: the machine drifts over a round of twenty widgets (minutes), and a
+      // reference measured only at its start flattered the first widgets and penalised the last.
+      const measureReference = async (first: boolean): Promise<Run> => {
+        const ref = await measure(browser, server.origin, REFERENCE, { traced: traced && first, harness: first });
+        if ('skipped' in ref) throw new Error('the reference page has no handle');
+        reference.handle = ref.handle;
+        reference.runs.push(ref.run);
+        reference.trace = ref.trace ?? reference.trace;
+        if (ref.harness) harness.runs.push(ref.harness);
+        return ref.run;
+      };
+      let before = await measureReference(true);
+      const progress = [`reference ${ms(before.ms)}`, `harness ${ms(harness.runs[harness.runs.length - 1].ms)}`];
       for (const target of widgets) {
         const r = rows.get(target.name)!;
         if (r.skipped) continue;
@@ -367,11 +375,13 @@ async function main(): Promise<void> {
           r.skipped = m.skipped;
           continue;
         }
+        const after = await measureReference(false);
         r.handle = m.handle;
         r.runs.push(m.run);
-        r.refs.push(ref.run);
+        r.refs.push(meanRun(before, after));
         r.trace = m.trace ?? r.trace;
-        progress.push(`${target.name} ${ms(m.run.ms)}`);
+        progress.push(`${target.name} ${ms(m.run.ms)} (ref ${ms(after.ms)})`);
+        before = after;
       }
       process.stderr.write(`round ${round + 1}/${ROUNDS}, ms/move: ${progress.join(', ')}\n`);
     }
@@ -382,7 +392,14 @@ async function main(): Promise<void> {
   report(reference, harness, [...rows.values()]);
 }
 
-/** Median over the rounds of a page's figure divided by its round's reference figure. */
+/** Every figure of two runs averaged (the references measured just before and just after a widget). */
+function meanRun(a: Run, b: Run): Run {
+  const out: { -readonly [K in keyof Run]: Run[K] } = { ...a };
+  for (const key of Object.keys(a) as Array<keyof Run>) out[key] = (a[key] + b[key]) / 2;
+  return out;
+}
+
+/** Median over the rounds of a page's figure divided by the mean of the references either side of it. */
 const ratio = (r: Row, key: 'ms' | 'cpuMs') => median(r.runs.map((x, i) => x[key] / r.refs[i][key]));
 
 function report(reference: Row, harness: Row, widgets: readonly Row[]): void {
@@ -428,7 +445,7 @@ function report(reference: Row, harness: Row, widgets: readonly Row[]): void {
   for (const r of rows) console.log(line(r));
   console.log(
     [
-      'ms/move: Performance.getMetrics TaskDuration, median over the rounds (runs: min–max); ×ref: median of the ratios to the same round\'s reference;',
+      'ms/move: Performance.getMetrics TaskDuration, median over the rounds (runs: min–max); ×ref: median of the ratios to the references measured just before and after;',
       `the budget is ×ref ≤ ${BUDGET}. cpu: main-thread CPU time (ThreadTime), steadier than TaskDuration when other processes load the machine.`,
       'harness: the same moves and waits on the reference page without pressing: the bench\'s own cost, included in every figure.',
       'script…other: CPU self time per trace event name, summing to `traced` (one extra, traced drag; tracing inflates every part: read them as shares).',
