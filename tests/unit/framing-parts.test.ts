@@ -1,7 +1,8 @@
-import { Color } from 'three';
+import { Color, DoubleSide, MeshLambertMaterial, ShaderLib } from 'three';
 import { describe, expect, it } from 'vitest';
 import { frenetFrame, minimumSpeed } from '../../src/core';
 import { DivergingScale, niceCeiling } from '../../src/render/colormap';
+import { twoSidedMaterial } from '../../src/render/swept-mesh';
 import { CURVE_PRESETS, PRESET_IDS, curveProblem, framingCurve, presetOf } from '../../src/ui/curve-editor-3d';
 import { AT_GESTURE_END, GestureThrottle } from '../../src/ui/gesture-throttle';
 import { gestureEnded, gestureStarted } from '../../src/ui/interaction';
@@ -130,5 +131,26 @@ describe('GestureThrottle', () => {
     expect(runs).toBe(3);
     t.request(); // outside a gesture: at once
     expect(runs).toBe(4);
+  });
+});
+
+describe('SweptMesh twoSidedMaterial', () => {
+  it("splices the back shade into three's own Lambert fragment shader, after its vertex colours", () => {
+    const material = twoSidedMaterial(0.45);
+    expect(material.side).toBe(DoubleSide);
+    expect(material.vertexColors).toBe(true);
+    const shader = { uniforms: {} as Record<string, { value: unknown }>, vertexShader: ShaderLib.lambert.vertexShader, fragmentShader: ShaderLib.lambert.fragmentShader };
+    material.onBeforeCompile(shader as Parameters<typeof material.onBeforeCompile>[0], undefined as never);
+    expect(shader.uniforms.backShade.value).toBe(0.45);
+    const source = shader.fragmentShader;
+    // Both anchors were found: the uniform is declared before main, and applied once the vertex colours are in.
+    expect(source.indexOf('uniform float backShade;')).toBeGreaterThanOrEqual(0);
+    expect(source.indexOf('uniform float backShade;')).toBeLessThan(source.indexOf('void main() {'));
+    const shade = source.indexOf('if ( ! gl_FrontFacing ) diffuseColor.rgb *= backShade;');
+    expect(shade).toBeGreaterThan(source.indexOf('#include <color_fragment>'));
+    expect(shade).toBeLessThan(source.indexOf('#include <lights_lambert_fragment>'));
+    // One program for every such material, apart from three's plain Lambert.
+    expect(material.customProgramCacheKey()).toBe(twoSidedMaterial(0.7).customProgramCacheKey());
+    expect(material.customProgramCacheKey()).not.toBe(new MeshLambertMaterial().customProgramCacheKey());
   });
 });
