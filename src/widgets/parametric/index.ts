@@ -222,7 +222,9 @@ export default defineWidget({
     const f = (x: number, y: number) => x * x + y * y - 1;
     const nx = Math.round((2 * SHADE_X) / FIELD_STEP) + 1;
     const ny = Math.round((2 * SHADE_Y) / FIELD_STEP) + 1;
-    const field = new Dots(implicitView, nx * ny, { radius: 2.6, color: theme.diverging[2], renderOrder: 0 });
+    // 2173 dots of 2 px: no white ring and 10-gons (a 24-gon and its ring were 156k triangles a frame, and
+    // SwiftShader's drag of the probe paced 178 ms a move; now 96, and the ring no longer nicks the circle).
+    const field = new Dots(implicitView, nx * ny, { radius: 2, color: theme.diverging[2], renderOrder: 0, outline: false, segments: 10 });
     let negative = 0;
     for (let j = 0; j < ny; j++) {
       for (let i = 0; i < nx; i++) {
