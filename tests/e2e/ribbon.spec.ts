@@ -76,10 +76,11 @@ test.describe('ribbon widget (embed mode)', () => {
     const s0 = await widgetState<RibbonState>(page, 'ribbon');
     const view = frame.locator('.ib-view-host').first();
     const before = await view.screenshot();
-    // During the drag the plots and the readout wait, dimmed (redrawn every third move they kept the drag over
-    // its budget); the ribbon follows every move. When the point is let go they show the new curve.
+    // During the drag the plots, the readout and the rider view wait, dimmed (redrawn every third move they kept
+    // the drag over its budget); the ribbon follows every move. When the point is let go they show the new curve.
     const kappaPath = () => frame.locator('.ib-ribbon-plot path').first().getAttribute('d');
     const formula = frame.locator('.ib-area-formula');
+    const riderView = frame.locator('.ib-area-side .ib-view-host');
     const plotBefore = await kappaPath();
     const handle = (await page.locator('[data-handle="P3"]').first().boundingBox())!;
     const hx = handle.x + handle.width / 2, hy = handle.y + handle.height / 2;
@@ -89,6 +90,7 @@ test.describe('ribbon widget (embed mode)', () => {
     await settle(page);
     const plotEarly = await kappaPath();
     const sweepsEarly = (await probe(page)).sweeps;
+    const riderEarly = await riderView.screenshot();
     await page.mouse.move(hx + 50, hy - 40, { steps: 6 });
     await settle(page);
     await expect(formula).toHaveClass(/ib-ribbon-waiting/);
@@ -97,9 +99,13 @@ test.describe('ribbon widget (embed mode)', () => {
     for (const label of await frameLabels.all()) await expect(label).toBeHidden(); // its arrows stay
     expect(await kappaPath()).toBe(plotEarly);
     expect((await probe(page)).sweeps).toBeGreaterThanOrEqual(sweepsEarly + 6);
+    await expect(riderView).toHaveClass(/ib-ribbon-waiting/);
+    expect(differingPixels(riderEarly, await riderView.screenshot())).toBe(0); // held: the camera moved, the picture waits
     await page.mouse.up();
     await settle(page);
     await expect(formula).not.toHaveClass(/ib-ribbon-waiting/);
+    await expect(riderView).not.toHaveClass(/ib-ribbon-waiting/);
+    expect(differingPixels(riderEarly, await riderView.screenshot())).toBeGreaterThan(300);
     for (const label of await frameLabels.all()) await expect(label).toBeVisible();
     const plotAfter = await kappaPath();
     expect(plotAfter).not.toBe(plotEarly);

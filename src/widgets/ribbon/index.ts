@@ -125,7 +125,8 @@ export default defineWidget({
     });
     new GroundGrid(view, theme, 12, 1);
     addStudioLights(view);
-    const rider = new View(scope, ctx.stage, viewHost(areas.side, s.riderTitle), {
+    const riderHost = viewHost(areas.side, s.riderTitle);
+    const rider = new View(scope, ctx.stage, riderHost, {
       kind: '3d',
       label: s.riderLabel,
       fov: 70,
@@ -345,15 +346,16 @@ export default defineWidget({
     let angleOffset = 0;
     let sweeps = 0;
     let rmfStale = true;
-    // Under a control-point drag the plots, their cursors, the roll plot and the readout wait for the drag's
-    // end, dimmed meanwhile (.ib-ribbon-waiting), and the frame's labels are hidden; the 3D views (the frame's
-    // arrows included) and the ribbon's τ colours follow every move.
-    // Measured (bench:interaction, ribbon against the reference): any of them redrawn every third move kept
-    // the drag at 2.1–2.4×, over its 2× budget; deferred, 1.8–2.0×. A scrub of s moves the cursors as it goes.
+    // Under a control-point drag the plots, their cursors, the roll plot, the readout and the rider view wait
+    // for the drag's end, dimmed meanwhile (.ib-ribbon-waiting), and the frame's labels are hidden; the main
+    // view (the frame's arrows included) and the ribbon's τ colours follow every move.
+    // Measured (bench:interaction, ribbon against the reference): any of the plots redrawn every third move
+    // kept the drag at 2.1–2.4×, over its 2× budget; deferred, 1.8–2.0×. The rider view every third move was
+    // another 0.6 ms of main-thread CPU a move (7.0 → 6.4). A scrub of s moves the cursors and the rider as it goes.
     const plots = new GestureThrottle(() => refreshPlots(), AT_GESTURE_END);
     /** Whether the gesture under way changes the curve (a control-point drag), not just s. */
     let curveDrag = false;
-    const riderFollows = new GestureThrottle(() => rider.release());
+    const riderFollows = new GestureThrottle(() => rider.release(), AT_GESTURE_END);
     const cursorValues = [0, 0];
     const tmpA = [0, 0, 0], tmpB = [0, 0, 0], tmpC = [0, 0, 0];
 
@@ -591,18 +593,19 @@ export default defineWidget({
       labelU.setPosition(tmpB);
     }
 
-    /** A control-point drag starts or ends: the plots and readout dimmed, the frame's labels hidden, till its end. */
+    /** A control-point drag starts or ends: the plots, readout and rider view dimmed, the frame's labels hidden, till its end. */
     function setCurveDrag(on: boolean): void {
       curveDrag = on;
       areas.formula.classList.toggle('ib-ribbon-waiting', on);
       readout.classList.toggle('ib-ribbon-waiting', on);
+      riderHost.classList.toggle('ib-ribbon-waiting', on);
       // The labels are DOM moved per move (0.1× of the budget); the frame's arrows stay.
       for (const label of frameLabels) label.visible = !on;
     }
 
     function update(st: RibbonState, prev?: RibbonState): void {
       const curve = !prev || prev.points !== st.points || prev.closed !== st.closed;
-      // Under a control-point drag the rider view follows every third move (its second render of the
+      // Under a control-point drag the rider view waits for the drag's end (its second render of the
       // 4096-sample ribbon was a fifth of a move); scrubbing s moves it every move.
       if (curve && inGesture()) {
         rider.hold();
