@@ -355,7 +355,6 @@ export default defineWidget({
     const plots = new GestureThrottle(() => refreshPlots(), AT_GESTURE_END);
     /** Whether the gesture under way changes the curve (a control-point drag), not just s. */
     let curveDrag = false;
-    const riderFollows = new GestureThrottle(() => rider.release(), AT_GESTURE_END);
     const cursorValues = [0, 0];
     const tmpA = [0, 0, 0], tmpB = [0, 0, 0], tmpC = [0, 0, 0];
 
@@ -599,20 +598,19 @@ export default defineWidget({
       areas.formula.classList.toggle('ib-ribbon-waiting', on);
       readout.classList.toggle('ib-ribbon-waiting', on);
       riderHost.classList.toggle('ib-ribbon-waiting', on);
+      // The rider view's render of the 4096-sample ribbon was a fifth of a move: it is held till the end.
+      if (on) rider.hold();
+      else rider.release();
       // The labels are DOM moved per move (0.1× of the budget); the frame's arrows stay.
       for (const label of frameLabels) label.visible = !on;
     }
 
     function update(st: RibbonState, prev?: RibbonState): void {
       const curve = !prev || prev.points !== st.points || prev.closed !== st.closed;
-      // Under a control-point drag the rider view waits for the drag's end (its second render of the
-      // 4096-sample ribbon was a fifth of a move); scrubbing s moves it every move.
-      if (curve && inGesture()) {
-        rider.hold();
-        if (!curveDrag) {
-          setCurveDrag(true);
-          afterGesture(() => setCurveDrag(false));
-        }
+      // Scrubbing s moves the rider view every move; a control-point drag holds it (setCurveDrag).
+      if (curve && inGesture() && !curveDrag) {
+        setCurveDrag(true);
+        afterGesture(() => setCurveDrag(false));
       }
       if (curve) {
         editor.sync();
@@ -628,7 +626,6 @@ export default defineWidget({
       bankBox.set(st.bank);
       clonesField.set(st.clones);
       view.invalidate();
-      riderFollows.request();
     }
     update(store.state);
     scope.onDispose(
