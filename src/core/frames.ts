@@ -131,7 +131,7 @@ export function frenetFramesInto(
 /**
  * Scratch of the per-sample helpers below (module-level: they allocate nothing, and they take no double
  * arguments, which V8 would box when a call is not inlined): T̂ᵢ 0–2, T̂ᵢ₊₁ 3–5, the vector V⃗ being
- * rotated 6–8, B⃗ 9–11, |B⃗| 12, θ 13, the unit rotation axis 14–16, cos 17 and sin 18 of the rotation
+ * rotated 6–8, B⃗ 9–11, |B⃗| 12, cos θ = T̂ᵢ · T̂ᵢ₊₁ 13 (clamped; 1 where |B⃗| = 0), the unit rotation axis 14–16, cos 17 and sin 18 of the rotation
  * angle, and a signed angle 19.
  */
 const STEP = new Float64Array(20);
@@ -165,16 +165,23 @@ function transportStep(): void {
   const len = Math.sqrt(cx * cx + cy * cy + cz * cz);
   STEP[9] = cx; STEP[10] = cy; STEP[11] = cz; STEP[12] = len;
   if (len <= EPSILON) {
-    STEP[13] = 0;
+    STEP[13] = 1; // θ = 0
     return; // V⃗ᵢ₊₁ ← V⃗ᵢ: 6–8 stay
   }
   STEP[14] = cx / len; STEP[15] = cy / len; STEP[16] = cz / len;
   let d = ax * bx + ay * by + az * bz;
   d = d > 1 ? 1 : d < -1 ? -1 : d;
-  const theta = Math.acos(d);
-  STEP[13] = theta;
-  setAngle(theta);
+  // R(B̂, θ) needs cos θ and sin θ of θ = arccos d: they are d and √((1 − d)(1 + d)) (θ ∈ [0, π]), so no
+  // acos, cos or sin per sample (they were most of a 4096-sample transport). θ itself: thetaOfStep().
+  STEP[13] = d;
+  STEP[17] = d;
+  STEP[18] = Math.sqrt((1 - d) * (1 + d));
   rotateStep();
+}
+
+/** The slide's θ = arccos(T̂ᵢ · T̂ᵢ₊₁) of the last transportStep (0 where |B⃗| = 0). */
+function thetaOfStep(): number {
+  return Math.acos(STEP[13]);
 }
 
 /**
@@ -319,7 +326,7 @@ export function parallelTransportSteps(tangents: readonly ReadonlyVec[], v0: Rea
       B: [STEP[9], STEP[10], STEP[11]],
       length: len,
       axis: len <= EPSILON ? null : [STEP[9] / len, STEP[10] / len, STEP[11] / len],
-      theta: STEP[13],
+      theta: thetaOfStep(),
       before: v,
       after,
     });

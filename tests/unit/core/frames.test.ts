@@ -207,6 +207,11 @@ describe('parallelTransportFrames (the slide, Hanson and Ma 1995)', () => {
     expect(steps[1].axis).toBeVec([0, 0, 1], 1e-15);
     expect(steps[1].theta).toBeVec(Math.PI / 2, 1e-15);
     expect(steps[1].length).toBeVec(1, 1e-15);
+    // Exactly opposite tangents: B⃗ = 0 as well, so the slide keeps V⃗ (θ reported 0, not π).
+    const back = parallelTransportSteps([[1, 0, 0], [-1, 0, 0]], [0, 1, 0]);
+    expect(back[0].axis).toBeNull();
+    expect(back[0].theta).toBe(0);
+    expect(back[0].after).toBeVec([0, 1, 0], 0);
   });
 
   it('rotates V⃗ by θ about B̂ (a quarter turn of the tangent carries x to y)', () => {
@@ -228,6 +233,7 @@ describe('parallelTransportFrames (the slide, Hanson and Ma 1995)', () => {
       expect(st.before).toBeVec(frames[i], 1e-15);
       expect(st.after).toBeVec(frames[i + 1], 1e-15);
       expect(st.B).toBeVec(cross(unit(T[i]), unit(T[i + 1])), 1e-15);
+      expect(st.theta).toBeVec(Math.acos(Math.min(1, Math.max(-1, dot(unit(T[i]), unit(T[i + 1]))))), 1e-13); // acos magnifies rounding by 1/sin θ
     });
     const into = parallelTransportFramesInto(new Float64Array(75), tangents, v0);
     parallelTransportFramesInto(tangents, tangents, v0);
