@@ -16,7 +16,7 @@ import {
 import { DivergingScale, niceCeiling } from '../../render/colormap';
 import { FrameClones } from '../../render/frame-clones';
 import { GroundGrid } from '../../render/ground';
-import { Arrow, ArrowSet } from '../../render/marks';
+import { ArrowSet } from '../../render/marks';
 import { addStudioLights } from '../../render/parts';
 import { SweptMesh } from '../../render/swept-mesh';
 import { View } from '../../render/view';
@@ -96,6 +96,8 @@ const HALF_WIDTH = 0.28;
 const TUBE_RADIUS = 0.13;
 const TUBE_SIDES = 8;
 const ARROW = 0.9;
+/** Arrows of the frame at s (T̂, V⃗, T̂ × V⃗); the seam's two follow them in the same set. */
+const FRAME_ARROWS = 3;
 /** Where the riding camera sits: above the curve (along T̂ × V⃗), a little behind, looking ahead along T̂. */
 const RIDE_HEIGHT = 0.8;
 const RIDE_BEHIND = 0.9;
@@ -212,15 +214,14 @@ export default defineWidget({
     meshes.tube.showIn(rider);
     const clones = new FrameClones(view, 48, theme.symbol.V, theme.symbol.B);
     clones.showIn(rider);
-    // The frame at s: T̂, V⃗ and T̂ × V⃗, one set (two draw calls, not six; each move of a drag draws them).
-    const frameArrows = new ArrowSet(view, 3, [theme.symbol.T, theme.symbol.V, theme.symbol.B], theme.auxWidth);
-    frameArrows.setCount(3);
+    // The frame at s (T̂, V⃗, T̂ × V⃗) and a closed loop's seam (its first normal, then its last where they
+    // differ): one set, two draw calls (not ten; each move of a drag draws them). FRAME_ARROWS come first.
+    const frameArrows = new ArrowSet(view, 5, [theme.symbol.T, theme.symbol.V, theme.symbol.B, theme.symbol.V, theme.symbol.q], theme.auxWidth);
+    frameArrows.setCount(FRAME_ARROWS);
     const labelT = new Label(view, '\\hat{\\mathbf{T}}', { color: theme.symbol.T, offset: [8, -10] });
     const labelV = new Label(view, '\\vec{\\mathbf{V}}', { color: theme.symbol.V, offset: [8, -10] });
     const labelU = new Label(view, '\\hat{\\mathbf{T}} \\times \\vec{\\mathbf{V}}', { color: theme.symbol.B, offset: [8, -10] });
     const frameLabels = [labelT, labelV, labelU];
-    const seamFirst = new Arrow(view, theme.symbol.V, theme.auxWidth + 1);
-    const seamLast = new Arrow(view, theme.symbol.q, theme.auxWidth + 1);
     const scale = new DivergingScale(theme.diverging);
 
     // ---- Plots ---------------------------------------------------------------------------------------
@@ -506,8 +507,7 @@ export default defineWidget({
 
       // The seam of a closed loop: the first normal and the last, drawn where they meet.
       const showSeam = st.closed && frame !== 'frenet';
-      seamFirst.visible = showSeam;
-      seamLast.visible = showSeam && !st.seam;
+      frameArrows.setCount(FRAME_ARROWS + (showSeam ? (st.seam ? 1 : 2) : 0));
       if (showSeam) {
         const l = 3 * (N - 1);
         for (let j = 0; j < 3; j++) {
@@ -515,8 +515,8 @@ export default defineWidget({
           tmpB[j] = pos[j] + ARROW * chosen[j];
           tmpC[j] = pos[j] + ARROW * chosen[l + j];
         }
-        seamFirst.set(tmpA, tmpB);
-        seamLast.set(tmpA, tmpC);
+        frameArrows.set(FRAME_ARROWS, tmpA, tmpB);
+        frameArrows.set(FRAME_ARROWS + 1, tmpA, tmpC);
       }
       readoutText.request(); // the text below: at the end of a drag (a text change lays the page out again)
     }
