@@ -18,7 +18,7 @@ import {
 } from '../../core';
 import { ConvexFill } from '../../render/fill';
 import { Grid2D } from '../../render/grid';
-import { Arrow, Disc } from '../../render/marks';
+import { ArrowSet, Disc } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
 import { button, checkbox, setRichText, type Checkbox } from '../../ui/controls';
@@ -155,7 +155,8 @@ export default defineWidget({
       bspline: new ThickLine(view, MAX_SAMPLES, { color: color.bspline, width: theme.curveWidth * 0.8, renderOrder: 3 }),
     };
     const samples = new Float64Array(2 * MAX_SAMPLES);
-    const tangentArrows = Array.from({ length: MAX_POINTS }, () => new Arrow(view, color.hermite, theme.auxWidth - 1, 9));
+    // Hermite's tangent at each point: one set, two draw calls (thirteen Arrows were 26, drawn every move of a drag).
+    const tangentArrows = new ArrowSet(view, MAX_POINTS, color.hermite, theme.auxWidth - 1, 9);
     const tangentTip = [0, 0];
     const chosenRing = new Disc(view, theme.focus, theme.handleRadius * 1.9, { hollow: true });
 
@@ -249,13 +250,12 @@ export default defineWidget({
         for (let i = 0; i < n; i++) flat.set(st.points[i], 2 * i);
         polygon.setPoints(flat, n, 2);
         const tangents = catmullRomTangents(st.points);
-        for (let i = 0; i < MAX_POINTS; i++) {
-          tangentArrows[i].visible = i < n && st.hermite;
-          if (i >= n) continue;
+        for (let i = 0; i < n; i++) {
           tangentTip[0] = st.points[i][0] + tangents[i][0];
           tangentTip[1] = st.points[i][1] + tangents[i][1];
-          tangentArrows[i].set(st.points[i], tangentTip);
+          tangentArrows.set(i, st.points[i], tangentTip);
         }
+        tangentArrows.setCount(n);
         chosenRing.setPosition(st.points[st.focus]);
         setRichText(chosen, fill(s.chosen, { k: st.focus }));
         const used = bezierCount(n);
@@ -266,8 +266,8 @@ export default defineWidget({
         lines[c].visible = st[c];
         table.setRowDimmed(c, !st[c]);
         toggles[c].set(st[c]);
-        if (c === 'hermite') for (let i = 0; i < n; i++) tangentArrows[i].visible = st.hermite;
       }
+      tangentArrows.visible = st.hermite;
       hullFill.visible = st.hull;
       toggles.hull.set(st.hull);
       view.invalidate();
