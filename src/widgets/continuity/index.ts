@@ -12,7 +12,7 @@ import {
   type Spline,
 } from '../../core';
 import { Grid2D } from '../../render/grid';
-import { Arrow, Disc } from '../../render/marks';
+import { Arrow, ArrowSet, Disc } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
 import { button, checkbox, setRichText } from '../../ui/controls';
@@ -117,8 +117,9 @@ export default defineWidget({
     const combEdge = new ThickLine(view, 2 * TEETH + 1, { color: theme.symbol.N, width: 1.5, opacity: 0.9 });
     const comb = new Float32Array(2 * 2 * 2 * TEETH);
     const edgePairs = new Float32Array(2 * 2 * 2 * (TEETH - 1));
-    const arrowIn = new Arrow(view, theme.symbol.v0, theme.auxWidth + 0.5);
-    const arrowOut = new Arrow(view, theme.symbol.v1, theme.auxWidth + 0.5);
+    // The tangents into and out of the joint: one set, two draw calls (two Arrows were four, each move).
+    const jointArrows = new ArrowSet(view, 2, [theme.symbol.v0, theme.symbol.v1], theme.auxWidth + 0.5);
+    jointArrows.setCount(2);
     const object = new Disc(view, theme.symbol.q, theme.handleRadius * 0.9);
     const objectVelocity = new Arrow(view, theme.symbol.q, theme.auxWidth);
     const labels = DEFAULT_POINTS.map((_, i) => new Label(view, `P_${i}`, { color: theme.text, offset: i === 4 ? [10, 16] : i === 3 ? [-22, -12] : [10, -12] }));
@@ -330,9 +331,9 @@ export default defineWidget({
       const [p2, p3, p4, p5] = [pts[2], pts[3], pts[4], pts[5]];
       tip[0] = p3[0] + (p3[0] - p2[0]);
       tip[1] = p3[1] + (p3[1] - p2[1]);
-      arrowIn.set(p3, tip);
+      jointArrows.set(0, p3, tip);
       arrowLabels[0].setPosition(tip);
-      arrowOut.set(p4, p5);
+      jointArrows.set(1, p4, p5);
       arrowLabels[1].setPosition(p5);
       for (let i = 0; i < 8; i++) labels[i].setPosition(pts[i]);
       labels[4].visible = !joined(p3, p4);

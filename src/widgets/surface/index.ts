@@ -2,7 +2,7 @@ import { BEZIER, B_SPLINE, c1SeamRow, patchDerivative, patchGridInto, patchIsoCu
 import type { Scope } from '../../render/scope';
 import { GroundGrid } from '../../render/ground';
 import { addStudioLights } from '../../render/parts';
-import { Arrow } from '../../render/marks';
+import { Arrow, ArrowSet } from '../../render/marks';
 import { SurfaceMesh } from '../../render/surface-mesh';
 import { ThickLine } from '../../render/thick-line';
 import { View } from '../../render/view';
@@ -160,9 +160,8 @@ export default defineWidget({
     const seamLine = new ThickLine(view, GRID, { color: seamColor, width: theme.curveWidth, renderOrder: 6 });
     const isoCursorU = new ThickLine(view, GRID, { color: uColor, width: theme.curveWidth - 0.5, renderOrder: 5 });
     const isoCursorV = new ThickLine(view, GRID, { color: vColor, width: theme.curveWidth - 0.5, renderOrder: 5 });
-    const arrowU = new Arrow(view, uColor, theme.auxWidth + 1);
-    const arrowV = new Arrow(view, vColor, theme.auxWidth + 1);
-    const arrowN = new Arrow(view, theme.symbol.N, theme.auxWidth + 1);
+    // ∂Q/∂u, ∂Q/∂v and the normal at the cursor: one set, two draw calls (three Arrows were six, each move).
+    const cursorArrows = new ArrowSet(view, 3, [uColor, vColor, theme.symbol.N], theme.auxWidth + 1);
     // The one-sided derivatives across the seam may point into the other patch: drawn over it.
     const seamArrowA = new Arrow(view, uColor, theme.auxWidth + 1, 13, { onTop: true });
     const seamArrowB = new Arrow(view, seamColor, theme.auxWidth + 1, 13, { onTop: true });
@@ -385,14 +384,14 @@ export default defineWidget({
       patchDerivative(M, st.net, st.u, st.v, 'v', dv);
       const hasNormal = patchNormal(M, st.net, st.u, st.v, n) !== null;
       for (let c = 0; c < 3; c++) tip[c] = q[c] + du[c] * TANGENT_SCALE;
-      arrowU.set(q, tip);
+      cursorArrows.set(0, q, tip);
       labelU.setPosition(tip);
       for (let c = 0; c < 3; c++) tip[c] = q[c] + dv[c] * TANGENT_SCALE;
-      arrowV.set(q, tip);
+      cursorArrows.set(1, q, tip);
       labelV.setPosition(tip);
       for (let c = 0; c < 3; c++) tip[c] = q[c] + n[c] * NORMAL_LENGTH;
-      arrowN.set(q, tip);
-      arrowN.visible = hasNormal;
+      cursorArrows.set(2, q, tip);
+      cursorArrows.setCount(hasNormal ? 3 : 2);
       labelN.visible = hasNormal;
       labelN.setPosition(tip);
       labelQ.setPosition(q);
