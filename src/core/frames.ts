@@ -131,8 +131,8 @@ export function frenetFramesInto(
 /**
  * Scratch of the per-sample helpers below (module-level: they allocate nothing, and they take no double
  * arguments, which V8 would box when a call is not inlined): T̂ᵢ 0–2, T̂ᵢ₊₁ 3–5, the vector V⃗ being
- * rotated 6–8, B⃗ 9–11, |B⃗| 12, cos θ = T̂ᵢ · T̂ᵢ₊₁ 13 (clamped; 1 where |B⃗| = 0), the unit rotation axis 14–16, cos 17 and sin 18 of the rotation
- * angle, and a signed angle 19.
+ * rotated 6–8, B⃗ 9–11, |B⃗| 12, cos θ = T̂ᵢ · T̂ᵢ₊₁ 13 (clamped; 1 where |B⃗| = 0), the unit rotation
+ * axis 14–16, cos 17 and sin 18 of the rotation angle, and a signed angle 19.
  */
 const STEP = new Float64Array(20);
 

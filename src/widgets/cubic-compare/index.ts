@@ -155,7 +155,7 @@ export default defineWidget({
       bspline: new ThickLine(view, MAX_SAMPLES, { color: color.bspline, width: theme.curveWidth * 0.8, renderOrder: 3 }),
     };
     const samples = new Float64Array(2 * MAX_SAMPLES);
-    // Hermite's tangent at each point: one set, two draw calls (thirteen Arrows were 26, drawn every move of a drag).
+    // Hermite's tangent at each point: one set, two draw calls (thirteen Arrows were up to 26, drawn every move of a drag).
     const tangentArrows = new ArrowSet(view, MAX_POINTS, color.hermite, theme.auxWidth - 1, 9);
     const tangentTip = [0, 0];
     const chosenRing = new Disc(view, theme.focus, theme.handleRadius * 1.9, { hollow: true });
