@@ -131,8 +131,8 @@ export function frenetFramesInto(
 /**
  * Scratch of the per-sample helpers below (module-level: they allocate nothing, and they take no double
  * arguments, which V8 would box when a call is not inlined): T̂ᵢ 0–2, T̂ᵢ₊₁ 3–5, the vector V⃗ being
- * rotated 6–8, B⃗ 9–11, |B⃗| 12, cos θ = T̂ᵢ · T̂ᵢ₊₁ 13 (clamped; 1 where |B⃗| = 0), the unit rotation
- * axis 14–16, cos 17 and sin 18 of the rotation angle, and a signed angle 19.
+ * rotated 6–8, B⃗ 9–11, |B⃗| 12, (13 unused), the unit rotation axis 14–16, cos 17 and sin 18 of the
+ * rotation angle (after a transport step: cos θ = T̂ᵢ · T̂ᵢ₊₁ clamped, 1 where |B⃗| = 0), and a signed angle 19.
  */
 const STEP = new Float64Array(20);
 
@@ -165,7 +165,7 @@ function transportStep(): void {
   const len = Math.sqrt(cx * cx + cy * cy + cz * cz);
   STEP[9] = cx; STEP[10] = cy; STEP[11] = cz; STEP[12] = len;
   if (len <= EPSILON) {
-    STEP[13] = 1; // θ = 0
+    STEP[17] = 1; // θ = 0
     return; // V⃗ᵢ₊₁ ← V⃗ᵢ: 6–8 stay
   }
   STEP[14] = cx / len; STEP[15] = cy / len; STEP[16] = cz / len;
@@ -173,7 +173,6 @@ function transportStep(): void {
   d = d > 1 ? 1 : d < -1 ? -1 : d;
   // R(B̂, θ) needs cos θ and sin θ of θ = arccos d: they are d and √((1 − d)(1 + d)) (θ ∈ [0, π]), so no
   // acos, cos or sin per sample (they were most of a 4096-sample transport). θ itself: thetaOfStep().
-  STEP[13] = d;
   STEP[17] = d;
   STEP[18] = Math.sqrt((1 - d) * (1 + d));
   rotateStep();
@@ -181,7 +180,7 @@ function transportStep(): void {
 
 /** The slide's θ = arccos(T̂ᵢ · T̂ᵢ₊₁) of the last transportStep (0 where |B⃗| = 0). */
 function thetaOfStep(): number {
-  return Math.acos(STEP[13]);
+  return Math.acos(STEP[17]);
 }
 
 /**
