@@ -595,9 +595,7 @@ export default defineWidget({
     /** A control-point drag starts or ends: the plots, readout and rider view dimmed, the frame's labels hidden, till its end. */
     function setCurveDrag(on: boolean): void {
       curveDrag = on;
-      areas.formula.classList.toggle('ib-ribbon-waiting', on);
-      readout.classList.toggle('ib-ribbon-waiting', on);
-      riderHost.classList.toggle('ib-ribbon-waiting', on);
+      for (const waiting of [areas.formula, readout, riderHost]) waiting.classList.toggle('ib-ribbon-waiting', on);
       // The rider view's render of the 4096-sample ribbon was a fifth of a move: it is held till the end.
       if (on) rider.hold();
       else rider.release();
