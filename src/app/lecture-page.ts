@@ -3,6 +3,7 @@ import { appendRichText } from '../ui/controls';
 import { pick, type Lang } from '../ui/i18n';
 import { CHAPTERS, chapterText } from '../widgets/chapters';
 import { titleOf, widgets, type WidgetEntry } from '../widgets/registry';
+import { practiseBlock } from './practise';
 import { APP_STRINGS } from './strings';
 import type { HostOptions } from './widget-host';
 import { WidgetHost } from './widget-host';
@@ -90,6 +91,7 @@ export function startLecturePage(
       }
     }
     if (sub && li) li.appendChild(sub);
+    section.append(practiseBlock(inChapter, lang, s.practise) ?? '');
     root.appendChild(section);
   }
   if (toc) toc.setAttribute('aria-label', s.contents);

@@ -104,6 +104,12 @@ function startEmbed(stage: Stage, id: string): void {
   }
   document.title = `${titleOf(entry, lang)} — Inbetween`;
   const host = new WidgetHost(entry, root, hostOptions(stage, true));
+  // Task mode (`&task=<id>`): its code and the widget's tasks load alongside the widget, only when asked for.
+  const task = readParam('task');
+  if (task !== null) {
+    const mode = import('./task-mode');
+    host.prepare = (inLink) => mode.then((m) => m.openTask(host, task, inLink, reducedMotion));
+  }
   connectDeck(host, stage, readParam('origin'));
   syncHost(host);
   hosts.push(host);
@@ -219,6 +225,9 @@ function start(): void {
     void import('./present').then(({ startPresentation }) => {
       presentation = startPresentation(document.getElementById('app')!, stage, (st) => hostOptions(st, true), lang, present);
     });
+  } else if (readParam('tasks') !== null) {
+    // The task sheet: every task by chapter with the best scores kept in this browser (its own chunk).
+    void import('./task-sheet').then(({ startTaskSheet }) => startTaskSheet(document.getElementById('app')!, document.getElementById('toc'), lang));
   } else void startLecture(stage);
 
   if (testMode) {

@@ -7,6 +7,11 @@
  *   { type: 'inbetween:goto', step: n }   (also `frame: n` or `value: x`: a StepPlayer's step, a frame, a t)
  *   { type: 'inbetween:setState', state: { field: value, … } }   (validated by the widget's schema)
  *   { type: 'inbetween:getState', requestId?: string | number }  → replies { type: 'inbetween:state', … }
+ *   { type: 'inbetween:getTasks', requestId? }   → replies { type: 'inbetween:tasks', id, requestId, tasks: [{ id, title }] }
+ *                                            (the widget's practice tasks, in the page's language; in every mode)
+ *   { type: 'inbetween:check', requestId?, task? }  → replies { type: 'inbetween:score', id, requestId, task, score,
+ *                                            solved, hint, shown } for the open task (task mode) or the named one;
+ *                                            task mode also posts it, without requestId, after every check the student makes
  *   { type: 'inbetween:scale', scale: s }   (the deck's CSS scale of the slide, reveal.js's getScale(): a number
  *                                            in [MIN_DECK_SCALE, MAX_DECK_SCALE]; hit targets grow by hitScaleFor(s))
  * and reveal.js's string messages 'slide:start' / 'slide:stop' (sent to iframes on the shown / hidden slide).
@@ -21,6 +26,8 @@ export type InboundMessage =
   | { readonly kind: 'goto'; readonly target: number }
   | { readonly kind: 'setState'; readonly state: Readonly<Record<string, unknown>> }
   | { readonly kind: 'getState'; readonly requestId: string | number | null }
+  | { readonly kind: 'getTasks'; readonly requestId: string | number | null }
+  | { readonly kind: 'check'; readonly requestId: string | number | null; readonly task: string | null }
   | { readonly kind: 'scale'; readonly scale: number };
 
 /**
@@ -46,6 +53,15 @@ function isPlainObject(x: unknown): x is Record<string, unknown> {
 }
 
 const own = (o: object, k: string) => Object.prototype.hasOwnProperty.call(o, k);
+
+/** A reply's requestId: a string or a finite number, else null. */
+function requestIdOf(data: Record<string, unknown>): string | number | null {
+  const id = own(data, 'requestId') ? data.requestId : null;
+  return typeof id === 'string' || (typeof id === 'number' && Number.isFinite(id)) ? id : null;
+}
+
+/** A task id as the declarations write them (kebab-case): anything else names no task. */
+export const TASK_ID = /^[a-z0-9]+(?:-[a-z0-9]+)*$/;
 
 /** A message the widget understands, or null for anything else (never throws). */
 export function parseMessage(data: unknown): InboundMessage | null {
@@ -79,9 +95,13 @@ export function parseMessage(data: unknown): InboundMessage | null {
       for (const k of Object.keys(data.state)) state[k] = data.state[k];
       return { kind: 'setState', state };
     }
-    case 'inbetween:getState': {
-      const id = own(data, 'requestId') ? data.requestId : null;
-      return { kind: 'getState', requestId: typeof id === 'string' || (typeof id === 'number' && Number.isFinite(id)) ? id : null };
+    case 'inbetween:getState':
+      return { kind: 'getState', requestId: requestIdOf(data) };
+    case 'inbetween:getTasks':
+      return { kind: 'getTasks', requestId: requestIdOf(data) };
+    case 'inbetween:check': {
+      const task = own(data, 'task') ? data.task : null;
+      return { kind: 'check', requestId: requestIdOf(data), task: typeof task === 'string' && TASK_ID.test(task) ? task : null };
     }
     case 'inbetween:scale': {
       const scale = own(data, 'scale') ? data.scale : null;
@@ -123,4 +143,31 @@ export function revealCommand(direction: 'next' | 'prev'): string {
 /** Sent to the parent once the embedded widget is mounted and listening (examples/inbetween-plugin.js waits for it). */
 export function readyMessage(id: string): { readonly type: 'inbetween:ready'; readonly id: string } {
   return { type: 'inbetween:ready', id };
+}
+
+/** A task as a hosting page sees it (`inbetween:tasks`). */
+export interface TaskSummary {
+  readonly id: string;
+  readonly title: string;
+}
+
+/** The reply to `inbetween:getTasks`. */
+export function tasksMessage(id: string, requestId: string | number | null, tasks: readonly TaskSummary[]) {
+  return { type: 'inbetween:tasks', id, requestId, tasks: tasks.map((t) => ({ id: t.id, title: t.title })) } as const;
+}
+
+/** What a check found: the task (null when there is none to check), its score in [0, 1], the hint shown. */
+export interface TaskScore {
+  readonly task: string | null;
+  readonly score: number | null;
+  readonly solved: boolean;
+  readonly hint: string | null;
+  /** The model answer was shown (Show solution): a solved state then does not count as the student's. */
+  readonly shown: boolean;
+}
+
+/** `inbetween:score`: the reply to `inbetween:check` (with its requestId) or a check in task mode (without). */
+export function scoreMessage(id: string, score: TaskScore, requestId?: string | number | null) {
+  const body = { type: 'inbetween:score', id, task: score.task, score: score.score, solved: score.solved, hint: score.hint, shown: score.shown } as const;
+  return requestId === undefined ? body : { ...body, requestId };
 }

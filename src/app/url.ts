@@ -3,7 +3,7 @@
  * its fields — unprefixed in embed mode, `<id>.<field>` on the lecture page.
  */
 /** Parameters of the page itself, never a widget's (embed mode keeps them when it rewrites the address). */
-export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print', 'scheme', 'autoplay', 'inject']);
+export const PAGE_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'test', 'lang', 'present', 'origin', 'sync', 'print', 'scheme', 'autoplay', 'inject', 'task', 'check', 'tasks']);
 
 /**
  * A `sync` name (src/app/sync.ts): letters, digits, `-`, `_`, `.`; at most 40 characters (it names a
@@ -48,6 +48,11 @@ export function embedUrl(id: string, pairs: ReadonlyArray<readonly [string, stri
   // Windows in sync stay in sync through a copied link (a malformed name is dropped, as it is ignored).
   const sync = url.searchParams.get('sync');
   if (sync !== null && isSyncName(sync)) params.set('sync', sync);
+  // Task mode's link is an answer handed in: it opens the same task again (src/app/task-mode.ts).
+  for (const key of ['task', 'check']) {
+    const value = url.searchParams.get(key);
+    if (value !== null && url.searchParams.get('embed') === id) params.set(key, value);
+  }
   for (const [k, v] of pairs) params.set(k, v);
   url.search = params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
   url.hash = '';

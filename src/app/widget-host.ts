@@ -86,6 +86,11 @@ export class WidgetHost implements SyncTarget {
   private openedState: Record<string, unknown> | null = null;
   private readonly undoButton: HTMLButtonElement;
   private readonly redoButton: HTMLButtonElement;
+  /**
+   * Task mode (src/app/task-mode.ts): asked before the first mount, given which fields the link sets; its
+   * patch fills the others (a task's start state), its sentences join the notice, `started` runs after the mount.
+   */
+  prepare: ((inLink: (field: string) => boolean) => Promise<{ patch: Record<string, unknown>; problems: string[]; started?: () => void }>) | null = null;
   /** Told after every mount and on every change the widget reports (the window sync, src/app/sync.ts). */
   private readonly observers = new Set<(event: 'mounted' | 'changed') => void>();
 
@@ -224,9 +229,15 @@ export class WidgetHost implements SyncTarget {
       try {
         this.module = await this.entry.load();
         const { state, problems } = this.stateFromUrl(this.module);
+        const prepared = this.prepare ? await this.prepare((field) => readParam(this.prefix + field) !== null) : null;
+        if (prepared) {
+          Object.assign(state, prepared.patch);
+          problems.push(...prepared.problems);
+        }
         this.mountWith(state);
         this.svgButton.hidden = !figureView(this.options.stage, this.body, '2d');
         this.showProblems(problems);
+        if (this.instance) prepared?.started?.();
         // `autoplay=1` in a slide's link starts the widget playing, unless the viewer prefers reduced motion.
         if (this.options.embed && readParam('autoplay') === '1') startAutoplay(() => this.action('play'), this.options.reducedMotion);
       } catch (err) {
@@ -529,6 +540,11 @@ export class WidgetHost implements SyncTarget {
       this.patchState(patch);
       return true;
     });
+  }
+
+  /** The page's language. */
+  get lang(): Lang {
+    return this.options.lang;
   }
 
   /** The widget's id (SyncTarget). */

@@ -2,6 +2,7 @@ import type { Lang, StringTable } from '../ui/i18n';
 import type { ChapterId } from './chapters';
 import { ENTRY_STRINGS } from './entry-strings';
 import type { Schema } from './schema';
+import type { TaskModule } from './tasks';
 import type { EntryKey, WidgetModule } from './types';
 
 export type { EntryKey } from './types';
@@ -19,6 +20,11 @@ export interface WidgetEntry {
   readonly chapter: ChapterId;
   readonly strings: StringTable<EntryKey>;
   readonly load: () => Promise<WidgetModule>;
+  /**
+   * Its practice tasks (`src/widgets/<id>/tasks.ts`, its own chunk), loaded only when a task is asked for;
+   * a module without tasks while the widget has no tasks.ts. Test-only fixtures have none.
+   */
+  readonly tasks?: () => Promise<TaskModule>;
   /** Only in test mode (`?test=1`): fixtures for the shared parts, never on the lecture page. */
   readonly testOnly?: boolean;
 }
@@ -32,9 +38,13 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
   return () => load().then((m) => m.default as unknown as WidgetModule);
 }
 
+/** The widget's practice tasks, from src/widgets/task-loaders.ts (a chunk of its own: the loaders are not in every embed). */
+const tasksLoader = (id: WidgetId) => (): Promise<TaskModule> => import('./task-loaders').then((m) => m.loadTasks(id));
+
 /** A registry entry: its strings are the id's (a typo in the id does not compile). */
 function entry<S extends Schema>(id: WidgetId, chapter: ChapterId, load: () => Promise<{ default: WidgetModule<S> }>, testOnly?: true): WidgetEntry {
-  return testOnly ? { id, chapter, strings: ENTRY_STRINGS[id], load: lazy(load), testOnly } : { id, chapter, strings: ENTRY_STRINGS[id], load: lazy(load) };
+  const base = { id, chapter, strings: ENTRY_STRINGS[id], load: lazy(load) };
+  return testOnly ? { ...base, testOnly } : { ...base, tasks: tasksLoader(id) };
 }
 
 /** Every widget, in lecture order. Each loader is its own code chunk (`import('./<id>/index')`, checked against the id). */
