@@ -1,7 +1,7 @@
 import type { Stage } from '../render/stage';
 import { resumeAll, suspendAll } from '../ui/playback';
 import './deck-scale.css';
-import { hitScaleFor, originAllowed, parseMessage, readyMessage, revealCommand, scoreMessage, stateToParams, tasksMessage } from './protocol';
+import { hitScaleFor, originAllowed, parseMessage, readyMessage, revealCommand, stateToParams } from './protocol';
 import type { WidgetHost } from './widget-host';
 
 /**
@@ -38,13 +38,7 @@ export function connectDeck(host: WidgetHost, stage: Stage, allowedOrigin: strin
       case 'check': {
         // Task mode's code and the widget's declarations load only when a page asks for them.
         const target = e.source as Window | null;
-        const origin = e.origin && e.origin !== 'null' ? e.origin : '*';
-        const { requestId } = m;
-        const name = m.kind === 'check' ? m.task : null;
-        void import('./task-mode').then(async (tm) => {
-          const reply = m.kind === 'getTasks' ? tasksMessage(host.entry.id, requestId, await tm.taskSummaries(host.entry, host.lang)) : scoreMessage(host.entry.id, await tm.checkFor(host, name), requestId);
-          target?.postMessage(reply, { targetOrigin: origin });
-        });
+        void import('./task-mode').then((tm) => tm.answer(host, m, (reply) => target?.postMessage(reply, { targetOrigin: e.origin && e.origin !== 'null' ? e.origin : '*' })));
         break;
       }
       case 'getState': {

@@ -91,7 +91,7 @@ export function startLecturePage(
       }
     }
     if (sub && li) li.appendChild(sub);
-    section.append(practiseBlock(inChapter, lang, s.practise) ?? '');
+    section.append(practiseBlock(inChapter, lang) ?? '');
     root.appendChild(section);
   }
   if (toc) toc.setAttribute('aria-label', s.contents);

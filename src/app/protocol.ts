@@ -12,6 +12,7 @@
  *   { type: 'inbetween:check', requestId?, task? }  → replies { type: 'inbetween:score', id, requestId, task, score,
  *                                            solved, hint, shown } for the open task (task mode) or the named one;
  *                                            task mode also posts it, without requestId, after every check the student makes
+ *                                            (the replies are built in task-protocol.ts, loaded with task mode)
  *   { type: 'inbetween:scale', scale: s }   (the deck's CSS scale of the slide, reveal.js's getScale(): a number
  *                                            in [MIN_DECK_SCALE, MAX_DECK_SCALE]; hit targets grow by hitScaleFor(s))
  * and reveal.js's string messages 'slide:start' / 'slide:stop' (sent to iframes on the shown / hidden slide).
@@ -60,9 +61,6 @@ function requestIdOf(data: Record<string, unknown>): string | number | null {
   return typeof id === 'string' || (typeof id === 'number' && Number.isFinite(id)) ? id : null;
 }
 
-/** A task id as the declarations write them (kebab-case): anything else names no task. */
-export const TASK_ID = /^[a-z0-9]+(?:-[a-z0-9]+)*$/;
-
 /** A message the widget understands, or null for anything else (never throws). */
 export function parseMessage(data: unknown): InboundMessage | null {
   if (data === 'slide:start') return { kind: 'slideStart' };
@@ -101,7 +99,7 @@ export function parseMessage(data: unknown): InboundMessage | null {
       return { kind: 'getTasks', requestId: requestIdOf(data) };
     case 'inbetween:check': {
       const task = own(data, 'task') ? data.task : null;
-      return { kind: 'check', requestId: requestIdOf(data), task: typeof task === 'string' && TASK_ID.test(task) ? task : null };
+      return { kind: 'check', requestId: requestIdOf(data), task: typeof task === 'string' ? task.slice(0, 60) : null };
     }
     case 'inbetween:scale': {
       const scale = own(data, 'scale') ? data.scale : null;
@@ -145,29 +143,3 @@ export function readyMessage(id: string): { readonly type: 'inbetween:ready'; re
   return { type: 'inbetween:ready', id };
 }
 
-/** A task as a hosting page sees it (`inbetween:tasks`). */
-export interface TaskSummary {
-  readonly id: string;
-  readonly title: string;
-}
-
-/** The reply to `inbetween:getTasks`. */
-export function tasksMessage(id: string, requestId: string | number | null, tasks: readonly TaskSummary[]) {
-  return { type: 'inbetween:tasks', id, requestId, tasks: tasks.map((t) => ({ id: t.id, title: t.title })) } as const;
-}
-
-/** What a check found: the task (null when there is none to check), its score in [0, 1], the hint shown. */
-export interface TaskScore {
-  readonly task: string | null;
-  readonly score: number | null;
-  readonly solved: boolean;
-  readonly hint: string | null;
-  /** The model answer was shown (Show solution): a solved state then does not count as the student's. */
-  readonly shown: boolean;
-}
-
-/** `inbetween:score`: the reply to `inbetween:check` (with its requestId) or a check in task mode (without). */
-export function scoreMessage(id: string, score: TaskScore, requestId?: string | number | null) {
-  const body = { type: 'inbetween:score', id, task: score.task, score: score.score, solved: score.solved, hint: score.hint, shown: score.shown } as const;
-  return requestId === undefined ? body : { ...body, requestId };
-}

@@ -42,7 +42,6 @@ export const APP_STRINGS = defineStrings({
     exportSvg: 'Export SVG',
     exportSvgLabel: 'Save the {title} figure as an SVG drawing (for handouts)',
     exportFailed: 'The picture could not be made: {message}',
-    practise: 'Practise: this chapter’s tasks',
   },
   pl: {
     copyLink: 'Kopiuj link',
@@ -84,6 +83,5 @@ export const APP_STRINGS = defineStrings({
     exportSvg: 'Eksportuj SVG',
     exportSvgLabel: 'Zapisz rysunek ({title}) jako rysunek SVG (do materiałów)',
     exportFailed: 'Nie udało się utworzyć obrazu: {message}',
-    practise: 'Ćwiczenia: zadania z tego rozdziału',
   },
 });

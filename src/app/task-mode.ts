@@ -4,7 +4,8 @@ import { afterGesture, inGesture } from '../ui/interaction';
 import { TaskPanel } from '../ui/task-panel';
 import { widgets, type WidgetEntry } from '../widgets/registry';
 import { taskText, type TaskDeclaration, type TaskModule } from '../widgets/tasks';
-import { scoreMessage, type TaskScore, type TaskSummary } from './protocol';
+import type { InboundMessage } from './protocol';
+import { scoreMessage, tasksMessage, type TaskScore, type TaskSummary } from './task-protocol';
 import { TASK_STRINGS } from './task-strings';
 import { recordScore, taskKey } from './task-scores';
 import { readParam } from './url';
@@ -57,6 +58,12 @@ export function evaluate(task: Task, state: State, lang: Lang, shown: boolean): 
   const hints = taskText(task, lang).hints as Readonly<Record<string, string>>;
   const hint = verdict.mistake !== undefined && !verdict.solved ? (hints[verdict.mistake] ?? null) : null;
   return { task: task.id, score, solved: verdict.solved, hint, shown };
+}
+
+/** A hosting page's `inbetween:getTasks` or `inbetween:check` (src/app/deck-bridge.ts), answered through `reply`. */
+export async function answer(host: WidgetHost, m: InboundMessage, reply: (message: object) => void): Promise<void> {
+  if (m.kind === 'getTasks') reply(tasksMessage(host.entry.id, m.requestId, await taskSummaries(host.entry, host.lang)));
+  else if (m.kind === 'check') reply(scoreMessage(host.entry.id, await checkFor(host, m.task), m.requestId));
 }
 
 const NO_TASK: TaskScore = { task: null, score: null, solved: false, hint: null, shown: false };

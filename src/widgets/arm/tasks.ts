@@ -1,6 +1,8 @@
 import { ARM_STEP_COUNT, wrapDegrees } from '../../core';
 import { defineTasks } from '../tasks';
-import { schema } from './schema';
+import widget from './index';
+
+const schema = widget.schema;
 
 /** Each angle within this many degrees (mod 360). */
 const ANGLE_TOLERANCE = 2;

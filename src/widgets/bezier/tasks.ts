@@ -1,6 +1,8 @@
 import { bezierPoint, type ReadonlyVec } from '../../core';
 import { defineTasks } from '../tasks';
-import { schema } from './schema';
+import widget from './index';
+
+const schema = widget.schema;
 
 /** Points within this distance (widget units) of where they belong count as there. */
 const TOLERANCE = 0.1;

@@ -1,6 +1,9 @@
 import { bezierSegments, continuity, imposeContinuity, type ContinuityReport, type ReadonlyVec } from '../../core';
 import { defineTasks } from '../tasks';
-import { DEFAULT_POINTS, schema } from './schema';
+import widget from './index';
+
+const schema = widget.schema;
+const DEFAULT_POINTS = schema.points.default.map((p) => [p[0], p[1]]);
 
 /**
  * A hand can place a point only so exactly: continuity() is asked with a relative tolerance of 1 % (the

@@ -1,6 +1,8 @@
 import { hermiteSpline, wrapDegrees, type ReadonlyVec } from '../../core';
 import { defineTasks } from '../tasks';
-import { schema } from './schema';
+import widget from './index';
+
+const schema = widget.schema;
 
 /** level-then-up: each tangent's direction within this many degrees. */
 const ANGLE_TOLERANCE = 2;
