@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { hitScaleFor, MAX_DECK_SCALE, MIN_DECK_SCALE, originAllowed, parseMessage, readyMessage, revealCommand, stateToParams } from '../../src/app/protocol';
+import { scoreMessage, tasksMessage } from '../../src/app/task-protocol';
 import { HIT_RADIUS_PX } from '../../src/render/theme';
 import { prop } from './property';
 import { parsePatch, num, points2, vec2 } from '../../src/widgets/schema';
@@ -36,6 +37,23 @@ describe('deck message protocol', () => {
     fc.assert(fc.property(fc.anything(), (x) => {
       parseMessage(x);
     }));
+  });
+  it('understands the task messages (issue 30) and builds their replies', () => {
+    expect(parseMessage({ type: 'inbetween:getTasks', requestId: 7 })).toEqual({ kind: 'getTasks', requestId: 7 });
+    expect(parseMessage({ type: 'inbetween:getTasks' })).toEqual({ kind: 'getTasks', requestId: null });
+    expect(parseMessage({ type: 'inbetween:check', requestId: 'q' })).toEqual({ kind: 'check', requestId: 'q', task: null });
+    expect(parseMessage({ type: 'inbetween:check', task: 'c1' })).toEqual({ kind: 'check', requestId: null, task: 'c1' });
+    // A task that is not a string names none; an overlong one is cut (it is only ever compared).
+    expect(parseMessage({ type: 'inbetween:check', task: 3, requestId: { x: 1 } })).toEqual({ kind: 'check', requestId: null, task: null });
+    expect((parseMessage({ type: 'inbetween:check', task: 'x'.repeat(500) }) as { task: string }).task).toHaveLength(60);
+    expect(tasksMessage('hermite', 'r1', [{ id: 'a', title: 'A', extra: 1 } as never])).toEqual({ type: 'inbetween:tasks', id: 'hermite', requestId: 'r1', tasks: [{ id: 'a', title: 'A' }] });
+    const score = { task: 'c1', score: 0.6, solved: false, hint: 'G¹, not C¹', shown: false };
+    expect(scoreMessage('continuity', score, 'r2')).toEqual({ type: 'inbetween:score', id: 'continuity', requestId: 'r2', ...score });
+    // Posted after a check the student made: no requestId at all (not even undefined).
+    expect(Object.keys(scoreMessage('continuity', score))).not.toContain('requestId');
+    // The replies are not messages a widget acts on (no echo between nested frames).
+    expect(parseMessage(scoreMessage('continuity', score))).toBeNull();
+    expect(parseMessage(tasksMessage('hermite', null, []))).toBeNull();
   });
   it('keeps "__proto__" a plain key and never pollutes prototypes', () => {
     const m = parseMessage(JSON.parse('{"type":"inbetween:setState","state":{"__proto__":{"polluted":1},"t":"0.5"}}'));
