@@ -69,7 +69,7 @@ async function taskList(parent: HTMLElement, entries: readonly WidgetEntry[], la
       rows.push({ entry, id: t.id, title: t.title, status });
     }
   }
-  parent.appendChild(ul);
+  if (rows.length) parent.appendChild(ul);
   return rows;
 }
 
@@ -128,6 +128,10 @@ export async function startTaskSheet(root: HTMLElement, toc: HTMLElement | null,
     const h3 = document.createElement('h3');
     appendRichText(h3, chapterText(chapter, lang).title);
     section.appendChild(h3);
+    const found = await taskList(section, inChapter, lang);
+    // A chapter whose widgets have no tasks yet is left out.
+    if (found.length === 0) continue;
+    rows.push(...found);
     root.appendChild(section);
     if (toc) {
       const li = document.createElement('li');
@@ -137,7 +141,6 @@ export async function startTaskSheet(root: HTMLElement, toc: HTMLElement | null,
       li.appendChild(a);
       toc.appendChild(li);
     }
-    rows.push(...(await taskList(section, inChapter, lang)));
   }
   followScores(rows, lang);
   dl.addEventListener('click', () => {
@@ -153,6 +156,11 @@ export async function fillPractise(body: HTMLElement, entries: readonly WidgetEn
   body.replaceChildren();
   const rows = await taskList(body, entries, lang);
   followScores(rows, lang);
+  if (rows.length === 0) {
+    const none = document.createElement('p');
+    none.textContent = s.noChapterTasks;
+    body.appendChild(none);
+  }
   const all = document.createElement('a');
   all.href = '?tasks';
   all.textContent = s.practiseAll;

@@ -18,6 +18,7 @@ export const TASK_STRINGS = defineStrings({
     shown: 'Solution shown: this task counts as shown, not solved.',
     unknownTask: 'There is no task “{task}” for this widget; its tasks: {list}.',
     noTasks: 'This widget has no tasks yet.',
+    noChapterTasks: 'This chapter has no tasks yet.',
     badCheck: 'check={value} is not understood (only check=live): checking on Check.',
     sheetTitle: 'Practice tasks',
     sheetIntro:
@@ -49,6 +50,7 @@ export const TASK_STRINGS = defineStrings({
     shown: 'Pokazano rozwiązanie: to zadanie liczy się jako pokazane, nie rozwiązane.',
     unknownTask: 'Ten widżet nie ma zadania „{task}”; jego zadania: {list}.',
     noTasks: 'Ten widżet nie ma jeszcze zadań.',
+    noChapterTasks: 'Ten rozdział nie ma jeszcze zadań.',
     badCheck: 'check={value} nie jest zrozumiałe (tylko check=live): sprawdzanie przyciskiem Sprawdź.',
     sheetTitle: 'Zadania do ćwiczeń',
     sheetIntro:
