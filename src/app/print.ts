@@ -10,8 +10,9 @@ import type { WidgetHost } from './widget-host';
  * Printed handouts of the lecture page (loaded on first use through src/app/print-hooks.ts). On paper the
  * shared WebGL canvas is useless, so every widget gets ONE still picture: each of its views drawn again
  * offscreen at PRINT_SCALE × its CSS size (src/render/snapshot.ts, as Export PNG does) and composed onto one
- * canvas at the views' places within the widget, shown as one <img> with the widget's description as its
- * alternative text. The DOM of the widget (view titles, labels and ticks over the views, plots, formulas,
+ * canvas at the views' places within the widget, shown as one <img> with the widget's description and the
+ * description of its current state (the module's `describe`, WidgetHost.figureDescription) as its alternative
+ * text. The DOM of the widget (view titles, labels and ticks over the views, plots, formulas,
  * caption) prints as it is, over and around the picture. `:root.ib-print` switches to the handout layout
  * (src/app/print.css) on screen as on paper, so the views have the same size when their stills are drawn as
  * when they are printed.
@@ -88,6 +89,12 @@ function composeStill(stage: Stage, views: readonly View[], rects: readonly DOMR
   return { url: canvas.toDataURL('image/png'), box };
 }
 
+/** What the picture is (the static lead-in), then what it shows now (the module's `describe`). */
+function altText(host: WidgetHost, description: string): string {
+  const current = host.figureDescription();
+  return current === description ? description : `${description} ${current}`;
+}
+
 /** The description in words, where a widget has no picture (not mounted yet, or no WebGL2). */
 function describe(host: WidgetHost, description: string): void {
   const p = document.createElement('p');
@@ -129,7 +136,7 @@ export function renderStills(ctx: PrintContext): number {
       console.warn(`Print: no picture of ${host.entry.id}:`, e);
     }
     if (!still) {
-      describe(host, description);
+      describe(host, altText(host, description));
       continue;
     }
     // One view: the still sits in the view's host, as the canvas did. Several: in the element holding them
@@ -139,7 +146,7 @@ export function renderStills(ctx: PrintContext): number {
     const origin = anchor.getBoundingClientRect();
     const img = document.createElement('img');
     img.className = 'ib-print-still';
-    img.alt = description;
+    img.alt = altText(host, description);
     img.dataset.views = String(views.length);
     // The stage draws a view over its element's border box; the still covers the same pixels.
     img.style.left = `${still.box.left - origin.left - anchor.clientLeft + anchor.scrollLeft}px`;

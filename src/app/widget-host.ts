@@ -16,6 +16,7 @@ import { startAutoplay } from '../ui/playback';
 import type { SyncTarget } from './sync';
 import { Store } from '../ui/store';
 import { History, editAs, unrecorded } from '../ui/history';
+import { LiveRegion } from '../ui/announce';
 
 /** Four corner brackets (SVG, so no font needs the glyph). */
 function fullscreenIcon(): SVGSVGElement {
@@ -40,6 +41,9 @@ function errorMessage(err: unknown): string {
 
 /** The address bar follows the state once it has been still this long. */
 const URL_QUIET_MS = 250;
+/** The figure's description follows the state once it has been still this long (and no drag is under way). */
+const DESCRIBE_QUIET_MS = 300;
+let DESCRIPTION_IDS = 0;
 
 export interface HostOptions {
   readonly stage: Stage;
@@ -88,6 +92,12 @@ export class WidgetHost implements SyncTarget {
   private readonly redoButton: HTMLButtonElement;
   /** Told after every mount and on every change the widget reports (the window sync, src/app/sync.ts). */
   private readonly observers = new Set<(event: 'mounted' | 'changed') => void>();
+  /** The widget's one polite live region (ctx.announce; handles and StepPlayers find it from their element). */
+  readonly live: LiveRegion;
+  /** The main view's accessible description: the module's `describe` of the current state (visually hidden). */
+  private readonly descriptionEl: HTMLElement;
+  private describeTimer = 0;
+  private lastDescribeChange = 0;
 
   constructor(
     readonly entry: WidgetEntry,
@@ -162,6 +172,11 @@ export class WidgetHost implements SyncTarget {
     bar.append(png, this.svgButton, full, this.linkOut);
     frame.classList.add('ib-widget-pending');
     frame.append(this.notice, this.body, bar);
+    this.descriptionEl = document.createElement('p');
+    this.descriptionEl.className = 'ib-visually-hidden ib-figure-description';
+    this.descriptionEl.id = `ib-figure-description-${DESCRIPTION_IDS++}`;
+    frame.appendChild(this.descriptionEl);
+    this.live = new LiveRegion(frame);
     parent.appendChild(frame);
     this.frame = frame;
     // The widget's boundary: a view whose drawing threw, or an event handler inside the frame that threw
@@ -252,6 +267,7 @@ export class WidgetHost implements SyncTarget {
     scope.onDispose(
       store.subscribe(() => {
         this.scheduleWrite();
+        this.scheduleDescribe();
         this.emit('changed');
       }),
     );
@@ -268,11 +284,14 @@ export class WidgetHost implements SyncTarget {
         reducedMotion: this.options.reducedMotion,
         random: this.options.testMode ? seededRandom(1) : Math.random,
         notify: (problems) => this.showProblems(problems, 'widget'),
+        announce: (text) => this.live.announce(text),
       });
       // Every part's first drawing, now that all of them exist; settings it corrects are not undo steps.
       unrecorded(() => store.start());
       // Views follow the theme's background (the dark scheme), also where a widget left the default white.
       for (const view of this.options.stage.viewsWithin(this.body)) view.background.set(this.options.theme.background);
+      figureView(this.options.stage, this.body)?.element.setAttribute('aria-describedby', this.descriptionEl.id);
+      this.writeDescription();
       this.options.stage.requestRender();
     } catch (err) {
       this.disposeScope();
@@ -419,6 +438,47 @@ export class WidgetHost implements SyncTarget {
       }, ms);
     };
     wait(URL_QUIET_MS);
+  }
+
+  /**
+   * The figure's description in words: the module's `describe` of the current state, or the static
+   * description of the entry strings when the widget has none (or is not mounted).
+   */
+  figureDescription(): string {
+    const fallback = this.entry.strings[this.options.lang].description;
+    const describe = this.module?.describe;
+    if (!describe || !this.store) return fallback;
+    const store = this.store;
+    return this.guard(fallback, () => describe(store.state as never, this.options.lang) || fallback);
+  }
+
+  /** Follow the state in the figure's description once it is still (one timer; after a drag's end). */
+  private scheduleDescribe(): void {
+    this.lastDescribeChange = performance.now();
+    if (this.describeTimer) return;
+    const wait = (ms: number) => {
+      this.describeTimer = window.setTimeout(() => {
+        const quiet = performance.now() - this.lastDescribeChange;
+        if (quiet < DESCRIBE_QUIET_MS) wait(DESCRIBE_QUIET_MS - quiet);
+        else if (inGesture()) afterGesture(() => wait(0));
+        else {
+          this.describeTimer = 0;
+          this.writeDescription();
+        }
+      }, ms);
+    };
+    wait(DESCRIBE_QUIET_MS);
+  }
+
+  /** Write the figure's description now (only when it changed: a text change costs a layout). */
+  private writeDescription(): void {
+    if (this.describeTimer) {
+      clearTimeout(this.describeTimer);
+      this.describeTimer = 0;
+    }
+    if (!this.store) return;
+    const text = this.figureDescription();
+    if (this.descriptionEl.textContent !== text) this.descriptionEl.textContent = text;
   }
 
   /** Write the state to the address bar now. */

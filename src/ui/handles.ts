@@ -8,6 +8,7 @@ import type { Constraint } from './constraints';
 import { gestureEnded, gestureStarted } from './interaction';
 import { editAs, endEdit } from './history';
 import { defineStrings, fill, langOf, pick, type Lang } from './i18n';
+import { announceFrom } from './announce';
 
 /** What a widget says about one draggable point. */
 export interface HandleSpec {
@@ -37,6 +38,12 @@ export interface HandleSpec {
   readonly onDelete?: () => void;
   /** Drag start and end (a widget highlights what the dragged point influences). */
   readonly onDragChange?: (dragging: boolean) => void;
+  /**
+   * What the widget's live region says at the end of a move (a keyboard move, a drag, a tap-to-place), in the
+   * lecture's notation and the page's language ("α = 35°"). Default: the label's name and the position,
+   * "p1 at (3.00, 1.00)" (`movedText`).
+   */
+  readonly spoken?: () => string;
 }
 
 /** A handle at a vector's tip (HandleLayer.addVector): the vector is the state, the tip its picture. */
@@ -107,12 +114,14 @@ const HANDLE_STRINGS = defineStrings({
     at: '{label} at ({coords}). Arrow keys move it; Shift moves further, Alt finer{depth}{remove}.',
     depth: '; Ctrl or ⌘ with ↑ ↓ moves it in depth',
     remove: '; Delete removes it',
+    moved: '{name} at ({coords})',
   },
   pl: {
     role: 'przeciągany punkt',
     at: '{label} w punkcie ({coords}). Strzałki go przesuwają; z Shift dalej, z Alt dokładniej{depth}{remove}.',
     depth: '; Ctrl lub ⌘ ze strzałkami ↑ ↓ przesuwa go w głąb',
     remove: '; Delete go usuwa',
+    moved: '{name} w punkcie ({coords})',
   },
 });
 
@@ -125,6 +134,18 @@ export function handleRole(lang: Lang): string {
 export function handleDescription(lang: Lang, label: string, p: readonly number[], deletable: boolean): string {
   const s = pick(lang, HANDLE_STRINGS);
   return fill(s.at, { label, coords: p.map((v) => formatNumber(v, 2, '')).join(', '), depth: p.length > 2 ? s.depth : '', remove: deletable ? s.remove : '' });
+}
+
+/** A handle label's name, the part before its explanation: "Q(t), point on the curve: …" → "Q(t)". */
+export function handleShortName(label: string): string {
+  const cut = label.search(/, |: | \(/);
+  return cut > 0 ? label.slice(0, cut) : label;
+}
+
+/** What a move's end says by default: "p1 at (3.00, 1.00)" ("p1 w punkcie (3.00, 1.00)"). */
+export function movedText(lang: Lang, label: string, p: readonly number[]): string {
+  const coords = p.map((v) => formatNumber(v, 2, '')).join(', ');
+  return fill(HANDLE_STRINGS[lang].moved, { name: handleShortName(label), coords });
 }
 
 /**
@@ -265,6 +286,16 @@ export class Handle {
     this.description.textContent = handleDescription(this.lang, this.label, coords, this.spec.onDelete !== undefined);
   }
 
+  /**
+   * The end of a move — a run of arrow keys, a drag's release, a tap-to-place: the description follows and the
+   * widget's live region says where the point is now (debounced there: a held key is said once, at the end).
+   * Every way of moving a handle ends here.
+   */
+  endOfMove(): void {
+    this.describe();
+    announceFrom(this.proxy, this.spec.spoken ? this.spec.spoken() : movedText(this.lang, this.label, this.spec.get()));
+  }
+
   /** The widget's constraint, then "stay inside the visible view" for 2D views. */
   private constrain(p: number[]): number[] {
     const own = this.spec.constrain ? this.spec.constrain(p) : p;
@@ -326,7 +357,7 @@ export class Handle {
     if (this.proxy.hasPointerCapture(e.pointerId)) this.proxy.releasePointerCapture(e.pointerId);
     this.proxy.classList.remove('ib-dragging');
     this.refreshDisc();
-    this.describe();
+    this.endOfMove();
     gestureEnded();
     this.spec.onDragChange?.(false);
   };
@@ -370,6 +401,7 @@ export class Handle {
       const nudge = this.spec.nudge;
       editAs(key, () => nudge(MOVE[0], MOVE[1] + MOVE[2], size));
       this.view.invalidate();
+      this.endOfMove();
       return;
     }
     const step = this.steps[size];
@@ -378,6 +410,7 @@ export class Handle {
     const moved = this.constrain(p);
     editAs(key, () => this.spec.set(moved));
     this.view.invalidate();
+    this.endOfMove();
   };
 
   dispose(): void {

@@ -1,5 +1,6 @@
 import { EASINGS, shownStep, stepProgress } from '../core';
 import type { Scope } from '../render/scope';
+import { announceFrom, plainText } from './announce';
 import { button, setRichText } from './controls';
 import { editAs, endEdit } from './history';
 import { pick, type Lang, defineStrings } from './i18n';
@@ -104,8 +105,9 @@ export class StepPlayer<T extends StepDef = StepDef, S extends object = any> {
     this.range.addEventListener('input', () => editAs(`steps:${options.label}`, () => this.goto(Number(this.range.value))));
     this.range.addEventListener('change', endEdit);
     this.counter = scope.element(bar, 'output', 'ib-steps-counter');
+    // The caption is said through the widget's one live region when the step changes (`sync`), not by a
+    // live region of its own (two regions would say it twice).
     this.captionEl = scope.element(this.element, 'p', 'ib-steps-caption');
-    this.captionEl.setAttribute('aria-live', 'polite');
     if (options.steps.some((st) => st.note)) this.noteEl = scope.element(this.element, 'p', 'ib-steps-note');
 
     const { store, field } = options;
@@ -187,6 +189,7 @@ export class StepPlayer<T extends StepDef = StepDef, S extends object = any> {
     this.target = to;
     this.elapsed = 0;
     this.showStep(to);
+    announceFrom(this.element, this.spokenStep(to));
     if (this.options.reducedMotion) {
       this.position = to;
       this.options.onPosition(to);
@@ -220,9 +223,19 @@ export class StepPlayer<T extends StepDef = StepDef, S extends object = any> {
     return Math.min(Math.max(Number.isFinite(step) ? Math.round(step) : 0, 0), this.count - 1);
   }
 
+  /** What a step change says: "Step 2 of 5: <caption>" (the note too), as plain text. */
+  spokenStep(step: number): string {
+    const note = this.options.steps[step].note;
+    return plainText(`${this.counterText(step)}: ${this.captions[step]}${note ? ` ${note}` : ''}`);
+  }
+
+  private counterText(step: number): string {
+    return this.s.step.replace('{i}', String(step + 1)).replace('{n}', String(this.count));
+  }
+
   private showStep(step: number): void {
     this.range.value = String(step);
-    this.counter.textContent = this.s.step.replace('{i}', String(step + 1)).replace('{n}', String(this.count));
+    this.counter.textContent = this.counterText(step);
     setRichText(this.captionEl, this.captions[step]);
     if (this.noteEl) {
       const note = this.options.steps[step].note;

@@ -50,6 +50,12 @@ export interface WidgetContext<S extends Schema> {
   readonly reset: () => void;
   /** Show (or, with an empty list, clear) a notice in the widget's frame, e.g. for refused input. */
   readonly notify: (problems: readonly string[]) => void;
+  /**
+   * Say `text` (plain text, the page's language) in the widget's polite live region, debounced: of a burst of
+   * calls only the last is said, once the burst is quiet (src/ui/announce.ts). For what a screen reader user
+   * would otherwise miss, e.g. a verdict that changed. Handle moves and StepPlayer steps announce themselves.
+   */
+  readonly announce: (text: string) => void;
 }
 
 /**
@@ -80,6 +86,13 @@ export interface WidgetModule<S extends Schema = Schema> {
   normalize?(state: StateOf<S>, previous: StateOf<S>): StateOf<S>;
   /** What `normalize` corrects in a link's state, as sentences for the frame's notice (e.g. a step past the last). */
   linkProblems?(state: StateOf<S>, lang: Lang): string[];
+  /**
+   * The figure's current state in words, plain text in `lang`: what is drawn and its key values ("Hermite curve
+   * from p0 (−4.00, −1.50) to p1 (3.00, 1.00), Q(0.35) = (−0.90, 1.20)"). Pure (math from src/core). The host
+   * puts it into the main view's accessible description, updated when the state has changed and is still (not
+   * per frame of a drag), and the print handout uses it as the picture's alternative text.
+   */
+  describe?(state: StateOf<S>, lang: Lang): string;
   mount(host: HTMLElement, context: WidgetContext<S>): WidgetInstance;
 }
 
