@@ -4,7 +4,8 @@
  * (handles, the StepPlayer) find their widget's region from their own element: `announceFrom(node, text)`.
  *
  * Debounced: the region says only the last text of a burst (a held arrow key, a run of steps), once the burst
- * has been quiet for ANNOUNCE_QUIET_MS — one timer per region, re-armed only when it fires early (no timer
+ * has been quiet for ANNOUNCE_QUIET_MS (per channel: a handle's move and a verdict it changed are both said,
+ * in the order they first came) — one timer per region, re-armed only when it fires early (no timer
  * churn per key repeat). A text equal to the one already in the region is written again after clearing it,
  * so a screen reader says it again (the same point reached twice).
  */
@@ -17,7 +18,7 @@ const regions = new WeakMap<Element, LiveRegion>();
 
 export class LiveRegion {
   readonly element: HTMLElement;
-  private pending: string | null = null;
+  private readonly pending = new Map<string, string>();
   private timer = 0;
   private lastCall = 0;
 
@@ -35,10 +36,13 @@ export class LiveRegion {
     this.element = el;
   }
 
-  /** Say `text` once the burst it belongs to is over (the last text of the burst wins). Empty text: nothing. */
-  announce(text: string): void {
+  /**
+   * Say `text` once the burst it belongs to is over: the last text of each channel wins ('move' for handles,
+   * 'step' for StepPlayers, 'status' for what a widget says itself). Empty text: nothing.
+   */
+  announce(text: string, channel = 'status'): void {
     if (!text) return;
-    this.pending = text;
+    this.pending.set(channel, text);
     this.lastCall = performance.now();
     if (this.timer) return;
     const wait = (ms: number) => {
@@ -54,9 +58,9 @@ export class LiveRegion {
 
   /** Write the pending text now. */
   flush(): void {
-    const text = this.pending;
-    this.pending = null;
-    if (text === null) return;
+    if (this.pending.size === 0) return;
+    const text = [...this.pending.values()].join(' ');
+    this.pending.clear();
     const el = this.element;
     if (el.textContent === text) el.textContent = '';
     // A new text node (not the same node's data changed): every screen reader notices it.
@@ -66,7 +70,7 @@ export class LiveRegion {
   dispose(): void {
     if (this.timer) clearTimeout(this.timer);
     this.timer = 0;
-    this.pending = null;
+    this.pending.clear();
     if (regions.get(this.root) === this) {
       regions.delete(this.root);
       this.root.removeAttribute(ROOT_ATTR);
@@ -82,8 +86,8 @@ export function regionOf(node: Element): LiveRegion | null {
 }
 
 /** Announce `text` in the live region of the widget `node` belongs to (nothing outside a widget). */
-export function announceFrom(node: Element, text: string): void {
-  regionOf(node)?.announce(text);
+export function announceFrom(node: Element, text: string, channel?: string): void {
+  regionOf(node)?.announce(text, channel);
 }
 
 const GREEK: Record<string, string> = {

@@ -14,7 +14,9 @@ export function curveParameterHandle(o: {
   readonly curve: () => Spline;
   readonly set: (u: number) => void;
   readonly nudge: (dx: number, dy: number, step: KeyStep) => void;
+  /** What the end of a move says ("Q(0.35) = (−0.90, 1.20)"); default: the label's name and the point. */
+  readonly spoken?: () => string;
 }): HandleSpec {
-  const { label, color, layer, nudge } = o;
-  return { name: o.name ?? 'q', label, color, layer, nudge, get: () => o.point, set: (p) => o.set(nearestParameter(o.curve(), p)) };
+  const { label, color, layer, nudge, spoken } = o;
+  return { name: o.name ?? 'q', label, color, layer, nudge, spoken, get: () => o.point, set: (p) => o.set(nearestParameter(o.curve(), p)) };
 }

@@ -138,8 +138,16 @@ export function handleDescription(lang: Lang, label: string, p: readonly number[
 
 /** A handle label's name, the part before its explanation: "Q(t), point on the curve: …" → "Q(t)". */
 export function handleShortName(label: string): string {
-  const cut = label.search(/, |: | \(/);
-  return cut > 0 ? label.slice(0, cut) : label;
+  let depth = 0;
+  for (let i = 1; i < label.length; i++) {
+    const c = label[i];
+    if (c === '(') {
+      if (depth === 0 && label[i - 1] === ' ') return label.slice(0, i - 1);
+      depth++;
+    } else if (c === ')') depth = Math.max(0, depth - 1);
+    else if (depth === 0 && (c === ',' || c === ':') && label[i + 1] === ' ') return label.slice(0, i);
+  }
+  return label;
 }
 
 /** What a move's end says by default: "p1 at (3.00, 1.00)" ("p1 w punkcie (3.00, 1.00)"). */
@@ -293,7 +301,7 @@ export class Handle {
    */
   endOfMove(): void {
     this.describe();
-    announceFrom(this.proxy, this.spec.spoken ? this.spec.spoken() : movedText(this.lang, this.label, this.spec.get()));
+    announceFrom(this.proxy, this.spec.spoken ? this.spec.spoken() : movedText(this.lang, this.label, this.spec.get()), 'move');
   }
 
   /** The widget's constraint, then "stay inside the visible view" for 2D views. */

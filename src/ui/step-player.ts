@@ -189,7 +189,7 @@ export class StepPlayer<T extends StepDef = StepDef, S extends object = any> {
     this.target = to;
     this.elapsed = 0;
     this.showStep(to);
-    announceFrom(this.element, this.spokenStep(to));
+    announceFrom(this.element, this.spokenStep(to), 'step');
     if (this.options.reducedMotion) {
       this.position = to;
       this.options.onPosition(to);

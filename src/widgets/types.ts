@@ -52,8 +52,9 @@ export interface WidgetContext<S extends Schema> {
   readonly notify: (problems: readonly string[]) => void;
   /**
    * Say `text` (plain text, the page's language) in the widget's polite live region, debounced: of a burst of
-   * calls only the last is said, once the burst is quiet (src/ui/announce.ts). For what a screen reader user
-   * would otherwise miss, e.g. a verdict that changed. Handle moves and StepPlayer steps announce themselves.
+   * calls only the last is said, once the burst is quiet (src/ui/announce.ts), after what a handle's move or a
+   * step said in the same burst. For what a screen reader user would otherwise miss, e.g. a verdict that
+   * changed. Handle moves and StepPlayer steps announce themselves.
    */
   readonly announce: (text: string) => void;
 }

@@ -29,6 +29,7 @@ import { FormulaSlot, affineCells, setAffine, texAffine } from '../../ui/live-fo
 import { StepPlayer } from '../../ui/step-player';
 import { bool, int, num, vec2 } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -63,6 +64,9 @@ const LABEL_B = [D.upperArm.xmin + 0.3 * (D.upperArm.xmax - D.upperArm.xmin), (D
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    return say(STRINGS, lang, 'state', { i: st.step + 1, n: ARM_STEP_COUNT, S: spokenPoint(st.S), alpha: spokenNumber(st.alpha, 1), beta: spokenNumber(st.beta, 1), a: spokenPoint(st.a), b: spokenPoint(st.b), c: spokenPoint(st.c) });
+  },
   // The structure is edited on the untransformed pieces (step 1): editing goes to step 1, stepping on leaves it.
   normalize: (st, prev) => (st.edit && st.step !== 0 ? (st.edit !== prev.edit ? { ...st, step: 0 } : { ...st, edit: false }) : st),
   mount(host, ctx) {
@@ -174,6 +178,7 @@ export default defineWidget({
         get: () => tip,
         set: (q) => store.set({ [key]: wrapDegrees(store.state[key] + sign * turnDegrees(pivot, tip, q)) }),
         nudge: (dx, dy, step) => store.set({ [key]: Math.min(Math.max(store.state[key] + sign * (dx + dy) * ANGLE_STEPS[step], -180), 180) }),
+        spoken: () => `${key === 'alpha' ? 'α' : 'β'} = ${spokenNumber(store.state[key], 1)}°`,
       });
     const alphaHandle = angleHandle('alpha', s.alphaHandle, alphaTip, aW, 1);
     const betaHandle = angleHandle('beta', s.betaHandle, betaTip, bW, -1);

@@ -11,6 +11,7 @@ export const STRINGS = defineStrings({
     summary: 'Replay the seven steps that build the arm A = T(S)·R(−β)·T(−b)·T(c)·R(α)·T(−a); then pose it with S, α, β.',
     intro:
       'A minimal 2D jointed object: two pieces, A (“forearm”) and B (“upper arm”); point $c$ on B is attached to point $a$ on A (“elbow”). The parameters are the shoulder position $S$ (where $b$ winds up), the shoulder angle $\\beta$ (A and B rotate together about $b$) and the elbow angle $\\alpha$ (A rotates about $a = c$). Step through the construction, then drag $S$, $\\alpha$ and $\\beta$.',
+    state: 'The arm at construction step {i} of {n}: shoulder S at {S}, elbow angle α = {alpha}°, shoulder angle β = {beta}°; a {a}, b {b}, c {c}.',
     description:
       'Two rounded pieces, the forearm A and the upper arm B, with their points a, b and c, moved by the seven transformations of the slides one step at a time; the products so far for A and B are written out as matrices with the current numbers.',
     viewTitle: 'The arm — drag $S$, the $\\alpha$ handle on A and the $\\beta$ handle on B',
@@ -45,6 +46,7 @@ export const STRINGS = defineStrings({
     summary: 'Odtwórz siedem kroków budujących ramię A = T(S)·R(−β)·T(−b)·T(c)·R(α)·T(−a); potem ustawiaj je przez S, α, β.',
     intro:
       'Najprostszy obiekt przegubowy 2D: dwie części, A („przedramię”) i B („ramię”); punkt $c$ na B łączy się z punktem $a$ na A („łokieć”). Parametry to położenie barku $S$ (tam trafia $b$), kąt barku $\\beta$ (A i B obracają się razem wokół $b$) i kąt łokcia $\\alpha$ (A obraca się wokół $a = c$). Przejdź przez konstrukcję krok po kroku, a potem przeciągaj $S$, $\\alpha$ i $\\beta$.',
+    state: 'Ramię w kroku budowy {i} z {n}: bark S w {S}, kąt łokcia α = {alpha}°, kąt barku β = {beta}°; a {a}, b {b}, c {c}.',
     description:
       'Dwie zaokrąglone części, przedramię A i ramię B, z punktami a, b i c, przesuwane siedmioma przekształceniami ze slajdów, krok po kroku; dotychczasowe iloczyny dla A i B są wypisane jako macierze z bieżącymi liczbami.',
     viewTitle: 'Ramię — przeciągaj $S$, uchwyt $\\alpha$ na A i uchwyt $\\beta$ na B',

@@ -29,6 +29,8 @@ import { StepPlayer } from '../../ui/step-player';
 import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
 import { bool, int, num, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { bezierPoint as describedBezier } from '../../core';
+import { say, spokenNumber, spokenPoint, spokenPoints } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -66,6 +68,10 @@ const CELLS_QX_QY = ['qx', 'qy'] as const;
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const q = describedBezier(st.points, st.t);
+    return say(STRINGS, lang, 'state', { n: st.points.length - 1, points: spokenPoints(st.points, (i) => `P${i}`), t: spokenNumber(st.t), q: spokenPoint(q) });
+  },
   // The step is a level of the construction (at most the degree); one shown to the end stays at the end when the degree changes.
   normalize(st, prev) {
     const n = st.points.length - 1;

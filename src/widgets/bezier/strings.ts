@@ -10,6 +10,7 @@ export const STRINGS = defineStrings({
     summary: 'Drag P0…Pn (degree 1–10); step through De Casteljau’s linear interpolations, scrub t, see the Bernstein weights and Q(t) = [t³ t² t 1]·M_B·G.',
     intro:
       'A Bezier curve is a variation of the Hermite curve: the tangent vectors are specified indirectly, by intermediate control points. De Casteljau’s construction finds $\\mathbf{Q}(t)$ by repeated linear interpolation: every level interpolates between neighbouring points of the level above with the same $t$, $P_{i,r} = (1 - t)P_{i,r-1} + t\\,P_{i+1,r-1}$, until one point is left. The same curve in the Bernstein form is $\\mathbf{Q}(t) = \\sum_i B_{i,n}(t) P_i$, and for the cubic in matrix form $\\mathbf{Q} = [t^3\\ t^2\\ t\\ 1] \\cdot M_B \\cdot [\\mathbf{p}_0\\ \\mathbf{p}_1\\ \\mathbf{p}_2\\ \\mathbf{p}_3]^T$.',
+    state: 'Bezier curve of degree {n} with the control points {points}; Q({t}) = {q}.',
     description:
       'A Bezier curve with its draggable control points P0 to Pn, the levels of De Casteljau’s construction at the current t drawn in their own colours down to the point Q(t) on the curve, the Bernstein polynomials with a cursor at t, and the matrix or Bernstein form with the current numbers. Toggles show the end tangents as Hermite vectors, the two control polygons of the curve split at t, and the convex hull of the control points.',
     viewTitle: 'De Casteljau’s construction of $\\mathbf{Q}(t)$ — drag the points; double-click adds one',
@@ -43,6 +44,7 @@ export const STRINGS = defineStrings({
     summary: 'Przeciągaj P0…Pn (stopień 1–10); przechodź krok po kroku przez interpolacje liniowe de Casteljau, zmieniaj t, obserwuj wagi Bernsteina i Q(t) = [t³ t² t 1]·M_B·G.',
     intro:
       'Krzywa Béziera to odmiana krzywej Hermite’a: wektory styczne są zadane pośrednio, przez pośrednie punkty kontrolne. Konstrukcja de Casteljau wyznacza $\\mathbf{Q}(t)$ przez powtarzaną interpolację liniową: każdy poziom interpoluje między sąsiednimi punktami poziomu wyżej z tym samym $t$, $P_{i,r} = (1 - t)P_{i,r-1} + t\\,P_{i+1,r-1}$, aż zostanie jeden punkt. Ta sama krzywa w postaci Bernsteina to $\\mathbf{Q}(t) = \\sum_i B_{i,n}(t) P_i$, a dla krzywej sześciennej w postaci macierzowej $\\mathbf{Q} = [t^3\\ t^2\\ t\\ 1] \\cdot M_B \\cdot [\\mathbf{p}_0\\ \\mathbf{p}_1\\ \\mathbf{p}_2\\ \\mathbf{p}_3]^T$.',
+    state: 'Krzywa Béziera stopnia {n} o punktach kontrolnych {points}; Q({t}) = {q}.',
     description:
       'Krzywa Béziera z przeciąganymi punktami kontrolnymi P0 do Pn, poziomy konstrukcji de Casteljau dla bieżącego t, każdy w swoim kolorze, aż do punktu Q(t) na krzywej, wielomiany Bernsteina z kursorem w t oraz postać macierzowa lub Bernsteina z bieżącymi liczbami. Przełączniki pokazują styczne na końcach jako wektory Hermite’a, dwa wielokąty kontrolne krzywej podzielonej w t i otoczkę wypukłą punktów kontrolnych.',
     viewTitle: 'Konstrukcja de Casteljau punktu $\\mathbf{Q}(t)$ — przeciągaj punkty; dwuklik dodaje punkt',

@@ -11,6 +11,7 @@ import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { Plot } from '../../ui/plot';
 import { bool, int, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenPoints } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -47,6 +48,9 @@ const build = (closed: boolean) => (p: readonly ReadonlyVec[]) => bSpline(p, { c
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    return say(STRINGS, lang, st.closed ? 'stateClosed' : 'state', { n: st.points.length, points: spokenPoints(st.points, (i) => `P${i}`), sel: st.selected });
+  },
   mount(host, ctx) {
     const { theme, scope, store } = ctx;
     const { s, areas } = widgetFrame(ctx, host, 'bspline', STRINGS, ['controls', 'main', 'side', 'caption']);

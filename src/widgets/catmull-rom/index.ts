@@ -28,6 +28,7 @@ import { planeView } from '../../ui/figure-view';
 import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
 import { bool, choice as choiceField, int, num, points2, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenNumber, spokenPoint, spokenPoints } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -104,6 +105,13 @@ const HERMITE_Q_CELLS = HERMITE_CELLS.slice(12, 14);
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const param = st.param as Param;
+    const spline = splineOf(st, param);
+    const u = Math.min(st.u, spline.segmentCount);
+    const name = STRINGS[lang][param === 'uniform' ? 'nameUniform' : param === 'centripetal' ? 'nameCentripetal' : 'nameChordal'];
+    return say(STRINGS, lang, st.closed ? 'stateClosed' : 'state', { param: name, n: st.points.length, points: spokenPoints(st.points, (i) => `P${i}`), u: spokenNumber(u), q: spokenPoint(spline.point(u, [0, 0])) });
+  },
   /** Keep u and the focused point inside what the current points allow. */
   normalize(st) {
     const u = Math.min(Math.max(st.u, 0), segmentCountOf(st));
@@ -175,7 +183,7 @@ export default defineWidget({
     });
     let spline: Spline = splineOf(store.state, store.state.param as Param);
     const q = [0, 0];
-    const qSpec = curveParameterHandle({ label: s.q, color: theme.symbol.q, layer: 0, point: q, curve: () => spline, set: (u) => store.set({ u }), nudge: param.nudge });
+    const qSpec = curveParameterHandle({ label: s.q, color: theme.symbol.q, layer: 0, point: q, curve: () => spline, set: (u) => store.set({ u }), nudge: param.nudge, spoken: () => `Q(u = ${spokenNumber(store.state.u)}) = ${spokenPoint(q)}` });
     let qHandle = layer.add(qSpec);
     /** Q(t) stays last in the Tab order (the list has given new points their handles already). */
     function syncHandles(): void {

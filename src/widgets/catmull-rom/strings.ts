@@ -6,6 +6,8 @@ export const STRINGS = defineStrings({
     summary: 'Add, drag and remove points; the curve passes through them with tangent p′ᵢ = (pᵢ₊₁ − pᵢ₋₁)/2; uniform, centripetal or chordal; the matrix ½·M_CR with live numbers.',
     intro:
       'Catmull-Rom splines need no explicit derivatives: the tangent at point $P_i$ is half of the vector connecting $P_{i-1}$ to $P_{i+1}$, $\\mathbf{p}\'_i = \\frac{\\mathbf{p}_{i+1} - \\mathbf{p}_{i-1}}{2}$. Each piece between $\\mathbf{p}_i$ and $\\mathbf{p}_{i+1}$ is a Hermite curve with these tangents, $\\mathbf{Q} = \\frac12 [t^3\\ t^2\\ t\\ 1] \\cdot M_{CR} \\cdot [\\mathbf{p}_{i-1}\\ \\mathbf{p}_i\\ \\mathbf{p}_{i+1}\\ \\mathbf{p}_{i+2}]^T$; the first and last segments are special cases.',
+    state: 'Catmull-Rom spline ({param}) through {n} points {points}; Q at u = {u} is {q}.',
+    stateClosed: 'Closed Catmull-Rom spline ({param}) through {n} points {points}; Q at u = {u} is {q}.',
     description:
       'A Catmull-Rom spline through draggable points, with the tangent construction at the chosen point (the vector from its left to its right neighbour and its half placed at the point), the segment under Q(t) highlighted, the matrix form of that segment with live numbers, and the uniform, centripetal and chordal parametrisations.',
     viewTitle: 'Spline $\\mathbf{Q}(u)$ — drag, add (button or double-click) and remove (Delete) points',
@@ -57,6 +59,8 @@ export const STRINGS = defineStrings({
     summary: 'Dodawaj, przeciągaj i usuwaj punkty; krzywa przechodzi przez nie ze styczną p′ᵢ = (pᵢ₊₁ − pᵢ₋₁)/2; równomierna, dośrodkowa lub cięciwowa; macierz ½·M_CR z bieżącymi liczbami.',
     intro:
       'Splajny Catmulla-Roma nie wymagają podawania pochodnych: styczna w punkcie $P_i$ to połowa wektora łączącego $P_{i-1}$ z $P_{i+1}$, $\\mathbf{p}\'_i = \\frac{\\mathbf{p}_{i+1} - \\mathbf{p}_{i-1}}{2}$. Każdy kawałek między $\\mathbf{p}_i$ a $\\mathbf{p}_{i+1}$ to krzywa Hermite’a z tymi stycznymi, $\\mathbf{Q} = \\frac12 [t^3\\ t^2\\ t\\ 1] \\cdot M_{CR} \\cdot [\\mathbf{p}_{i-1}\\ \\mathbf{p}_i\\ \\mathbf{p}_{i+1}\\ \\mathbf{p}_{i+2}]^T$; pierwszy i ostatni segment to przypadki szczególne.',
+    state: 'Splajn Catmulla-Roma ({param}) przez {n} punktów {points}; Q dla u = {u} to {q}.',
+    stateClosed: 'Zamknięty splajn Catmulla-Roma ({param}) przez {n} punktów {points}; Q dla u = {u} to {q}.',
     description:
       'Splajn Catmulla-Roma przez przeciągane punkty, z konstrukcją stycznej w wybranym punkcie (wektor od lewego do prawego sąsiada i jego połowa zaczepiona w punkcie), wyróżnionym segmentem pod Q(t), postacią macierzową tego segmentu z bieżącymi liczbami oraz parametryzacjami równomierną, dośrodkową i cięciwową.',
     viewTitle: 'Splajn $\\mathbf{Q}(u)$ — przeciągaj, dodawaj (przycisk lub dwuklik) i usuwaj (Delete) punkty',

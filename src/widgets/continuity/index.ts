@@ -31,6 +31,8 @@ import { Table } from '../../ui/table';
 import { texCell } from '../../ui/tex';
 import { bool, num, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { plainText } from '../../ui/announce';
+import { say, spokenNumber, spokenPoint, spokenPoints } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -77,8 +79,18 @@ const ARROW_SCALE = 1 / 3;
 const CELLS = ['v1x', 'v1y', 'v2x', 'v2y', 'a1x', 'a1y', 'a2x', 'a2y'] as const;
 const ROWS = ['c0', 'g1', 'c1', 'c2'] as const;
 
+/** The verdict at the joint in words (plain text): what the status line shows, what is announced when it changes. */
+function verdictText(s: (typeof STRINGS)['en'], report: ContinuityReport): string {
+  const angle = report.jumps.tangentAngle === null ? '—' : ((report.jumps.tangentAngle * 180) / Math.PI).toFixed(1);
+  return plainText(fill({ C2: s.classC2, C1: s.classC1, G1: s.classG1, C0: s.classC0, none: s.classNone }[continuityClass(report)], { angle }));
+}
+
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const spline = bezierSegments(st.points);
+    return say(STRINGS, lang, 'state', { points: spokenPoints(st.points, (i) => `P${i}`), verdict: verdictText(STRINGS[lang], continuity(spline, 1)), u: spokenNumber(st.u), q: spokenPoint(spline.point(st.u, [0, 0])) });
+  },
   mount(host, ctx) {
     const { theme, scope, store } = ctx;
     const { s, areas } = widgetFrame(ctx, host, 'continuity', STRINGS, ['controls', 'main', 'side', 'formula', 'caption']);
@@ -149,7 +161,7 @@ export default defineWidget({
     const dq = [0, 0];
     const qTip = [0, 0];
     const objectHandle = { name: 'object', label: s.object, color: theme.symbol.q, layer: 0, point: q };
-    layer.add(curveParameterHandle({ ...objectHandle, curve: () => spline, set: (u) => store.set({ u }), nudge: param.nudge }));
+    layer.add(curveParameterHandle({ ...objectHandle, curve: () => spline, set: (u) => store.set({ u }), nudge: param.nudge, spoken: () => `Q(${spokenNumber(store.state.u)}) = ${spokenPoint(q)}` }));
 
     // ---- Plots: speed and direction over u ---------------------------------------------------------------------
     const plotHost = scope.element(areas.side, 'div', 'ib-ct-plots');
@@ -181,6 +193,9 @@ export default defineWidget({
       columns: [{ name: 'jump', header: s.colJump }, { name: 'holds', header: s.colHolds }],
     });
     const status = statusLine(scope, areas.formula, 'ib-ct-status');
+    // The verdict is text on the page; a change is said through the widget's one live region (ctx.announce).
+    status.removeAttribute('role');
+    let saidClass: ContinuityClass | null = null;
     caption(areas.caption, s.caption);
 
     // ---- Linking: each part declares the fields it reads ------------------------------------------------------
@@ -243,6 +258,8 @@ export default defineWidget({
       }
       setRichText(status, { C2: s.classC2, C1: s.classC1, G1: s.classG1, C0: fill(s.classC0, { angle }), none: s.classNone }[klass]);
       status.dataset.class = klass;
+      if (saidClass !== null && saidClass !== klass) ctx.announce(verdictText(s, report));
+      saidClass = klass;
       speedPlot.setCursor(u, speedAtU);
       // The direction at u on the plotted (unwrapped) branch.
       const k = Math.min(Math.floor(u), 1);

@@ -6,6 +6,7 @@ export const STRINGS = defineStrings({
     summary: 'Two cubic segments meeting at a joint: impose C⁰, G¹, C¹ or C², watch the tangents, the curvature comb and the speed of an object crossing the joint.',
     intro:
       'A spline is a curve that is piecewise-defined and smooth where the pieces connect. Here two cubic Bezier segments, $P_0 \\dots P_3$ and $P_4 \\dots P_7$, meet at a joint. $C^0$: the positions align, $P_3 = P_4$. $G^1$: the tangents point the same way. $C^1$: positions and tangents align, $3(P_3 - P_2) = 3(P_5 - P_4)$. $C^2$: the second derivatives align too. An object moving along the curve shows the difference: its speed or its direction jumps at the joint unless the joint is $C^1$.',
+    state: 'Two cubic Bezier segments, P0 to P3 and P4 to P7: {points}. At the joint: {verdict} The object at u = {u} is at {q}.',
     description:
       'Two cubic Bezier segments with their control polygons meet at a joint. Arrows show the tangent at the joint from each side, a curvature comb shows the bend along both segments, and an object moves along the curve. Plots show its speed and its direction of motion over the parameter u from 0 to 2, with the joint at u = 1. A table reports which continuity the joint has.',
     viewTitle: 'Two cubic segments meeting at a joint — drag the points; drag empty space to pan',
@@ -48,6 +49,7 @@ export const STRINGS = defineStrings({
     summary: 'Dwa odcinki sześcienne spotykają się w połączeniu: narzuć C⁰, G¹, C¹ lub C², obserwuj styczne, grzebień krzywizny i prędkość obiektu mijającego połączenie.',
     intro:
       'Splajn to krzywa określona kawałkami, gładka w miejscach połączeń. Tu dwa odcinki sześcienne Béziera, $P_0 \\dots P_3$ i $P_4 \\dots P_7$, spotykają się w połączeniu. $C^0$: położenia się zgadzają, $P_3 = P_4$. $G^1$: styczne mają ten sam kierunek. $C^1$: zgadzają się położenia i styczne, $3(P_3 - P_2) = 3(P_5 - P_4)$. $C^2$: zgadzają się też drugie pochodne. Obiekt poruszający się po krzywej pokazuje różnicę: jego prędkość albo kierunek skacze w połączeniu, chyba że połączenie jest klasy $C^1$.',
+    state: 'Dwa sześcienne segmenty Béziera, od P0 do P3 i od P4 do P7: {points}. W połączeniu: {verdict} Obiekt dla u = {u} jest w {q}.',
     description:
       'Dwa odcinki sześcienne Béziera z wielokątami kontrolnymi spotykają się w połączeniu. Strzałki pokazują styczną w połączeniu z każdej strony, grzebień krzywizny pokazuje zgięcie obu odcinków, a obiekt porusza się po krzywej. Wykresy pokazują jego szybkość i kierunek ruchu w zależności od parametru u od 0 do 2, z połączeniem w u = 1. Tabela podaje, jaką ciągłość ma połączenie.',
     viewTitle: 'Dwa odcinki sześcienne w połączeniu — przeciągaj punkty; przeciągnij puste miejsce, by przesunąć widok',

@@ -27,6 +27,8 @@ import { planeView } from '../../ui/figure-view';
 import { Table } from '../../ui/table';
 import { bool, int, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { plainText } from '../../ui/announce';
+import { say, spokenPoints } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -91,6 +93,12 @@ const listText = (indices: readonly number[]) =>
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const s = STRINGS[lang];
+    const rows = { natural: s.rowNatural, hermite: s.rowHermite, bezier: s.rowBezier, catmull: s.rowCatmull, bspline: s.rowBspline };
+    const shown = (Object.keys(rows) as (keyof typeof rows)[]).filter((k) => st[k]).map((k) => rows[k]);
+    return plainText(say(STRINGS, lang, 'state', { n: st.points.length, points: spokenPoints(st.points, (i) => `P${i}`), shown: shown.length ? shown.join(', ') : '—' }));
+  },
   // The chosen point is one of the polygon's.
   normalize: (st) => (st.focus < st.points.length ? st : { ...st, focus: st.points.length - 1 }),
   mount(host, ctx) {

@@ -6,6 +6,7 @@ export const STRINGS = defineStrings({
     summary: 'One control polygon, five cubics: natural spline, Hermite, piecewise Bezier, Catmull-Rom and B-spline, with a live table of what each one does.',
     intro:
       'The parametric cubic curves of the lecture — natural, Hermite, Bezier and Catmull-Rom — and the uniform B-spline, drawn over one control polygon. Each is a piecewise cubic $\\mathbf{Q}(t) = [t^3\\ t^2\\ t\\ 1] \\cdot M \\cdot G$; they differ in which points they pass through, how smooth they are where the pieces connect, whether they stay in the convex hull of the polygon, and how far a moved point reaches.',
+    state: 'One control polygon of {n} points {points}; the curves drawn: {shown}.',
     description:
       'Five piecewise cubic curves over one draggable control polygon, each in its own colour with its own toggle, the Hermite tangents drawn at the points, the convex hull shaded, and a table measured on the current shape: the points each curve passes through, its continuity at the joints, whether it stays inside the convex hull, and how many segments move with the chosen point.',
     viewTitle: 'One control polygon, five cubics — drag, add (button or double-click) and remove (Delete) points',
@@ -48,6 +49,7 @@ export const STRINGS = defineStrings({
     summary: 'Jeden wielokąt kontrolny, pięć krzywych sześciennych: splajn naturalny, Hermite, sklejany Bézier, Catmull-Rom i B-splajn, z bieżącą tabelą ich własności.',
     intro:
       'Parametryczne krzywe sześcienne z wykładu — naturalna, Hermite’a, Béziera i Catmulla-Roma — oraz równomierny B-splajn, narysowane na jednym wielokącie kontrolnym. Każda jest sklejaną krzywą sześcienną $\\mathbf{Q}(t) = [t^3\\ t^2\\ t\\ 1] \\cdot M \\cdot G$; różnią się tym, przez które punkty przechodzą, jak gładkie są w miejscach sklejenia, czy pozostają w otoczce wypukłej wielokąta i jak daleko sięga zmiana jednego punktu.',
+    state: 'Jeden wielobok kontrolny o {n} punktach {points}; narysowane krzywe: {shown}.',
     description:
       'Pięć sklejanych krzywych sześciennych na jednym przeciąganym wielokącie kontrolnym, każda w swoim kolorze i z własnym przełącznikiem, styczne Hermite’a w punktach, zacieniowana otoczka wypukła oraz tabela mierzona na bieżącym kształcie: przez które punkty przechodzi każda krzywa, jej ciągłość w miejscach sklejenia, czy mieści się w otoczce wypukłej i ile segmentów porusza wybrany punkt.',
     viewTitle: 'Jeden wielokąt kontrolny, pięć krzywych — przeciągaj, dodawaj (przycisk lub dwuklik) i usuwaj (Delete) punkty',

@@ -15,6 +15,7 @@ import { texCell } from '../../ui/tex';
 import { texLinearSystem } from '../../ui/tex-system';
 import { num, text, vec2, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -54,6 +55,10 @@ const refusal = (lang: Lang, r: PinSolution) =>
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const q = powerCubicInto([0, 0], coefficientsOf(st), st.t);
+    return say(STRINGS, lang, 'state', { a: spokenPoint(st.a), b: spokenPoint(st.b), c: spokenPoint(st.c), d: spokenPoint(st.d), t: spokenNumber(st.t), q: spokenPoint(q) });
+  },
   // The pinned unknowns follow the pins; pins that do not read, contradict or overflow are dropped (the coefficients stay).
   normalize(st) {
     const [pins, r] = solveState(st);

@@ -6,6 +6,7 @@ export const STRINGS = defineStrings({
     summary: 'Q(t) = a·t³ + b·t² + c·t + d: edit the coefficients (the slide’s Qx(t) examples as presets), or pin up to four points and tangents and watch the linear system solve for the rest.',
     intro:
       'A cubic $\\mathbf{Q}(t) = \\mathbf{a}t^3 + \\mathbf{b}t^2 + \\mathbf{c}t + \\mathbf{d}$, $0 \\le t \\le 1$, has four vector coefficients, one cubic $Q_x$, $Q_y$ per coordinate. How many constraints do we need to determine it? Every point $\\mathbf{Q}(t_k)$ or tangent $\\mathbf{Q}\'(t_k)$ we pin is one linear equation in $\\mathbf{a}, \\mathbf{b}, \\mathbf{c}, \\mathbf{d}$: four independent ones determine the cubic; with fewer, some coefficients stay free.',
+    state: 'Cubic Q(t) = a t³ + b t² + c t + d with a = {a}, b = {b}, c = {c}, d = {d}; Q({t}) = {q}.',
     description:
       'The cubic curve Q(t) in the plane for t from 0 to 1, with the pinned points and tangent arrows as handles; beside it the plots of Qx(t) and Qy(t) over t with the cursor at t; the coefficient fields a, b, c, d for x and y; and the linear system of the pinned constraints with live numbers.',
     viewTitle: 'The curve $\\mathbf{Q}(t)$, $0 \\le t \\le 1$ — drag the pinned points and tangent tips',
@@ -60,6 +61,7 @@ export const STRINGS = defineStrings({
     summary: 'Q(t) = a·t³ + b·t² + c·t + d: zmieniaj współczynniki (przykłady Qx(t) ze slajdu jako gotowe ustawienia) albo przypnij do czterech punktów i stycznych i zobacz, jak układ równań liniowych wyznacza resztę.',
     intro:
       'Krzywa sześcienna $\\mathbf{Q}(t) = \\mathbf{a}t^3 + \\mathbf{b}t^2 + \\mathbf{c}t + \\mathbf{d}$, $0 \\le t \\le 1$, ma cztery współczynniki wektorowe, po jednym wielomianie $Q_x$, $Q_y$ na współrzędną. Ile warunków potrzeba, by ją wyznaczyć? Każdy przypięty punkt $\\mathbf{Q}(t_k)$ lub styczna $\\mathbf{Q}\'(t_k)$ to jedno równanie liniowe w $\\mathbf{a}, \\mathbf{b}, \\mathbf{c}, \\mathbf{d}$: cztery niezależne wyznaczają krzywą; przy mniejszej liczbie część współczynników pozostaje swobodna.',
+    state: 'Krzywa sześcienna Q(t) = a t³ + b t² + c t + d, gdzie a = {a}, b = {b}, c = {c}, d = {d}; Q({t}) = {q}.',
     description:
       'Krzywa sześcienna Q(t) na płaszczyźnie dla t od 0 do 1, z przypiętymi punktami i strzałkami stycznych jako uchwytami; obok wykresy Qx(t) i Qy(t) w funkcji t z kursorem w t; pola współczynników a, b, c, d dla x i y; oraz układ równań liniowych przypiętych warunków z bieżącymi liczbami.',
     viewTitle: 'Krzywa $\\mathbf{Q}(t)$, $0 \\le t \\le 1$ — przeciągaj przypięte punkty i końce stycznych',

@@ -12,6 +12,9 @@ import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { texCell } from '../../ui/tex';
 import { bool, num, points3 } from '../schema';
 import { defineWidget } from '../types';
+import { curvature as describedCurvature, torsion as describedTorsion } from '../../core';
+import { framingCurve } from '../../ui/curve-editor-3d';
+import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
 import { STRINGS } from './strings';
 
 const DEFAULT = CURVE_PRESETS.helix;
@@ -39,6 +42,15 @@ const CELLS_BX_BY_BZ = ['bx', 'by', 'bz'] as const;
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const spline = framingCurve(st.points, st.closed);
+    const u = st.t * spline.segmentCount;
+    const d1 = spline.derivative(u, 1, [0, 0, 0]);
+    const d2 = spline.derivative(u, 2, [0, 0, 0]);
+    const d3 = spline.derivative(u, 3, [0, 0, 0]);
+    const kappa = describedCurvature(d1, d2);
+    return say(STRINGS, lang, st.closed ? 'stateClosed' : 'state', { n: st.points.length, t: spokenNumber(st.t), q: spokenPoint(spline.point(u, [0, 0, 0])), kappa: spokenNumber(kappa, 3), tau: kappa > 1e-9 ? spokenNumber(describedTorsion(d1, d2, d3), 3) : '—' });
+  },
   normalize: keepMovingCurve,
   mount(host, ctx) {
     const { theme, scope, store } = ctx;

@@ -6,6 +6,8 @@ export const STRINGS = defineStrings({
     summary: 'Scrub t along an editable 3D curve: the Frenet frame T, N, B, the osculating circle, and live κ and τ; it flips at an inflection and is undefined on a straight piece.',
     intro:
       'With only the tangent $\\hat{\\mathbf{T}} = \\mathbf{Q}\'/|\\mathbf{Q}\'|$ the orientation about the curve is open. The Frenet frame takes the other two directions from the second derivative: the binormal $\\hat{\\mathbf{B}} = \\mathbf{Q}\' \\times \\mathbf{Q}\'\' / |\\mathbf{Q}\' \\times \\mathbf{Q}\'\'|$ and the normal $\\hat{\\mathbf{N}} = \\hat{\\mathbf{B}} \\times \\hat{\\mathbf{T}}$, which points to the centre of the osculating circle of radius $1/\\kappa$. The torsion $\\tau$ measures how fast the frame turns about $\\hat{\\mathbf{T}}$ — how fast the curve leaves its osculating plane. Where $\\mathbf{Q}\' \\times \\mathbf{Q}\'\' = 0$ (a straight piece, an inflection) the frame does not exist, and across an inflection $\\hat{\\mathbf{N}}$ and $\\hat{\\mathbf{B}}$ flip.',
+    state: 'A B-spline curve in space with {n} control points and the Frenet frame T̂, N̂, B̂ at t = {t}, at Q = {q}: curvature κ = {kappa}, torsion τ = {tau}.',
+    stateClosed: 'A closed B-spline curve in space with {n} control points and the Frenet frame T̂, N̂, B̂ at t = {t}, at Q = {q}: curvature κ = {kappa}, torsion τ = {tau}.',
     description:
       'A 3D view of a B-spline with draggable control points, the point Q(t) with the unit tangent, normal and binormal arrows and the osculating circle; a plot of curvature and torsion over t; and the formulas for κ and τ with their current values.',
     viewTitle: 'The Frenet frame at $\\mathbf{Q}(t)$ — drag $P_i$; drag empty space to orbit',
@@ -32,6 +34,8 @@ export const STRINGS = defineStrings({
     summary: 'Przesuwaj t wzdłuż edytowalnej krzywej 3D: ramka Freneta T, N, B, okrąg ściśle styczny oraz bieżące κ i τ; odwraca się w punkcie przegięcia i nie istnieje na odcinku prostym.',
     intro:
       'Sama styczna $\\hat{\\mathbf{T}} = \\mathbf{Q}\'/|\\mathbf{Q}\'|$ nie ustala orientacji wokół krzywej. Ramka Freneta bierze pozostałe dwa kierunki z drugiej pochodnej: binormalną $\\hat{\\mathbf{B}} = \\mathbf{Q}\' \\times \\mathbf{Q}\'\' / |\\mathbf{Q}\' \\times \\mathbf{Q}\'\'|$ i normalną $\\hat{\\mathbf{N}} = \\hat{\\mathbf{B}} \\times \\hat{\\mathbf{T}}$, skierowaną do środka okręgu ściśle stycznego o promieniu $1/\\kappa$. Skręcenie $\\tau$ mierzy, jak szybko ramka obraca się wokół $\\hat{\\mathbf{T}}$ — jak szybko krzywa opuszcza płaszczyznę ściśle styczną. Tam, gdzie $\\mathbf{Q}\' \\times \\mathbf{Q}\'\' = 0$ (odcinek prosty, punkt przegięcia), ramka nie istnieje, a przy przejściu przez punkt przegięcia $\\hat{\\mathbf{N}}$ i $\\hat{\\mathbf{B}}$ się odwracają.',
+    state: 'Krzywa B-sklejana w przestrzeni o {n} punktach kontrolnych z reperem Freneta T̂, N̂, B̂ dla t = {t}, w Q = {q}: krzywizna κ = {kappa}, skręcenie τ = {tau}.',
+    stateClosed: 'Zamknięta krzywa B-sklejana w przestrzeni o {n} punktach kontrolnych z reperem Freneta T̂, N̂, B̂ dla t = {t}, w Q = {q}: krzywizna κ = {kappa}, skręcenie τ = {tau}.',
     description:
       'Widok 3D B-sklejanej krzywej z przeciąganymi punktami kontrolnymi, punkt Q(t) ze strzałkami jednostkowej stycznej, normalnej i binormalnej oraz okręgiem ściśle stycznym; wykres krzywizny i skręcenia względem t; wzory na κ i τ z bieżącymi wartościami.',
     viewTitle: 'Ramka Freneta w $\\mathbf{Q}(t)$ — przeciągaj $P_i$; przeciągnij puste miejsce, by obrócić',

@@ -12,6 +12,8 @@ import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
 import { bool, num, vec2 } from '../schema';
 import { defineWidget } from '../types';
+import { hermiteSpline as describedHermite } from '../../core';
+import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
 import { STRINGS } from './strings';
 
 /** Hermite curve state: endpoints p0, p1, velocities v0, v1 (world units), the scrubbed t. */
@@ -37,6 +39,10 @@ const CELLS_DQX_DQY = ['dqx', 'dqy'] as const;
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const q = describedHermite([st.p0, st.p1], [st.v0, st.v1]).point(st.t, [0, 0]);
+    return say(STRINGS, lang, 'state', { p0: spokenPoint(st.p0), p1: spokenPoint(st.p1), v0: spokenPoint(st.v0), v1: spokenPoint(st.v1), t: spokenNumber(st.t), q: spokenPoint(q) });
+  },
   mount(host, ctx) {
     const { theme, scope, store } = ctx;
     const { s, areas } = widgetFrame(ctx, host, 'hermite', STRINGS, ['main', 'side', 'formula', 'controls', 'caption']);
@@ -94,7 +100,7 @@ export default defineWidget({
     tangent('v1', 'p1', s.v1Tip);
     // → and ↑ advance t by 0.01 (Shift 0.1, Alt 0.001), ← and ↓ go back.
     handles.add(
-      curveParameterHandle({ label: s.q, color: theme.symbol.q, layer: 1, point: q, curve: () => spline, set: (t) => store.set({ t }), nudge: param.nudge }),
+      curveParameterHandle({ label: s.q, color: theme.symbol.q, layer: 1, point: q, curve: () => spline, set: (t) => store.set({ t }), nudge: param.nudge, spoken: () => `Q(${spokenNumber(store.state.t)}) = ${spokenPoint(q)}` }),
     );
 
     // ---- 2. Basis view -------------------------------------------------------------------------

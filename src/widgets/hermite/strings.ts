@@ -6,6 +6,7 @@ export const STRINGS = defineStrings({
     summary: 'Drag p0, p1 and the tangents v0, v1; scrub t and watch Q(t) = [t³ t² t 1]·M_H·G.',
     intro:
       'A Hermite curve is a cubic determined by its endpoints $\\mathbf{p}_0$, $\\mathbf{p}_1$ and the tangent vectors (velocities) $\\mathbf{v}_0$, $\\mathbf{v}_1$ at the endpoints: $\\mathbf{Q}(0) = \\mathbf{p}_0$, $\\mathbf{Q}(1) = \\mathbf{p}_1$, $\\mathbf{Q}\'(0) = \\mathbf{v}_0$, $\\mathbf{Q}\'(1) = \\mathbf{v}_1$. Solving for $\\mathbf{a}, \\mathbf{b}, \\mathbf{c}, \\mathbf{d}$ gives $\\mathbf{Q} = [t^3\\ t^2\\ t\\ 1] \\cdot M_H \\cdot [\\mathbf{p}_0\\ \\mathbf{p}_1\\ \\mathbf{v}_0\\ \\mathbf{v}_1]^T$.',
+    state: 'Hermite curve from p0 {p0} to p1 {p1}, velocities v0 = {v0} and v1 = {v1}; Q({t}) = {q}.',
     description:
       'A cubic Hermite curve from p0 to p1 with its tangent arrows v0 and v1 drawn at a third of their length, the point Q(t) with its velocity, the four blending functions of t, and the matrix form with the current numbers.',
     viewTitle: 'Curve $\\mathbf{Q}(t)$ — drag the points; drag empty space to pan',
@@ -33,6 +34,7 @@ export const STRINGS = defineStrings({
     summary: 'Przeciągaj p0, p1 i styczne v0, v1; zmieniaj t i obserwuj Q(t) = [t³ t² t 1]·M_H·G.',
     intro:
       'Krzywa Hermite’a to krzywa sześcienna wyznaczona przez punkty końcowe $\\mathbf{p}_0$, $\\mathbf{p}_1$ i wektory styczne (prędkości) $\\mathbf{v}_0$, $\\mathbf{v}_1$ w tych punktach: $\\mathbf{Q}(0) = \\mathbf{p}_0$, $\\mathbf{Q}(1) = \\mathbf{p}_1$, $\\mathbf{Q}\'(0) = \\mathbf{v}_0$, $\\mathbf{Q}\'(1) = \\mathbf{v}_1$. Rozwiązanie względem $\\mathbf{a}, \\mathbf{b}, \\mathbf{c}, \\mathbf{d}$ daje $\\mathbf{Q} = [t^3\\ t^2\\ t\\ 1] \\cdot M_H \\cdot [\\mathbf{p}_0\\ \\mathbf{p}_1\\ \\mathbf{v}_0\\ \\mathbf{v}_1]^T$.',
+    state: 'Krzywa Hermite’a od p0 {p0} do p1 {p1}, prędkości v0 = {v0} i v1 = {v1}; Q({t}) = {q}.',
     description:
       'Krzywa sześcienna Hermite’a od p0 do p1 ze strzałkami stycznych v0 i v1 w jednej trzeciej długości, punkt Q(t) z prędkością, cztery funkcje mieszające t oraz postać macierzowa z bieżącymi liczbami.',
     viewTitle: 'Krzywa $\\mathbf{Q}(t)$ — przeciągaj punkty; przeciągnij puste miejsce, by przesunąć widok',

@@ -28,6 +28,8 @@ import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { TIMELINE_SPEEDS, Timeline, timelineOnStore } from '../../ui/timeline';
 import { bool, choice, coded, int, num, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { sampleTrack as describedTrack } from '../../core';
+import { say, spokenNumber } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -109,6 +111,10 @@ const framesOf = (st: KeyframesState) => frameCount(st.seconds, st.fps);
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const at = (t: Track<number>) => spokenNumber(describedTrack(t, st.frame), 2);
+    return say(STRINGS, lang, 'state', { frame: st.frame, time: spokenNumber(st.frame / st.fps, 2), seconds: spokenNumber(st.seconds, 1), fps: st.fps, sx: at(st.sx), sy: at(st.sy), alpha: at(st.alpha), beta: at(st.beta), keys: st.sx.keys.length + st.sy.keys.length + st.alpha.keys.length + st.beta.keys.length });
+  },
   // A link can name keys past the end or a frame outside the animation: the key frames win (the length grows
   // to hold them), the frame is clamped, the selection falls on an existing key.
   normalize(st) {

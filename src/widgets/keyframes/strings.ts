@@ -11,6 +11,7 @@ export const STRINGS = defineStrings({
     summary: 'Key the articulated arm (S, α, β) on a timeline and watch the keyframe system generate every inbetween frame — step, linear, Catmull-Rom, Kochanek–Bartels, Hermite or Bezier per key.',
     intro:
       'A 60 s animation at 30 frames per second is 1800 frames; with 6 key frames the keyframe system must generate the other 1794. Here the keys pose the articulated arm — the shoulder position $S$, the shoulder angle $\\beta$ and the elbow angle $\\alpha$ — and each key says how the frames after it are made: linear interpolation $Q(t) = (1 - t)p_0 + t p_1$, or a smooth curve through the keys. Play or scrub the timeline, drag the keys in the graph editor, and watch the hand’s motion path: one dot per frame, so uneven spacing shows where the arm speeds up.',
+    state: 'The arm keyframed over {seconds} s at {fps} frames per second, {keys} keys in all; at frame {frame} ({time} s): Sx = {sx}, Sy = {sy}, α = {alpha}°, β = {beta}°.',
     description:
       'The articulated arm swinging like a hammer, with the motion path of its hand drawn as one dot per frame; beside it a graph editor with one curve over time for each of S x, S y, alpha and beta, the keys drawn as points; below, a timeline with the frame counter and the count of frames, keys and generated frames.',
     viewTitle: 'The arm at the current frame — the hand’s path, one dot per frame',
@@ -54,6 +55,7 @@ export const STRINGS = defineStrings({
     summary: 'Ustaw klatki kluczowe ramienia przegubowego (S, α, β) na osi czasu i zobacz, jak system generuje każdą klatkę pośrednią — skokowo, liniowo, Catmull-Rom, Kochanek–Bartels, Hermite lub Bézier dla każdego klucza.',
     intro:
       'Animacja 60 s przy 30 klatkach na sekundę to 1800 klatek; przy 6 klatkach kluczowych system musi wygenerować pozostałe 1794. Tutaj klucze ustawiają ramię przegubowe — położenie barku $S$, kąt barku $\\beta$ i kąt łokcia $\\alpha$ — a każdy klucz mówi, jak powstają klatki po nim: interpolacja liniowa $Q(t) = (1 - t)p_0 + t p_1$ albo gładka krzywa przez klucze. Odtwarzaj lub przewijaj oś czasu, przeciągaj klucze w edytorze wykresów i patrz na tor dłoni: jedna kropka na klatkę, więc nierówne odstępy pokazują, gdzie ramię przyspiesza.',
+    state: 'Ramię animowane kluczami przez {seconds} s przy {fps} klatkach na sekundę, razem {keys} kluczy; w klatce {frame} ({time} s): Sx = {sx}, Sy = {sy}, α = {alpha}°, β = {beta}°.',
     description:
       'Ramię przegubowe machające jak młotek, z torem dłoni narysowanym jako jedna kropka na klatkę; obok edytor wykresów z krzywą w czasie dla każdego kanału: S x, S y, alfa i beta, z kluczami jako punktami; pod spodem oś czasu z licznikiem klatek oraz liczbą klatek, kluczy i klatek wygenerowanych.',
     viewTitle: 'Ramię w bieżącej klatce — tor dłoni, jedna kropka na klatkę',

@@ -12,6 +12,8 @@ import { boundCheckbox, boundParameter, boundPointList, boundSlider, boundVisibl
 import { texCell } from '../../ui/tex';
 import { bool, int, num, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { linearSpline as describedLinear } from '../../core';
+import { say, spokenNumber, spokenPoint, spokenPoints } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -56,6 +58,10 @@ const CELLS_VX_VY = ['vx', 'vy'] as const;
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const time = Math.min(st.time, st.keys.length - 1);
+    return say(STRINGS, lang, 'state', { n: st.keys.length, keys: spokenPoints(st.keys, (i) => `p${i}`), time: spokenNumber(time), q: spokenPoint(describedLinear(st.keys).point(time, [0, 0])) });
+  },
   // The time lies within the keys (n keys: 0 … n − 1 s).
   normalize: (st) => (st.time > st.keys.length - 1 ? { ...st, time: st.keys.length - 1 } : st),
   mount(host, ctx) {

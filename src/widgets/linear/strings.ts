@@ -6,6 +6,7 @@ export const STRINGS = defineStrings({
     summary: 'Drag the key points; the inbetweens by Q(t) = (1 − t)p0 + t·p1, one dot per frame; play the motion and watch the speed jump at every key (Catmull-Rom for contrast).',
     intro:
       'Given a set of points, what are the most reasonable points in between? Linear interpolation joins consecutive keys by $Q(t) = (1 - t)\\,p_0 + t\\,p_1$, $0 \\le t \\le 1$: every frame between two keys is a point on the straight segment. The motion turns a corner at every key and its velocity $p_1 - p_0$ jumps there — a non-linear motion may need a large number of keyframes.',
+    state: 'Linear interpolation between {n} keys one second apart: {keys}; at {time} s the object is at {q}.',
     description:
       'Six key points of a motion joined by straight segments, with one dot per frame of the linearly interpolated inbetweens and an object moving along them; below, the speed over time, a step function that jumps at every key. Optionally the smooth Catmull-Rom motion through the same keys and its speed.',
     viewTitle: 'Keys $p_i$ and the inbetweens, one dot per frame — drag the keys; double-click adds one',
@@ -33,6 +34,7 @@ export const STRINGS = defineStrings({
     summary: 'Przeciągaj punkty kluczowe; klatki pośrednie z Q(t) = (1 − t)p0 + t·p1, jedna kropka na klatkę; odtwórz ruch i zobacz skok prędkości w każdym kluczu (dla porównania Catmull-Rom).',
     intro:
       'Mając zbiór punktów, jakie punkty pośrednie są najrozsądniejsze? Interpolacja liniowa łączy kolejne klucze wzorem $Q(t) = (1 - t)\\,p_0 + t\\,p_1$, $0 \\le t \\le 1$: każda klatka między dwoma kluczami jest punktem na odcinku prostej. W każdym kluczu ruch skręca pod kątem, a prędkość $p_1 - p_0$ zmienia się skokowo — ruch nieliniowy może wymagać bardzo wielu klatek kluczowych.',
+    state: 'Interpolacja liniowa między {n} kluczami co sekundę: {keys}; w chwili {time} s obiekt jest w {q}.',
     description:
       'Sześć punktów kluczowych ruchu połączonych odcinkami, z kropką dla każdej klatki pośredniej interpolacji liniowej i obiektem poruszającym się po nich; poniżej prędkość w czasie, funkcja schodkowa ze skokiem w każdym kluczu. Opcjonalnie gładki ruch Catmulla-Roma przez te same klucze i jego prędkość.',
     viewTitle: 'Klucze $p_i$ i klatki pośrednie, jedna kropka na klatkę — przeciągaj klucze; dwuklik dodaje nowy',

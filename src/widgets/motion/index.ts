@@ -13,6 +13,8 @@ import { boundCheckbox, boundChoice, boundParameter, boundPointList, parameterPl
 import { texCell } from '../../ui/tex';
 import { bool, choice as choiceField, num, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { plainText } from '../../ui/announce';
+import { say, spokenNumber, spokenPoints } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -64,6 +66,12 @@ const schema = {
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const s = STRINGS[lang];
+    const timing = { t: s.timingT, arc: s.timingArc, ease: s.timingEase }[st.timing as TimingId];
+    const ease = st.timing === 'ease' ? ` (${{ smoothstep: s.easeSmoothstep, cubic: s.easeCubic, sine: s.easeSine }[st.ease as (typeof PROFILES)[number]]})` : '';
+    return plainText(say(STRINGS, lang, 'state', { curve: st.curve === 'bezier' ? s.bezier : s.catmullRom, n: st.points.length, points: spokenPoints(st.points, (i) => `P${i}`), timing, ease, time: spokenNumber(st.time, 2), total: SECONDS }));
+  },
   mount(host, ctx) {
     const { theme, scope, store } = ctx;
     const { s, areas } = widgetFrame(ctx, host, 'motion', STRINGS, ['controls', 'main', 'side', 'formula', 'caption']);
@@ -182,7 +190,7 @@ export default defineWidget({
     store.watch(PATH, (st) => {
       spline = st.curve === 'bezier' ? bezierPath(st.points) : catmullRom(st.points);
       arc = arcLength(spline);
-      const easing = EASINGS[st.ease as EasingName];
+      const easing = EASINGS[st.ease as (typeof PROFILES)[number]];
       for (const id of TIMINGS) timings[id] = pathTiming(spline, KIND[id], { arcLength: arc, easing });
       const bezier = st.curve === 'bezier';
       polygon.visible = bezier;
@@ -231,7 +239,7 @@ export default defineWidget({
       put('tau', tau, 3);
       put('n', spline.segmentCount, 0);
       put('L', arc.length);
-      put('e', EASINGS[st.ease as EasingName].value(tau), 3);
+      put('e', EASINGS[st.ease as (typeof PROFILES)[number]].value(tau), 3);
       put('s', timings[st.timing as TimingId].distanceAt(tau));
       put('t', u, 3);
       put('qx', q[0]);

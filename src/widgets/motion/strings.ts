@@ -6,6 +6,7 @@ export const STRINGS = defineStrings({
     summary: 'An object moves along an editable Catmull-Rom or Bezier path Q(t) with t as time, at constant speed by arc length, or eased in and out; dots every 4 frames and the speed plot show the difference.',
     intro:
       'Use the parameter $t$ of a curve $\\mathbf{Q}(t)$ to represent time in animation. Taken literally — $t$ grows evenly with time — the object speeds up where the control points lie far apart and slows down where they bunch up, because the speed $|\\mathbf{Q}\'(t)|$ varies along the curve. Timing it by the arc length $s$ instead gives constant speed, and an ease-in/ease-out profile $e(\\tau)$ over the arc length starts and stops at rest.',
+    state: 'An object moving along a {curve} path through {n} points {points}; timing: {timing}{ease}; at {time} s of {total}.',
     description:
       'A path through draggable control points with a dart-shaped object on it, turned along the tangent; dots where the object is every fourth frame; a plot of speed against time for the three timings; and the mapping from the frame to the curve parameter t with the current numbers.',
     viewTitle: 'Path $\\mathbf{Q}(t)$ — drag the points; a dot every 4 frames',
@@ -52,6 +53,7 @@ export const STRINGS = defineStrings({
     summary: 'Obiekt porusza się po edytowalnej ścieżce Catmulla-Roma lub Béziera Q(t) z t jako czasem, ze stałą prędkością według długości łuku albo z łagodnym ruszaniem i hamowaniem; kropki co 4 klatki i wykres prędkości pokazują różnicę.',
     intro:
       'Parametr $t$ krzywej $\\mathbf{Q}(t)$ reprezentuje czas w animacji. Dosłownie — $t$ rośnie równomiernie z czasem — obiekt przyspiesza tam, gdzie punkty kontrolne leżą daleko od siebie, i zwalnia tam, gdzie się zagęszczają, bo prędkość $|\\mathbf{Q}\'(t)|$ zmienia się wzdłuż krzywej. Odmierzanie czasu długością łuku $s$ daje stałą prędkość, a profil łagodnego ruszania i hamowania $e(\\tau)$ nałożony na długość łuku zaczyna i kończy ruch w spoczynku.',
+    state: 'Obiekt poruszający się po ścieżce {curve} przez {n} punktów {points}; czas: {timing}{ease}; w chwili {time} s z {total}.',
     description:
       'Ścieżka przez przeciągalne punkty kontrolne z obiektem w kształcie grotu, obróconym wzdłuż stycznej; kropki tam, gdzie obiekt jest co czwartą klatkę; wykres prędkości w czasie dla trzech sposobów odmierzania czasu; oraz przejście od klatki do parametru krzywej t z bieżącymi liczbami.',
     viewTitle: 'Ścieżka $\\mathbf{Q}(t)$ — przeciągaj punkty; kropka co 4 klatki',

@@ -30,6 +30,7 @@ import { texCell, texCellMatrix } from '../../ui/tex';
 import { unrecorded } from '../../ui/history';
 import { num, points2, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenNumber, spokenPoint, spokenPoints } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -97,6 +98,11 @@ const CELLS_E1X_E1Y = ['e1x', 'e1y'] as const;
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const ts = [st.t1, st.t2, st.t3, st.t4];
+    const through = st.points.map((p, i) => `Q(${spokenNumber(ts[i], 3)}) = ${spokenPoint(p)}`).join(', ');
+    return say(STRINGS, lang, 'state', { through, n: st.spline.length, points: spokenPoints(st.spline, (i) => `P${i}`) });
+  },
   /**
    * tᵢ out of order (setState, Reset to such a link) are refused: the last good ones stay. The link the widget
    * opens with is left to mount, which says why it falls back to the default tᵢ.
@@ -155,6 +161,7 @@ export default defineWidget({
       axisLayer.add({
         name: key,
         label: fill(s.tHandle, { i: i + 1, t: store.state[key].toFixed(3) }),
+        spoken: () => fill(s.tHandle, { i: i + 1, t: spokenNumber(store.state[key], 3) }),
         color: colors[i],
         get: () => [store.state[key], 0],
         // On the axis, on the 0.001 grid, between its neighbours: at least one step from each (the default

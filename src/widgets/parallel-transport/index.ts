@@ -17,6 +17,8 @@ import { StepPlayer } from '../../ui/step-player';
 import { texCell } from '../../ui/tex';
 import { bool, int, num, points3 } from '../schema';
 import { defineWidget } from '../types';
+import { handleShortName } from '../../ui/handles';
+import { say, spokenNumber } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -71,6 +73,9 @@ const CELLS_VJX_VJY_VJZ = ['vjx', 'vjy', 'vjz'] as const;
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    return say(STRINGS, lang, st.closed ? 'stateClosed' : 'state', { n: st.points.length, frames: st.n, phi: spokenNumber(st.phi, 1), step: st.step });
+  },
   normalize(state, prev) {
     const st = keepMovingCurve(state, prev);
     return st.step > 3 * st.n + 1 ? { ...st, step: 3 * st.n + 1 } : st;
@@ -287,6 +292,7 @@ export default defineWidget({
     handles.add({
       name: 'v0',
       label: s.v0Tip,
+      spoken: () => `${handleShortName(s.v0Tip)}: φ = ${spokenNumber(store.state.phi, 1)}°`,
       color: theme.symbol.V,
       hollow: true,
       layer: 3,

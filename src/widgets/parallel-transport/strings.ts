@@ -22,6 +22,8 @@ export const STRINGS = defineStrings({
     summary: 'The slide’s algorithm (Hanson and Ma 1995) replayed on an editable 3D curve: unit tangents T̂ᵢ, V⃗₀ ⊥ T̂₀ set by dragging, then B⃗, θ and V⃗ᵢ₊₁ = R(B̂, θ)·V⃗ᵢ line by line.',
     intro:
       'Parallel transport (Hanson and Ma, “Parallel Transport Approach to Curve Framing”, 1995 — the slide’s “Hansen et al.”) carries a normal along the curve without twisting it: from one unit tangent $\\hat{\\mathbf{T}}_i$ to the next it rotates $\\vec{\\mathbf{V}}_i$ about $\\vec{\\mathbf{B}} = \\hat{\\mathbf{T}}_i \\times \\hat{\\mathbf{T}}_{i+1}$ by the angle $\\theta$ between them — exactly the rotation that takes $\\hat{\\mathbf{T}}_i$ to $\\hat{\\mathbf{T}}_{i+1}$ — and where the tangent does not turn ($\\|\\vec{\\mathbf{B}}\\| = 0$) it keeps it.',
+    state: 'An open B-spline curve in space with {n} control points; a frame transported along it through {frames} samples, its first normal turned by φ = {phi}°; construction step {step}.',
+    stateClosed: 'A closed B-spline curve in space with {n} control points; a frame transported along it through {frames} samples, its first normal turned by φ = {phi}°; construction step {step}.',
     description:
       'A 3D view of a B-spline with draggable control points, N + 1 samples with their unit tangents, the initial normal V0 as a draggable arrow around T0, and, step by step, the axis B, the angle theta and each transported normal; beside it the slide’s pseudo-code with the current line highlighted and a step player; below, the current numbers.',
     viewTitle: 'Transporting $\\vec{\\mathbf{V}}$ along $\\hat{\\mathbf{T}}_0, \\dots, \\hat{\\mathbf{T}}_N$ — drag $P_i$ or the tip of $\\vec{\\mathbf{V}}_0$',
@@ -52,6 +54,8 @@ export const STRINGS = defineStrings({
     summary: 'Algorytm ze slajdu (Hanson i Ma 1995) odtwarzany na edytowalnej krzywej 3D: jednostkowe styczne T̂ᵢ, V⃗₀ ⊥ T̂₀ ustawiany przeciąganiem, potem B⃗, θ i V⃗ᵢ₊₁ = R(B̂, θ)·V⃗ᵢ linia po linii.',
     intro:
       'Transport równoległy (Hanson i Ma, „Parallel Transport Approach to Curve Framing”, 1995 — na slajdzie „Hansen et al.”) przenosi normalną wzdłuż krzywej bez skręcania jej: od jednej jednostkowej stycznej $\\hat{\\mathbf{T}}_i$ do następnej obraca $\\vec{\\mathbf{V}}_i$ wokół $\\vec{\\mathbf{B}} = \\hat{\\mathbf{T}}_i \\times \\hat{\\mathbf{T}}_{i+1}$ o kąt $\\theta$ między nimi — dokładnie tym obrotem, który przeprowadza $\\hat{\\mathbf{T}}_i$ na $\\hat{\\mathbf{T}}_{i+1}$ — a tam, gdzie styczna się nie obraca ($\\|\\vec{\\mathbf{B}}\\| = 0$), zostawia ją bez zmian.',
+    state: 'Otwarta krzywa B-sklejana w przestrzeni o {n} punktach kontrolnych; reper przenoszony wzdłuż niej przez {frames} próbek, pierwsza normalna obrócona o φ = {phi}°; krok konstrukcji {step}.',
+    stateClosed: 'Zamknięta krzywa B-sklejana w przestrzeni o {n} punktach kontrolnych; reper przenoszony wzdłuż niej przez {frames} próbek, pierwsza normalna obrócona o φ = {phi}°; krok konstrukcji {step}.',
     description:
       'Widok 3D B-sklejanej krzywej z przeciąganymi punktami kontrolnymi, N + 1 próbek z jednostkowymi stycznymi, początkowa normalna V0 jako strzałka przeciągana wokół T0, a krok po kroku oś B, kąt theta i każda przeniesiona normalna; obok pseudokod ze slajdu z wyróżnioną bieżącą linią i odtwarzacz kroków; poniżej bieżące liczby.',
     viewTitle: 'Przenoszenie $\\vec{\\mathbf{V}}$ wzdłuż $\\hat{\\mathbf{T}}_0, \\dots, \\hat{\\mathbf{T}}_N$ — przeciągaj $P_i$ lub koniec $\\vec{\\mathbf{V}}_0$',

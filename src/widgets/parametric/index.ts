@@ -19,6 +19,7 @@ import { textField, type TextField } from '../../ui/text-field';
 import { unrecorded } from '../../ui/history';
 import { num, text, vec2, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -87,6 +88,9 @@ const CELLS_QX_QY = ['qx', 'qy'] as const;
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    return say(STRINGS, lang, 'state', { t: spokenNumber(st.t, 3), q: spokenPoint([Math.cos(st.t), Math.sin(st.t)]), probe: spokenPoint(st.probe), x: st.x, y: st.y, from: st.from, to: st.to, u: spokenNumber(st.u, 3) });
+  },
   /**
    * Typed text that does not give a drawable curve (setState, a Reset to such a link) is refused: the curve in
    * force stays (the link the widget opens with is left to mount, which says why it falls back). u stays on
@@ -216,6 +220,7 @@ export default defineWidget({
     parametricHandles.add({
       name: 'q',
       label: s.point,
+      spoken: () => `Q(${spokenNumber(store.state.t, 3)}) = ${spokenPoint(q)}`,
       color: theme.symbol.q,
       get: () => q,
       // Dragging slides the point along the circle: its angle is t.

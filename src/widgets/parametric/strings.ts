@@ -6,6 +6,7 @@ export const STRINGS = defineStrings({
     summary: 'The unit circle as explicit y = ±√(1 − x²), implicit x² + y² − 1 = 0 and parametric x = cos t, y = sin t side by side; then type your own x(t), y(t).',
     intro:
       'A curve through the data points can be written in three forms: explicit $y = f(x)$, implicit $f(x, y) = 0$ and parametric $x = f(t)$, $y = g(t)$. The same circle in all three: the explicit form needs two branches and fails where the tangent is vertical; the implicit form only tells inside ($f < 0$) from outside ($f > 0$); the parametric form walks along the curve as $t$ grows. What curve does $x = \\cos(t)$, $y = \\sin(t)$ represent? Type your own.',
+    state: 'The unit circle: Q(t) = (cos t, sin t) at t = {t} is {q}; the implicit form tested at {probe}. Your curve x(t) = {x}, y(t) = {y} for t from {from} to {to}, its point at t = {u}.',
     description:
       'Three small views of the unit circle: the explicit form with its upper and lower branch and the vertical tangents at x = ±1, the implicit form with the sign of f shaded over the plane and a probe point, and the parametric form with the point (cos t, sin t). Beside them, a curve typed as x(t) and y(t) over an interval of t, with presets.',
     explicitTitle: 'Explicit $y = \\pm\\sqrt{1 - x^2}$',
@@ -76,6 +77,7 @@ export const STRINGS = defineStrings({
     summary: 'Okrąg jednostkowy w postaci jawnej y = ±√(1 − x²), uwikłanej x² + y² − 1 = 0 i parametrycznej x = cos t, y = sin t obok siebie; potem wpisz własne x(t), y(t).',
     intro:
       'Krzywą przez punkty danych można zapisać na trzy sposoby: jawnie $y = f(x)$, w postaci uwikłanej $f(x, y) = 0$ i parametrycznie $x = f(t)$, $y = g(t)$. Ten sam okrąg we wszystkich trzech: postać jawna potrzebuje dwóch gałęzi i zawodzi tam, gdzie styczna jest pionowa; postać uwikłana odróżnia tylko wnętrze ($f < 0$) od zewnętrza ($f > 0$); postać parametryczna przechodzi wzdłuż krzywej, gdy rośnie $t$. Jaką krzywą przedstawia $x = \\cos(t)$, $y = \\sin(t)$? Wpisz własną.',
+    state: 'Okrąg jednostkowy: Q(t) = (cos t, sin t) dla t = {t} to {q}; postać uwikłana sprawdzana w {probe}. Twoja krzywa x(t) = {x}, y(t) = {y} dla t od {from} do {to}, jej punkt dla t = {u}.',
     description:
       'Trzy małe widoki okręgu jednostkowego: postać jawna z górną i dolną gałęzią oraz pionowymi stycznymi w x = ±1, postać uwikłana ze znakiem f zacieniowanym na płaszczyźnie i punktem próbnym, postać parametryczna z punktem (cos t, sin t). Obok krzywa wpisana jako x(t) i y(t) na przedziale t, z gotowymi przykładami.',
     explicitTitle: 'Jawna $y = \\pm\\sqrt{1 - x^2}$',

@@ -43,6 +43,8 @@ import { caption, statusLine, viewHost, viewTitle, widgetFrame } from '../../ui/
 import { LazyPart } from '../../ui/lazy-part';
 import { bool, choice as choiceField, coded, int, num, points3, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { plainText } from '../../ui/announce';
+import { say, spokenNumber } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -107,6 +109,11 @@ const plotIndex = (k: number) => Math.round((k * (N - 1)) / (PLOT_N - 1));
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const s = STRINGS[lang];
+    const frame = { frenet: s.frenet, transport: s.transport, rmf: s.rmf, three: s.three }[st.frame as 'frenet' | 'transport' | 'rmf' | 'three'];
+    return plainText(say(STRINGS, lang, st.closed ? 'stateClosed' : 'state', { shape: st.shape === 'tube' ? s.tube : s.ribbon, n: st.points.length, frame, clones: st.clones, s: spokenNumber(st.s) }));
+  },
   normalize(state, prev) {
     const st = keepMovingCurve(state, prev);
     // Roll keys set directly (not through the URL codec) are checked the same way.

@@ -6,6 +6,8 @@ export const STRINGS = defineStrings({
     summary: 'A ribbon swept along an editable 3D curve with the Frenet, parallel-transport or rotation-minimizing frame (or three.js’s); the curve coloured by torsion, κ(s) and τ(s), a camera riding the curve, banking.',
     intro:
       'A frame gives every point of the curve an orientation: the tangent $\\hat{\\mathbf{T}}$ and a normal $\\vec{\\mathbf{V}} \\perp \\hat{\\mathbf{T}}$. The Frenet normal $\\hat{\\mathbf{N}}$ turns about $\\hat{\\mathbf{T}}$ as fast as the torsion $\\tau$ says, flips at an inflection and does not exist on a straight piece; a parallel-transported normal (Hanson and Ma 1995 — the slide\'s “Hansen et al.”) turns only as much as the tangent forces it to, so the angle from $\\vec{\\mathbf{V}}$ to $\\hat{\\mathbf{N}}$ is $\\int \\tau\\, ds$. Sweep a ribbon with either frame, ride the curve as a camera, or clone objects along it.',
+    state: '{shape} swept along an open B-spline curve with {n} control points, framed by: {frame}; {clones} planes cloned along it; the rider at s = {s}.',
+    stateClosed: '{shape} swept along a closed B-spline curve with {n} control points, framed by: {frame}; {clones} planes cloned along it; the rider at s = {s}.',
     description:
       'A 3D view of a ribbon (or tube) swept along a B-spline with draggable control points, coloured by the torsion τ(s), with small planes cloned along it; a second view from a camera riding the curve; a plot of curvature and torsion over arc length; and a plot of the angle between the Frenet normal and the transported normal beside the integral of torsion.',
     viewTitle: 'Swept along the curve with the chosen frame — drag $P_i$; drag empty space to orbit',
@@ -51,6 +53,8 @@ export const STRINGS = defineStrings({
     summary: 'Wstęga wzdłuż edytowalnej krzywej 3D z ramką Freneta, transportu równoległego lub minimalnego obrotu (lub z three.js); krzywa barwiona skręceniem, κ(s) i τ(s), kamera jadąca po krzywej, przechył.',
     intro:
       'Ramka nadaje każdemu punktowi krzywej orientację: styczną $\\hat{\\mathbf{T}}$ i normalną $\\vec{\\mathbf{V}} \\perp \\hat{\\mathbf{T}}$. Normalna Freneta $\\hat{\\mathbf{N}}$ obraca się wokół $\\hat{\\mathbf{T}}$ tak szybko, jak mówi skręcenie $\\tau$, odwraca się w punkcie przegięcia i nie istnieje na odcinku prostym; normalna przeniesiona równolegle (Hanson i Ma 1995 — na slajdzie „Hansen et al.”) obraca się tylko tyle, ile wymusza styczna, więc kąt od $\\vec{\\mathbf{V}}$ do $\\hat{\\mathbf{N}}$ wynosi $\\int \\tau\\, ds$. Poprowadź wstęgę jedną z ramek, jedź po krzywej jak kamera albo rozmieść wzdłuż niej kopie obiektu.',
+    state: '{shape} wyciągnięta wzdłuż otwartej krzywej B-sklejanej o {n} punktach kontrolnych, z reperem: {frame}; {clones} płaszczyzn powielonych wzdłuż niej; jeździec w s = {s}.',
+    stateClosed: '{shape} wyciągnięta wzdłuż zamkniętej krzywej B-sklejanej o {n} punktach kontrolnych, z reperem: {frame}; {clones} płaszczyzn powielonych wzdłuż niej; jeździec w s = {s}.',
     description:
       'Widok 3D wstęgi (lub rurki) wzdłuż B-sklejanej krzywej z przeciąganymi punktami kontrolnymi, barwionej skręceniem τ(s), z małymi samolotami rozmieszczonymi wzdłuż niej; drugi widok z kamery jadącej po krzywej; wykres krzywizny i skręcenia względem długości łuku; wykres kąta między normalną Freneta a normalną przeniesioną obok całki skręcenia.',
     viewTitle: 'Wstęga wzdłuż krzywej z wybraną ramką — przeciągaj $P_i$; przeciągnij puste miejsce, by obrócić',

@@ -24,6 +24,7 @@ import { Slider } from '../../ui/slider';
 import { vectorFields } from '../../ui/vector-fields';
 import { choice as choiceField, vec2, vec3, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenPoint } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -63,6 +64,11 @@ const ZERO_POSE = Object.fromEntries(POSE_FIELDS.map((k) => [k, k.endsWith('T') 
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const s = STRINGS[lang];
+    const parts = PARTS.map((p) => say(STRINGS, lang, 'statePart', { part: s[`part.${p}`], t: spokenPoint(st[tKey(p)]), a: spokenPoint(st[aKey(p)], 1) })).join('; ');
+    return say(STRINGS, lang, 'state', { rel: s[`rel.${st.rel as 'origin' | 'parent'}`], parts, part: s[`part.${st.part as Part}`] });
+  },
   mount(host, ctx) {
     const { theme, scope, store } = ctx;
     const { s, areas } = widgetFrame(ctx, host, 'robot-hammer', STRINGS, ['controls', 'main', 'side', 'formula', 'caption']);

@@ -8,6 +8,8 @@ export const STRINGS = defineStrings({
     summary: 'Position and orient the robot hammer in world space: each part relative to the origin, or every part relative to its parent.',
     intro:
       'Position and orient the robot hammer (base, lower arm, upper arm, hammer) in world space. Each part of the object can be transformed independently relative to the origin: “translate base by $(5,0,0)$” then has to be repeated for the lower arm, the upper arm and the hammer, and rotating the lower arm leaves its descendants behind. Alternatively, transform every object relative to its parent: translating the base and its descendants by $(5,0,0)$ moves everything, and “rotate lower arm and its descendants by $-90$ degrees about local $y$ axis” works — a part’s world matrix is $W = W_{\\rm parent}\\,L$.',
+    state: 'The robot hammer, each part transformed {rel}: {parts}. The {part} selected.',
+    statePart: '{part} translated by {t}, turned by {a}° about its y and z axes',
     description:
       'The robot hammer in 3D on a floor grid, its four parts coloured (base grey, lower arm blue, upper arm green, hammer red) with a draggable point at each joint; faint outlines show where the parts belong when they are attached to their parents. Below, each part’s local matrix L and world matrix W with their numbers.',
     viewTitle: 'World space — drag the view to orbit, the joints to translate a part',
@@ -47,6 +49,8 @@ export const STRINGS = defineStrings({
     summary: 'Umieść i zorientuj robota z młotkiem w przestrzeni świata: każdą część względem początku układu albo każdą względem jej rodzica.',
     intro:
       'Umieszczamy i orientujemy robota z młotkiem (podstawa, dolne ramię, górne ramię, młotek) w przestrzeni świata. Każdą część obiektu można przekształcać niezależnie względem początku układu: „przesuń podstawę o $(5,0,0)$” trzeba wtedy powtórzyć dla dolnego ramienia, górnego ramienia i młotka, a obrót dolnego ramienia zostawia jego potomków w miejscu. Można też przekształcać każdy obiekt względem jego rodzica: przesunięcie podstawy wraz z potomkami o $(5,0,0)$ przesuwa wszystko, a „obróć dolne ramię wraz z potomkami o $-90$ stopni wokół lokalnej osi $y$” działa — macierz świata części to $W = W_{\\rm rodzic}\\,L$.',
+    state: 'Robot z młotkiem, każda część przekształcana {rel}: {parts}. Wybrana część: {part}.',
+    statePart: '{part} przesunięta o {t}, obrócona o {a}° wokół osi y i z',
     description:
       'Robot z młotkiem w 3D na siatce podłogi, cztery części w kolorach (podstawa szara, dolne ramię niebieskie, górne ramię zielone, młotek czerwony) z przeciąganym punktem w każdym przegubie; blade kontury pokazują, gdzie są części przyłączone do rodziców. Pod spodem macierz lokalna L i macierz świata W każdej części z liczbami.',
     viewTitle: 'Przestrzeń świata — przeciągnij widok, by obrócić kamerę, a przegub, by przesunąć część',

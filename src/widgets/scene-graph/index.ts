@@ -30,6 +30,7 @@ import { StepPlayer } from '../../ui/step-player';
 import { FormulaSlot, affineCells, setAffine, texAffine } from '../../ui/live-formula';
 import { bool, int, num } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenNumber } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -75,6 +76,9 @@ const schema = {
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    return say(STRINGS, lang, st.slide ? 'stateSlide' : 'state', { i: st.step + 1, n: STEP_COUNT, x: spokenNumber(st.baseX) });
+  },
   mount(host, ctx) {
     const { theme, scope, store } = ctx;
     const { s, areas } = widgetFrame(ctx, host, 'scene-graph', STRINGS, ['controls', 'main', 'side', 'formula', 'caption']);

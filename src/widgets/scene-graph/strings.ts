@@ -11,6 +11,8 @@ export const STRINGS = defineStrings({
     summary: 'Step through renderMesh on the robot hammer’s scene graph: push, draw, pop, with the matrix stack and the code line.',
     intro:
       'A scene graph can be modelled as a stack: down the graph is a push operation, up the graph a pop operation. The slide’s recursive $\\texttt{renderMesh}$ keeps the stack on the call stack: it draws a mesh with the matrix on top, then calls itself for every sub-mesh with that sub-mesh’s transform combined with its own. Step through it on the robot hammer (base, lower arm, upper arm, hammer).',
+    state: 'The robot hammer\'s scene graph traversed with a matrix stack, step {i} of {n}; the base at x = {x}.',
+    stateSlide: 'The robot hammer\'s scene graph traversed with a matrix stack in the slide\'s order (local · parent), step {i} of {n}; the base at x = {x}.',
     description:
       'The robot hammer in 3D beside its scene graph, the matrix stack as a row of labelled 4 by 4 matrices with their numbers, and the renderMesh code with the line being run highlighted; each step pushes a matrix, draws a part (it lights up at its world pose) or pops a matrix.',
     viewTitle: 'Robot hammer — drag to orbit; faint: where each part belongs',
@@ -49,6 +51,8 @@ export const STRINGS = defineStrings({
     summary: 'Przejdź krok po kroku przez renderMesh na grafie sceny robota z młotkiem: push, draw, pop, ze stosem macierzy i wierszem kodu.',
     intro:
       'Graf sceny można modelować jako stos: w dół grafu to operacja push, w górę grafu — pop. Rekurencyjna funkcja $\\texttt{renderMesh}$ ze slajdu trzyma ten stos na stosie wywołań: rysuje siatkę z macierzą ze szczytu stosu, a potem wywołuje się dla każdej podsiatki z przekształceniem tej podsiatki złożonym z własnym. Przejdź przez nią na robocie z młotkiem (podstawa, dolne ramię, górne ramię, młotek).',
+    state: 'Graf sceny robota z młotkiem przechodzony ze stosem macierzy, krok {i} z {n}; podstawa w x = {x}.',
+    stateSlide: 'Graf sceny robota z młotkiem przechodzony ze stosem macierzy w kolejności ze slajdu (lokalna · rodzica), krok {i} z {n}; podstawa w x = {x}.',
     description:
       'Robot z młotkiem w 3D obok swojego grafu sceny, stos macierzy jako rząd opisanych macierzy 4 na 4 z liczbami oraz kod renderMesh z podświetlonym wykonywanym wierszem; każdy krok wkłada macierz na stos, rysuje część (podświetla się w swoim położeniu w świecie) albo zdejmuje macierz ze stosu.',
     viewTitle: 'Robot z młotkiem — przeciągnij, by obrócić kamerę; blade: gdzie należy każda część',

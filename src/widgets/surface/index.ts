@@ -17,6 +17,7 @@ import { caption, viewHost, widgetFrame } from '../../ui/layout';
 import { texCell, texMatrix } from '../../ui/tex';
 import { bool, choice as choiceField, num, points3, type StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -73,6 +74,11 @@ function secondNet(st: Pick<SurfaceState, 'net' | 'net2'>): number[][] {
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const s = STRINGS[lang];
+    const q = patchPoint(st.basis === 'bezier' ? BEZIER : B_SPLINE, st.net, st.u, st.v);
+    return say(STRINGS, lang, st.second ? 'stateSecond' : 'state', { basis: st.basis === 'bezier' ? s.bezier : s.bspline, u: spokenNumber(st.u), v: spokenNumber(st.v), q: spokenPoint(q), c1: st.c1 ? 'C¹' : 'C⁰' });
+  },
   /** With both patches and C¹ on, the nets keep the seam C¹ (a link may carry nets that break it). */
   normalize(st, prev) {
     if (!st.c1 || !st.second) return st;

@@ -6,6 +6,8 @@ export const STRINGS = defineStrings({
     summary: 'A bicubic Bezier patch Q(u, v) over a draggable 4×4 control net in 3D, with iso-parameter lines, the tangents ∂Q/∂u, ∂Q/∂v and the normal at (u, v); the uniform B-spline patch over the same net; a second patch sharing an edge, joined C⁰ or C¹.',
     intro:
       '3D modeling with spline surfaces: a bicubic patch is a curve of curves. Each row of the 4×4 control net $G = [P_{ij}]$ is the control polygon of a cubic in $v$, and as $u$ runs those curves sweep the surface $\\mathbf{Q}(u, v) = [u^3\\ u^2\\ u\\ 1] \\cdot M \\cdot G \\cdot M^T \\cdot [v^3\\ v^2\\ v\\ 1]^T$. With the Bezier matrix $M_B$ the patch passes through its four corner points and its edges are the Bezier curves of the net’s boundary; with the B-spline matrix it only approximates the net.',
+    state: 'A bicubic {basis} patch over a 4×4 control net; Q(u, v) at u = {u}, v = {v} is {q}.',
+    stateSecond: 'Two bicubic {basis} patches over 4×4 control nets sharing an edge ({c1} across the seam); Q(u, v) at u = {u}, v = {v} is {q}.',
     description:
       'A shaded bicubic patch in an orbit view with its control net of 16 draggable points, iso-parameter lines in u and v, and at the cursor point Q(u, v) the tangent arrows ∂Q/∂u and ∂Q/∂v and the unit normal; optionally a second patch sharing an edge, with the seam and both one-sided derivatives across it; the matrix form with the current numbers.',
     viewTitle: 'Patch $\\mathbf{Q}(u, v)$ — drag the control points; drag empty space to orbit',
@@ -38,6 +40,8 @@ export const STRINGS = defineStrings({
     summary: 'Bikubiczny płat Béziera Q(u, v) nad przeciągalną siatką kontrolną 4×4 w 3D, z liniami izoparametrycznymi, stycznymi ∂Q/∂u, ∂Q/∂v i normalną w (u, v); jednorodny płat B-splajnowy nad tą samą siatką; drugi płat o wspólnej krawędzi, połączony w klasie C⁰ lub C¹.',
     intro:
       'Modelowanie 3D powierzchniami splajnowymi: płat bikubiczny to krzywa krzywych. Każdy wiersz siatki kontrolnej 4×4 $G = [P_{ij}]$ jest wielokątem kontrolnym krzywej sześciennej względem $v$, a gdy $u$ się zmienia, te krzywe zakreślają powierzchnię $\\mathbf{Q}(u, v) = [u^3\\ u^2\\ u\\ 1] \\cdot M \\cdot G \\cdot M^T \\cdot [v^3\\ v^2\\ v\\ 1]^T$. Z macierzą Béziera $M_B$ płat przechodzi przez cztery narożne punkty, a jego brzegi to krzywe Béziera brzegu siatki; z macierzą B-splajnu tylko przybliża siatkę.',
+    state: 'Płat dwusześcienny ({basis}) nad siatką kontrolną 4×4; Q(u, v) dla u = {u}, v = {v} to {q}.',
+    stateSecond: 'Dwa płaty dwusześcienne ({basis}) nad siatkami kontrolnymi 4×4 ze wspólną krawędzią ({c1} na szwie); Q(u, v) dla u = {u}, v = {v} to {q}.',
     description:
       'Cieniowany płat bikubiczny w widoku z obrotem kamery, z siatką kontrolną 16 przeciągalnych punktów, liniami izoparametrycznymi względem u i v, a w punkcie Q(u, v) strzałkami stycznych ∂Q/∂u i ∂Q/∂v oraz normalną jednostkową; opcjonalnie drugi płat o wspólnej krawędzi ze szwem i obiema jednostronnymi pochodnymi w poprzek niego; postać macierzowa z bieżącymi liczbami.',
     viewTitle: 'Płat $\\mathbf{Q}(u, v)$ — przeciągaj punkty kontrolne; przeciągnij puste miejsce, by obrócić widok',

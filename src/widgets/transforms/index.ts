@@ -28,6 +28,7 @@ import { texCell } from '../../ui/tex';
 import { vectorFields } from '../../ui/vector-fields';
 import { choice as choiceField, choices, int, points3 } from '../schema';
 import { defineWidget } from '../types';
+import { say, spokenPoint } from '../../ui/spoken';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -82,6 +83,11 @@ const kept = (x: number) => Math.min(20, Math.max(-20, roundTo(x, 3)));
 
 export default defineWidget({
   schema,
+  describe(st, lang) {
+    const s = STRINGS[lang];
+    const objects = st.kinds.map((k, i) => say(STRINGS, lang, 'stateObject', { kind: s[`kind.${k}`], i: i + 1, t: spokenPoint(st.t[i]), r: spokenPoint(st.r[i], 1), s: spokenPoint(st.s[i]) })).join('; ');
+    return say(STRINGS, lang, 'state', { n: st.kinds.length, objects, order: st.order, sel: st.sel + 1 });
+  },
   normalize: (st) => consistentObjects(st, MIN_SCALE),
   mount(host, ctx) {
     const { theme, scope, store } = ctx;

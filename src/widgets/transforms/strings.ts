@@ -7,6 +7,8 @@ export const STRINGS = defineStrings({
     summary: 'Translate, rotate and scale boxes, cylinders and spheres into a model, each with its matrix; swap T·R·S for R·T·S and see why the order matters.',
     intro:
       'Create elementary geometric objects, then rotate, translate and scale them until you define a model. Each object is placed by one matrix, $M = T\\,R\\,S$: scale first, then rotate, then translate (matrices act on column vectors, $p\' = M\\,p$, so the rightmost factor acts first). The preset builds the robot hammer from seven primitives. Swap the order to $R\\,T\\,S$ and the translation is rotated too: the model falls apart. But individual parts do not move in a constrained way to each other — to introduce constraints and express kinematics we need to parametrize the model (next: model → world).',
+    state: '{n} objects, each placed by M = {order}: {objects}. Object {sel} selected.',
+    stateObject: '{kind} {i} at T = {t}, rotated R = {r}°, scaled S = {s}',
     description:
       'Elementary objects (boxes, cylinders, spheres) in a 3D view on a floor grid, each with a draggable point at its centre and, for the selected one, a hollow point at a corner that scales it; beside them every object’s 4 by 4 matrix with its numbers, and below the selected object’s matrix as the product of its translation, rotation and scale matrices.',
     viewTitle: 'Model — drag the view to orbit, a centre point to translate, the hollow corner to scale',
@@ -40,8 +42,8 @@ export const STRINGS = defineStrings({
     rowLabel: 'Object {i}, a {kind}: select it',
     factorsTitle: 'The selected object’s matrix, factor by factor ($R = R_x R_y R_z$)',
     factorsLabel: 'The selected object’s matrix as the product of its translation, rotation and scale matrices',
-    center: '{kind} {i}, centre',
-    corner: '{kind} {i}, scale corner',
+    center: 'centre of {kind} {i}',
+    corner: 'scale corner of {kind} {i}',
     full: 'At most {n} objects: remove one first.',
     last: 'The model keeps at least one object.',
     tooSmall: 'A scale of less than {min} in size would flatten the object; using ±{min}.',
@@ -56,6 +58,8 @@ export const STRINGS = defineStrings({
     summary: 'Przesuwaj, obracaj i skaluj prostopadłościany, walce i kule, składając model, każdy z jego macierzą; zamień T·R·S na R·T·S i zobacz, dlaczego kolejność ma znaczenie.',
     intro:
       'Tworzymy elementarne obiekty geometryczne, a następnie obracamy, przesuwamy i skalujemy je, aż powstanie model. Każdy obiekt umieszcza jedna macierz, $M = T\\,R\\,S$: najpierw skalowanie, potem obrót, na końcu przesunięcie (macierze działają na wektory kolumnowe, $p\' = M\\,p$, więc najpierw działa czynnik najbardziej z prawej). Gotowy przykład składa robota z młotkiem z siedmiu brył. Zamień kolejność na $R\\,T\\,S$, a obrócone zostanie także przesunięcie: model się rozpada. Poszczególne części nie poruszają się jednak względem siebie w sposób związany — aby wprowadzić więzy i wyrazić kinematykę, model trzeba sparametryzować (dalej: model → świat).',
+    state: 'Obiekty ({n}), każdy umieszczony przez M = {order}: {objects}. Wybrany obiekt {sel}.',
+    stateObject: '{kind} {i} w T = {t}, obrót R = {r}°, skala S = {s}',
     description:
       'Elementarne obiekty (prostopadłościany, walce, kule) w widoku 3D na siatce podłogi, każdy z przeciąganym punktem w środku, a wybrany także z pustym punktem w narożniku, który go skaluje; obok macierz 4 na 4 każdego obiektu z liczbami, pod spodem macierz wybranego obiektu jako iloczyn jego macierzy przesunięcia, obrotu i skalowania.',
     viewTitle: 'Model — przeciągnij widok, by obrócić kamerę, środek, by przesunąć, pusty narożnik, by skalować',
@@ -89,8 +93,8 @@ export const STRINGS = defineStrings({
     rowLabel: 'Obiekt {i} ({kind}): wybierz go',
     factorsTitle: 'Macierz wybranego obiektu, czynnik po czynniku ($R = R_x R_y R_z$)',
     factorsLabel: 'Macierz wybranego obiektu jako iloczyn jego macierzy przesunięcia, obrotu i skalowania',
-    center: '{kind} {i}, środek',
-    corner: '{kind} {i}, narożnik skalowania',
+    center: 'środek – {kind} {i}',
+    corner: 'narożnik skalowania – {kind} {i}',
     full: 'Najwyżej {n} obiektów: najpierw usuń jeden.',
     last: 'Model ma co najmniej jeden obiekt.',
     tooSmall: 'Skala mniejsza niż {min} spłaszczyłaby obiekt; używam ±{min}.',
