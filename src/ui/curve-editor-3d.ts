@@ -92,7 +92,7 @@ export function presetOf(points: readonly (readonly number[])[], closed: boolean
   return null;
 }
 
-const STRINGS = defineStrings({
+export const STRINGS = defineStrings({
   en: {
     presets: 'Curve:',
     helix: 'Helix',

@@ -139,10 +139,10 @@ export function handleDescription(lang: Lang, label: string, p: readonly number[
 /** A handle label's name, the part before its explanation: "Q(t), point on the curve: …" → "Q(t)". */
 export function handleShortName(label: string): string {
   let depth = 0;
-  for (let i = 1; i < label.length; i++) {
+  for (let i = 0; i < label.length; i++) {
     const c = label[i];
     if (c === '(') {
-      if (depth === 0 && label[i - 1] === ' ') return label.slice(0, i - 1);
+      if (depth === 0 && i > 0 && label[i - 1] === ' ') return label.slice(0, i - 1);
       depth++;
     } else if (c === ')') depth = Math.max(0, depth - 1);
     else if (depth === 0 && (c === ',' || c === ':') && label[i + 1] === ' ') return label.slice(0, i);

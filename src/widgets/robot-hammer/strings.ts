@@ -50,7 +50,7 @@ export const STRINGS = defineStrings({
     intro:
       'Umieszczamy i orientujemy robota z młotkiem (podstawa, dolne ramię, górne ramię, młotek) w przestrzeni świata. Każdą część obiektu można przekształcać niezależnie względem początku układu: „przesuń podstawę o $(5,0,0)$” trzeba wtedy powtórzyć dla dolnego ramienia, górnego ramienia i młotka, a obrót dolnego ramienia zostawia jego potomków w miejscu. Można też przekształcać każdy obiekt względem jego rodzica: przesunięcie podstawy wraz z potomkami o $(5,0,0)$ przesuwa wszystko, a „obróć dolne ramię wraz z potomkami o $-90$ stopni wokół lokalnej osi $y$” działa — macierz świata części to $W = W_{\\rm rodzic}\\,L$.',
     state: 'Robot z młotkiem, każda część przekształcana {rel}: {parts}. Wybrana część: {part}.',
-    statePart: '{part} przesunięta o {t}, obrócona o {a}° wokół osi y i z',
+    statePart: '{part}: przesunięcie {t}, obrót {a}° wokół osi y i z',
     description:
       'Robot z młotkiem w 3D na siatce podłogi, cztery części w kolorach (podstawa szara, dolne ramię niebieskie, górne ramię zielone, młotek czerwony) z przeciąganym punktem w każdym przegubie; blade kontury pokazują, gdzie są części przyłączone do rodziców. Pod spodem macierz lokalna L i macierz świata W każdej części z liczbami.',
     viewTitle: 'Przestrzeń świata — przeciągnij widok, by obrócić kamerę, a przegub, by przesunąć część',
@@ -78,7 +78,7 @@ export const STRINGS = defineStrings({
     matricesLabel: 'Macierz lokalna i macierz świata części „{part}”',
     detachedNone: 'Każda część jest przyłączona do swojego rodzica.',
     detached: 'Nie na swoim miejscu względem rodzica: {parts}.',
-    handle: 'przegub: {part}',
+    handle: 'przegub – {part}',
     ghostLegend: 'blade: gdzie należą części',
     captionOrigin:
       'Każdą część obiektu przekształcamy niezależnie względem początku układu, $W = T\\,W^0 R$: przesuń podstawę o $(5,0,0)$, przesuń dolne ramię o $(5,0,0)$, przesuń górne ramię o $(5,0,0)$, przesuń młotek o $(5,0,0)$, … Obrót dolnego ramienia zostawia jego potomków w miejscu.',
