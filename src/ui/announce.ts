@@ -4,8 +4,8 @@
  * (handles, the StepPlayer) find their widget's region from their own element: `announceFrom(node, text)`.
  *
  * Debounced: the region says only the last text of a burst (a held arrow key, a run of steps), once the burst
- * has been quiet for ANNOUNCE_QUIET_MS (per channel: a handle's move and a verdict it changed are both said,
- * in the order they first came) — one timer per region, re-armed only when it fires early (no timer
+ * has been quiet for ANNOUNCE_QUIET_MS (per channel: a handle's move and the verdict it changed are both said,
+ * the move first) — one timer per region, re-armed only when it fires early (no timer
  * churn per key repeat). A text equal to the one already in the region is written again after clearing it,
  * so a screen reader says it again (the same point reached twice).
  */
@@ -13,6 +13,9 @@ export const ANNOUNCE_QUIET_MS = 350;
 
 /** The attribute on a widget's root that marks it as owning a live region (`announceFrom` looks for it). */
 const ROOT_ATTR = 'data-ib-announcer';
+
+/** Channels said before the others in one announcement. */
+const FIRST = ['move', 'step'];
 
 const regions = new WeakMap<Element, LiveRegion>();
 
@@ -59,7 +62,10 @@ export class LiveRegion {
   /** Write the pending text now. */
   flush(): void {
     if (this.pending.size === 0) return;
-    const text = [...this.pending.values()].join(' ');
+    // What was done (a move, a step) before what it did (a verdict the widget reports).
+    let text = '';
+    for (const first of FIRST) if (this.pending.has(first)) text += (text ? ' ' : '') + this.pending.get(first);
+    for (const [channel, said] of this.pending) if (!FIRST.includes(channel)) text += (text ? ' ' : '') + said;
     this.pending.clear();
     const el = this.element;
     if (el.textContent === text) el.textContent = '';
