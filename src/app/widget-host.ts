@@ -448,8 +448,13 @@ export class WidgetHost implements SyncTarget {
     const fallback = this.entry.strings[this.options.lang].description;
     const describe = this.module?.describe;
     if (!describe || !this.store) return fallback;
-    const store = this.store;
-    return this.guard(fallback, () => describe(store.state as never, this.options.lang) || fallback);
+    // A description that cannot be made (a degenerate state the figure itself survives) is no reason to stop
+    // the widget: the static description stands in.
+    try {
+      return describe(this.store.state as never, this.options.lang) || fallback;
+    } catch {
+      return fallback;
+    }
   }
 
   /** Follow the state in the figure's description once it is still (one timer; after a drag's end). */

@@ -116,6 +116,7 @@ export function texToText(tex: string): string {
       .replace(/\\(?:mathbf|mathrm|mathit|boldsymbol|text|textbf|operatorname|mathcal|bm)\{([^{}]*)\}/g, '$1');
   }
   return s
+    .replace(/(^|[\s(=,{])-(?=[\w\\])/g, '$1\u2212')
     .replace(/\\\\(\[[^\]]*\])?|&/g, ' ')
     .replace(/\^\{?\\circ\}?/g, '°')
     .replace(/\^\{?([0-9T])\}?/g, (_, x: string) => SUPER[x] ?? x)

@@ -105,7 +105,7 @@ test.describe('announcements and figure descriptions', () => {
     const frame = await openWidget(page, 'arm', { lang: 'pl' });
     await recordLive(page);
     await frame.getByRole('button', { name: 'Następny krok (N)' }).click();
-    await expect(frame.locator('.ib-live')).toHaveText('Krok 2 z 7: Przesuwamy o -a, przenosząc a do początku układu.');
+    await expect(frame.locator('.ib-live')).toHaveText('Krok 2 z 7: Przesuwamy o −a, przenosząc a do początku układu.');
     // Only the step's own region speaks: the caption is not a second live region.
     expect(await frame.locator('.ib-steps-caption').getAttribute('aria-live')).toBeNull();
     await expect.poll(() => figureDescription(page)).toContain('w kroku budowy 2 z 7');
@@ -114,7 +114,7 @@ test.describe('announcements and figure descriptions', () => {
     await pressHeld(page, 'ArrowUp', 2);
     const st = await widgetState<{ S: number[] }>(page, 'arm');
     await expect(frame.locator('.ib-live')).toHaveText(`S w punkcie ${pt(st.S)}`);
-    expect(await said(page)).toEqual(['Krok 2 z 7: Przesuwamy o -a, przenosząc a do początku układu.', `S w punkcie ${pt(st.S)}`]);
+    expect(await said(page)).toEqual(['Krok 2 z 7: Przesuwamy o −a, przenosząc a do początku układu.', `S w punkcie ${pt(st.S)}`]);
     // The handle's own description is Polish too.
     await expect(page.locator('[data-handle="S"] .ib-visually-hidden')).toContainText('Strzałki go przesuwają');
     expect(problems).toEqual([]);

@@ -28,6 +28,8 @@ interface Region {
 interface Still {
   widget: string;
   alt: string;
+  /** The figure's description of its current state (the module's `describe`, the main view's aria-describedby). */
+  current: string;
   /** Its pixel size ("1356×716"). */
   size: string;
   /** The image's pixels over its CSS box size (print resolution). */
@@ -89,21 +91,24 @@ function readStills(page: Page): Promise<Still[]> {
         }
         regions.push({ inside, ink: ink / (data.length / STRIDE), background: (br + bgG + bb) / 3 });
       }
-      out.push({ widget: frame.dataset.widget!, alt: img.alt, size: `${img.naturalWidth}×${img.naturalHeight}`, scaleX: sx, scaleY: sy, regions });
+      const current = frame.querySelector('.ib-figure-description')?.textContent ?? '';
+      out.push({ widget: frame.dataset.widget!, alt: img.alt, current, size: `${img.naturalWidth}×${img.naturalHeight}`, scaleX: sx, scaleY: sy, regions });
     }
     return out;
   });
 }
 
 /**
- * Exactly one picture per registered widget, with its description as alt, at 2×, covering every view of the
+ * Exactly one picture per registered widget, with its description and that of its current state as alt, at 2×, covering every view of the
  * widget with a drawn figure in each; some widgets (ribbon: main and rider view) have several views.
  */
 function expectStills(stills: Still[]): void {
   expect(stills.map((s) => s.widget).sort()).toEqual(WIDGETS.map((w) => w.id).sort());
   for (const w of WIDGETS) {
     const s = stills.find((x) => x.widget === w.id)!;
-    expect(s.alt, w.id).toBe(w.strings.en.description);
+    // What the picture is, then what it shows now (issue 28: the figure's description serves the alt text).
+    expect(s.current.length, w.id).toBeGreaterThan(20);
+    expect(s.alt, w.id).toBe(`${w.strings.en.description} ${s.current}`);
     expect(s.scaleX, w.id).toBeCloseTo(2, 1);
     expect(s.scaleY, w.id).toBeCloseTo(2, 1);
     expect(s.regions.length, w.id).toBeGreaterThan(0);
@@ -249,7 +254,9 @@ test('?print without WebGL2: no picture and no error, every widget prints its de
   await expect(page.locator('img.ib-print-still')).toHaveCount(0);
   for (const w of WIDGETS) {
     const frame = page.locator(`[data-widget="${w.id}"]`);
-    await expect(frame.locator('.ib-print-missing'), w.id).toHaveText(w.strings.en.description);
+    const current = (await frame.locator('.ib-figure-description').textContent()) ?? '';
+    expect(current.length, w.id).toBeGreaterThan(20);
+    await expect(frame.locator('.ib-print-missing'), w.id).toHaveText(`${w.strings.en.description} ${current}`);
     await expect(frame.locator('.ib-area-caption').first(), w.id).toBeVisible();
   }
   const pdf = await page.pdf({ preferCSSPageSize: true });
