@@ -59,8 +59,8 @@ const STRINGS = defineStrings({
   },
 });
 
-export const TIMELINE_SPEEDS = ['0.25', '0.5', '1', '2', '4'] as const;
-export type TimelineSpeed = (typeof TIMELINE_SPEEDS)[number];
+export { TIMELINE_SPEEDS, type TimelineSpeed } from './timeline-speeds';
+import { TIMELINE_SPEEDS, type TimelineSpeed } from './timeline-speeds';
 
 export interface TimelineState {
   /** The current frame, 0 … frames − 1. */

@@ -9,35 +9,10 @@ import { fill } from '../../ui/i18n';
 import { Label } from '../../ui/labels';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { Plot } from '../../ui/plot';
-import { bool, int, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { COUNT, DEGREE, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
-
-const COUNT = 11;
-const DEGREE = COUNT - 1;
-
-/** The 11 shared control points, the selected point (whose influence is shown) and the B-spline's loop. */
-const schema = {
-  points: points2(
-    [
-      [-5, -1.5],
-      [-4, 1.5],
-      [-3, 2.5],
-      [-2, 0],
-      [-1, -2],
-      [0, -0.5],
-      [1, 2],
-      [2, 2.5],
-      [3, 0],
-      [4, -2],
-      [5, -0.5],
-    ],
-    { minCount: COUNT, maxCount: COUNT, min: -50, max: 50 },
-  ),
-  selected: int(5, 0, COUNT - 1),
-  closed: bool(false),
-};
 
 const BEZIER_SAMPLES = 321;
 /** Samples per B-spline segment: every knot u = s is a sample, so segments can be told apart exactly. */

@@ -25,28 +25,10 @@ import { fill } from '../../ui/i18n';
 import { caption, widgetFrame } from '../../ui/layout';
 import { planeView } from '../../ui/figure-view';
 import { Table } from '../../ui/table';
-import { bool, int, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { MAX_POINTS, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
-
-const MIN_POINTS = 4; // one cubic Bezier, one B-spline and one slide-style Catmull-Rom segment need 4
-const MAX_POINTS = 13; // four complete Bezier segments
-
-/**
- * Seven points, so the Bezier reading P0…P3, P3…P6 is complete (two segments, joint at P3); a wave whose
- * turns make the differences visible: the natural spline swings out of the hull, Bezier has a corner at P3,
- * the B-spline stays inside and cuts the corners.
- */
-const DEFAULT_POINTS = [
-  [-6.5, -2.1],
-  [-5, 2.8],
-  [-2.5, 3.1],
-  [-1, -2.5],
-  [1.5, -3.1],
-  [3.5, 2.8],
-  [6, 0.7],
-];
 
 const CURVES = ['natural', 'hermite', 'bezier', 'catmull', 'bspline'] as const;
 type Curve = (typeof CURVES)[number];
@@ -54,18 +36,6 @@ const COLUMNS = ['through', 'joints', 'hull', 'local'] as const;
 const ROW_HEADER = { natural: 'rowNatural', hermite: 'rowHermite', bezier: 'rowBezier', catmull: 'rowCatmull', bspline: 'rowBspline' } as const;
 const COLUMN_HEADER = { through: 'colThrough', joints: 'colJoints', hull: 'colHull', local: 'colLocal' } as const;
 type Column = (typeof COLUMNS)[number];
-
-const schema = {
-  points: points2(DEFAULT_POINTS, { minCount: MIN_POINTS, maxCount: MAX_POINTS, min: -50, max: 50 }),
-  natural: bool(true),
-  hermite: bool(true),
-  bezier: bool(true),
-  catmull: bool(true),
-  bspline: bool(true),
-  hull: bool(true),
-  /** The point the last column is about (focused or dragged last). */
-  focus: int(3, 0, MAX_POINTS - 1),
-};
 
 /** Each curve from the polygon: the one place the constructions are chosen (table, drawing, local control). */
 const BUILD: Record<Curve, (points: readonly ReadonlyVec[]) => Spline> = {

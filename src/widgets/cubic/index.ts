@@ -13,33 +13,17 @@ import { caption, statusLine, viewTitle, widgetFrame } from '../../ui/layout';
 import { boundParameter, parameterPlot } from '../../ui/bound-controls';
 import { texCell } from '../../ui/tex';
 import { texLinearSystem } from '../../ui/tex-system';
-import { num, text, vec2, type StateOf } from '../schema';
+import type { StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { COEFF_LIMIT, LIMITS, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
 
-const COEFF_LIMIT = 1000;
-const LIMITS = { maxPins: 4, valueLimit: 1000, coefficientLimit: COEFF_LIMIT };
 /** Tangent arrows are drawn at a third of Q'(t) (as Bezier's P1 = P0 + v0/3), so they stay near the curve. */
 const TANGENT_SCALE = 1 / 3;
 const CURVE_SAMPLES = 201;
 const UNKNOWNS = ['a', 'b', 'c', 'd'] as const;
 const POWERS = ['t³', 't²', 't', '1'];
-
-/**
- * Q(t) = a t³ + b t² + c t + d with a, b, c, d vectors (x, y) — Qx is the slide's first example and Qy
- * rises from 0 to 1 — and the pinned constraints as text `kind,t,x,y;…` (core/cubic-pins.ts). The
- * coefficients are always the current curve: with pins, the pinned unknowns are solved (normalize) and
- * the free ones keep their values.
- */
-const schema = {
-  a: vec2(-1, 2, { min: -COEFF_LIMIT, max: COEFF_LIMIT, digits: 4 }),
-  b: vec2(1, -3, { min: -COEFF_LIMIT, max: COEFF_LIMIT, digits: 4 }),
-  c: vec2(-1, 2, { min: -COEFF_LIMIT, max: COEFF_LIMIT, digits: 4 }),
-  d: vec2(1, 0, { min: -COEFF_LIMIT, max: COEFF_LIMIT, digits: 4 }),
-  pins: text('p,0,1,0;p,1,0,1', 200),
-  t: num(0.4, { min: 0, max: 1, digits: 3 }),
-};
 
 type CubicState = StateOf<typeof schema>;
 const coefficientsOf = (st: Pick<CubicState, 'a' | 'b' | 'c' | 'd'>) => [st.a, st.b, st.c, st.d];

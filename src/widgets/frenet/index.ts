@@ -3,26 +3,16 @@ import { Disc } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
 import { boundCheckbox, boundParameter } from '../../ui/bound-controls';
 import { button, setRichText } from '../../ui/controls';
-import { CURVE_PRESETS } from '../../ui/curve-editor-3d';
+import { } from '../../ui/curve-editor-3d';
 import { FrameArrows, curvatureSeries, curveStage, framingPlot, keepMovingCurve } from '../../ui/curve-widget-3d';
 import { alignedFormula } from '../../ui/formula';
 import { GestureThrottle } from '../../ui/gesture-throttle';
 import { Label } from '../../ui/labels';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { texCell } from '../../ui/tex';
-import { bool, num, points3 } from '../schema';
 import { defineWidget } from '../types';
+import { schema } from './schema';
 import { STRINGS } from './strings';
-
-const DEFAULT = CURVE_PRESETS.helix;
-
-/** The frenet widget's state: the B-spline's control points (open or closed), t ∈ [0, 1], the circle toggle. */
-const schema = {
-  points: points3(DEFAULT.points, { minCount: 4, maxCount: 16, min: -20, max: 20, digits: 2 }),
-  closed: bool(DEFAULT.closed),
-  t: num(0.3, { min: 0, max: 1 }),
-  circle: bool(true),
-};
 
 const CURVE_SAMPLES = 257;
 const PLOT_N = 129;

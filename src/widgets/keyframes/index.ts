@@ -4,11 +4,9 @@ import {
   applyToPointInto,
   armPathInto,
   armPoseAtInto,
-  formatTrack,
   frameCount,
   identity,
   keyFrames,
-  parseTrack,
   sampleTrackInto,
   trackEdit,
   trackPolylineInto,
@@ -25,9 +23,10 @@ import { fill } from '../../ui/i18n';
 import { planeView } from '../../ui/figure-view';
 import { boundCheckbox } from '../../ui/bound-controls';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
-import { TIMELINE_SPEEDS, Timeline, timelineOnStore } from '../../ui/timeline';
-import { bool, choice, coded, int, num, type StateOf } from '../schema';
+import { Timeline, timelineOnStore } from '../../ui/timeline';
+import type { StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { CHANNELS, MAX_FPS, MAX_KEYS, MAX_SECONDS, schema, type ChannelId } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -38,66 +37,12 @@ import './style.css';
  * the hand's motion path is one dot per frame. The timeline and the graph editor are shared parts.
  */
 const D = ARM_DEFAULTS;
-const MAX_SECONDS = 120;
-const MAX_FPS = 60;
-const MAX_FRAMES = MAX_SECONDS * MAX_FPS;
-const MAX_KEYS = 40;
 const POLY_POINTS = 480;
 const ONION_OFFSETS = [-20, -10, 10, 20];
 /** The hand: the far end of the forearm A, in A's model coordinates (where the hammer's head sits). */
 const HAND = [D.forearm.xmax - 0.15, (D.forearm.ymin + D.forearm.ymax) / 2];
 /** The arm with the hammer's head on its forearm. */
 const SHAPES = { ...D, onForearm: [{ xmin: D.forearm.xmax - 0.45, xmax: D.forearm.xmax + 0.05, ymin: 0.05, ymax: 1.95, radius: 0.12 }] };
-
-type ChannelId = 'sx' | 'sy' | 'alpha' | 'beta';
-const CHANNELS: readonly ChannelId[] = ['sx', 'sy', 'alpha', 'beta'];
-
-/** The slide's six keys over 1800 frames: rest, raise, strike, raise, strike, rest — the arm as a hammer. */
-const KEY_FRAMES = [0, 360, 720, 1080, 1440, 1799];
-const MODES: readonly Interpolation[] = ['linear', 'catmull-rom', 'bezier', 'hermite', 'tcb', 'catmull-rom'];
-const POSES: Readonly<Record<ChannelId, readonly number[]>> = {
-  sx: [-3.5, -3.8, -3.1, -3.8, -3.1, -3.5],
-  sy: [0.2, 0.4, 0, 0.4, 0, 0.2],
-  alpha: [40, 110, 5, 115, 0, 40],
-  beta: [0, -45, 30, -50, 35, 0],
-};
-
-function defaultTrack(id: ChannelId): Track<number> {
-  const keys = KEY_FRAMES.map((frame, i): Keyframe<number> => {
-    const k: Keyframe<number> = { frame, value: POSES[id][i], interpolation: MODES[i] };
-    return MODES[i] === 'tcb' ? { ...k, tension: 0.5, continuity: 0, bias: 0 } : k;
-  });
-  return id === 'alpha' || id === 'beta' ? { keys, period: 360 } : { keys };
-}
-
-function trackField(id: ChannelId) {
-  const angle = id === 'alpha' || id === 'beta';
-  const limits = angle ? { period: 360, maxKeys: MAX_KEYS, maxFrame: MAX_FRAMES - 1, min: -180, max: 180 } : { maxKeys: MAX_KEYS, maxFrame: MAX_FRAMES - 1, min: -20, max: 20 };
-  return coded<Track<number>>(defaultTrack(id), {
-    parse: (raw) => {
-      const r = parseTrack(raw, limits);
-      return 'track' in r ? { value: r.track } : { problem: r.problem };
-    },
-    format: (t) => formatTrack(t),
-    fallback: 'the default animation',
-  });
-}
-
-const schema = {
-  sx: trackField('sx'),
-  sy: trackField('sy'),
-  alpha: trackField('alpha'),
-  beta: trackField('beta'),
-  frame: int(437, 0, MAX_FRAMES - 1),
-  seconds: num(60, { min: 1, max: MAX_SECONDS, digits: 1 }),
-  fps: int(30, 1, MAX_FPS),
-  loop: bool(true),
-  speed: choice(TIMELINE_SPEEDS, '1'),
-  onion: bool(false),
-  /** The selected key: its channel and index. */
-  ch: choice(CHANNELS, 'alpha'),
-  key: int(1, 0, MAX_KEYS - 1),
-};
 
 type KeyframesState = StateOf<typeof schema>;
 

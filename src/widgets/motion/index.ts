@@ -11,55 +11,25 @@ import { planeView } from '../../ui/figure-view';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { boundCheckbox, boundChoice, boundParameter, boundPointList, parameterPlot } from '../../ui/bound-controls';
 import { texCell } from '../../ui/tex';
-import { bool, choice as choiceField, num, points2 } from '../schema';
 import { defineWidget } from '../types';
+import { FPS, MAX_POINTS, PROFILES, SECONDS, TIMINGS, schema, type TimingId } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
 
-/** The animation: 4 s at 30 frames per second. */
-const SECONDS = 4;
-const FPS = 30;
 const FRAMES = SECONDS * FPS;
 /** A dot every 4 frames (7.5 per second): 31 dots from frame 0 to frame 120. */
 const DOT_EVERY = 4;
 const DOTS = FRAMES / DOT_EVERY + 1;
-const MAX_POINTS = 12;
 /** Curve samples per segment (the most segments: Catmull-Rom through 12 points has 11). */
 const PER_SEGMENT = 48;
 const MAX_SAMPLES = PER_SEGMENT * (MAX_POINTS - 1) + 1;
-const TIMINGS = ['t', 'arc', 'ease'] as const;
-type TimingId = (typeof TIMINGS)[number];
 const KIND: Record<TimingId, TimingKind> = { t: 'parameter', arc: 'arc-length', ease: 'eased' };
-const PROFILES = ['smoothstep', 'cubic', 'sine'] as const satisfies readonly EasingName[];
 /** The profiles as the core writes them (src/core/easing.ts). */
 const EASE_TEX: Record<EasingName, string> = {
   linear: '\\tau',
   smoothstep: '3\\tau^2 - 2\\tau^3',
   cubic: '\\begin{cases} 4\\tau^3 & \\tau < \\frac12 \\\\ 1 - 4(1 - \\tau)^3 & \\tau \\ge \\frac12 \\end{cases}',
   sine: '\\tfrac12 (1 - \\cos \\pi\\tau)',
-};
-
-/**
- * An object moving along a path Q(t) through (Catmull-Rom) or controlled by (Bezier) the points; the
- * timing that maps the animation's time to the curve parameter, the ease profile, the time in seconds.
- */
-const schema = {
-  points: points2(
-    [
-      [-5.4, -2.4],
-      [-3.9, 1.5],
-      [-2.9, 2.2],
-      [-2, 1.6],
-      [1.2, -1.9],
-      [5.2, 0.6],
-    ],
-    { minCount: 2, maxCount: MAX_POINTS, min: -50, max: 50 },
-  ),
-  curve: choiceField(['catmull-rom', 'bezier'], 'catmull-rom'),
-  timing: choiceField(TIMINGS, 't'),
-  ease: choiceField(PROFILES, 'smoothstep'),
-  time: num(1.7, { min: 0, max: SECONDS }),
-  loop: bool(true),
 };
 
 export default defineWidget({

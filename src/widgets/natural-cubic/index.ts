@@ -28,29 +28,11 @@ import { Label } from '../../ui/labels';
 import { caption, viewHost, widgetLayout } from '../../ui/layout';
 import { texCell, texCellMatrix } from '../../ui/tex';
 import { unrecorded } from '../../ui/history';
-import { num, points2, type StateOf } from '../schema';
+import type { StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { DEFAULT_TS, MAX_SPLINE, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
-
-/** The four points the cubic passes through, Q(t1) … Q(t4): an S the cubic can just make. */
-const DEFAULT_POINTS = [
-  [-5, -1.5],
-  [-1.8, 2],
-  [1.8, -2],
-  [5, 1.5],
-];
-const DEFAULT_TS = [0, 1 / 3, 2 / 3, 1];
-/** The spline's points: a wave whose interior bends are all different, so every joint has its own Q''. */
-const SPLINE_POINTS = [
-  [-4.5, -1.5],
-  [-2.5, 1.8],
-  [0, -0.6],
-  [2, 2.2],
-  [4.5, -1],
-];
-const MIN_SPLINE = 3; // one joint: the smallest spline with something to show at a joint
-const MAX_SPLINE = 10;
 
 /**
  * The t handles snap to this and keep at least this far apart: every tᵢ is then exact in the URL (4
@@ -63,15 +45,6 @@ const T_STEP = 0.001;
  * the coefficients completely: the curve on screen would be an accident of rounding.
  */
 const ILL_CONDITIONED = 1e4;
-
-const schema = {
-  points: points2(DEFAULT_POINTS, { minCount: 4, maxCount: 4, min: -50, max: 50 }),
-  t1: num(DEFAULT_TS[0], { min: 0, max: 1, digits: 4 }),
-  t2: num(DEFAULT_TS[1], { min: 0, max: 1, digits: 4 }),
-  t3: num(DEFAULT_TS[2], { min: 0, max: 1, digits: 4 }),
-  t4: num(DEFAULT_TS[3], { min: 0, max: 1, digits: 4 }),
-  spline: points2(SPLINE_POINTS, { minCount: MIN_SPLINE, maxCount: MAX_SPLINE, min: -50, max: 50 }),
-};
 
 type NaturalState = StateOf<typeof schema>;
 const T_KEYS = ['t1', 't2', 't3', 't4'] as const;

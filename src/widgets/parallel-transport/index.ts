@@ -5,7 +5,7 @@ import { Arrow, ArrowSet } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
 import { boundInteger, boundSlider, fieldAccess } from '../../ui/bound-controls';
 import { button, setRichText } from '../../ui/controls';
-import { CURVE_PRESETS } from '../../ui/curve-editor-3d';
+import { } from '../../ui/curve-editor-3d';
 import { curveStage, keepMovingCurve } from '../../ui/curve-widget-3d';
 import { Formula } from '../../ui/formula';
 import { GestureThrottle } from '../../ui/gesture-throttle';
@@ -15,26 +15,10 @@ import { caption, widgetFrame } from '../../ui/layout';
 import { CodeListing } from '../../ui/code-listing';
 import { StepPlayer } from '../../ui/step-player';
 import { texCell } from '../../ui/tex';
-import { bool, int, num, points3 } from '../schema';
 import { defineWidget } from '../types';
+import { MAX_N, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
-
-const DEFAULT = CURVE_PRESETS.helix;
-const MAX_N = 40;
-
-/**
- * The parallel-transport widget's state: the curve (B-spline control points, open or closed), N (steps;
- * N + 1 samples evenly spaced in the curve parameter), φ₀ (V⃗₀'s angle about T̂₀ from the Frenet normal,
- * degrees) and the step of the replay (0 = input, then three per i, then the output).
- */
-const schema = {
-  points: points3(DEFAULT.points, { minCount: 4, maxCount: 16, min: -20, max: 20, digits: 2 }),
-  closed: bool(DEFAULT.closed),
-  n: int(12, 2, MAX_N),
-  phi: num(0, { min: -180, max: 180, digits: 1 }),
-  step: int(0, 0, 3 * MAX_N + 1),
-};
 
 const CURVE_SAMPLES = 129;
 const T_LEN = 0.9;

@@ -17,17 +17,12 @@ import type { ParameterOptions } from '../../ui/parameter';
 import { renderTex, texCell } from '../../ui/tex';
 import { textField, type TextField } from '../../ui/text-field';
 import { unrecorded } from '../../ui/history';
-import { num, text, vec2, type StateOf } from '../schema';
+import type { StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { BOUND_LENGTH, FORMULA_LENGTH, MAX_END, MAX_SPAN, TAU, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
 
-const TAU = 2 * Math.PI;
-const FORMULA_LENGTH = 120;
-const BOUND_LENGTH = 40;
-/** The typed interval: at most this long, its ends within ±RANGE (a sample every SPAN/800 at worst). */
-const MAX_SPAN = 100;
-const MAX_END = 1000;
 /** Typed values beyond this are treated as "too large" gaps (they would leave any view). */
 const DRAWABLE = 1e6;
 const CUSTOM_SAMPLES = 801;
@@ -41,20 +36,6 @@ const SHADE_X = 2;
 const SHADE_Y = 2.6;
 /** |y| below this at the point: the explicit form is at its vertical tangent (dy/dx shown as ∞). */
 const VERTICAL = 1e-3;
-
-/**
- * t on the circle (radians, 0 … 2π); the implicit form's probe point; the typed curve as text (x(t), y(t),
- * the interval's ends, all in the small language of src/core/expression.ts) and the parameter `u` along it.
- */
-const schema = {
-  t: num(1, { min: 0, max: TAU, digits: 3 }),
-  probe: vec2(0.55, 0.4, { min: -3, max: 3 }),
-  x: text('cos(t)', FORMULA_LENGTH),
-  y: text('sin(t)', FORMULA_LENGTH),
-  from: text('0', BOUND_LENGTH),
-  to: text('2pi', BOUND_LENGTH),
-  u: num(2.2, { min: -MAX_END, max: MAX_END, digits: 3 }),
-};
 
 type ParametricState = StateOf<typeof schema>;
 type TextKey = PlaneCurveField;

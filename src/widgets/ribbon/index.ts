@@ -7,7 +7,6 @@ import {
   finiteExtent,
   firstNormalInto,
   formatNumber,
-  formatRollKeys,
   frenetFramesInto,
   holonomyAngle,
   nearestFramed,
@@ -16,7 +15,6 @@ import {
   niceRange,
   normalAnglesInto,
   parallelTransportFramesInto,
-  parseRollKeys,
   ribbonInto,
   ridingCameraInto,
   rollKeysProblem,
@@ -34,53 +32,18 @@ import { View } from '../../render/view';
 import { ColorLegend } from '../../ui/color-legend';
 import { boundCheckbox, boundChoice, boundInteger, boundParameter } from '../../ui/bound-controls';
 import { appendRichText, button, setHidden } from '../../ui/controls';
-import { CURVE_PRESETS } from '../../ui/curve-editor-3d';
+import { } from '../../ui/curve-editor-3d';
 import { FrameArrows, curvatureSeries, curveStage, framingPlot, keepMovingCurve } from '../../ui/curve-widget-3d';
 import { AT_GESTURE_END, GestureThrottle } from '../../ui/gesture-throttle';
 import { afterGesture, inGesture } from '../../ui/interaction';
 import { fill, pick } from '../../ui/i18n';
 import { caption, statusLine, viewHost, viewTitle, widgetFrame } from '../../ui/layout';
 import { LazyPart } from '../../ui/lazy-part';
-import { bool, choice as choiceField, coded, int, num, points3, type StateOf } from '../schema';
+import type { StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { MAX_ROLL_KEYS, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
-
-const DEFAULT = CURVE_PRESETS.trefoil;
-
-/** Roll keys [s/L, φ in degrees]: s/L in [0, 1) (on a loop s = L is s = 0 again), whole percent, φ in ±180°. */
-type RollKeys = number[][];
-const MAX_ROLL_KEYS = 8;
-/** A bank that rises and falls twice round the loop: visible from the default view, the camera rolls. */
-const DEFAULT_ROLL: RollKeys = [[0.1, 0], [0.3, 60], [0.55, -45], [0.8, 30]];
-
-/** The roll keys in the URL: `s,φ;s,φ;…` (s/L, degrees), checked as the core's banking does (sorted, no two at one s). */
-const rollField = coded<RollKeys>(DEFAULT_ROLL, {
-  parse(raw) {
-    const keys = parseRollKeys(raw);
-    const problem = rollKeysProblem(keys, MAX_ROLL_KEYS);
-    return problem ? { problem } : { value: keys };
-  },
-  format: formatRollKeys,
-  fallback: 'the default roll keys',
-});
-
-/**
- * The ribbon widget's state: the B-spline's control points (and whether it is closed), the frame that
- * sweeps the ribbon, ribbon or tube, whether a closed loop's holonomy is spread out, the number of clones,
- * and where along the curve (fraction of arc length) the riding camera is.
- */
-const schema = {
-  points: points3(DEFAULT.points, { minCount: 4, maxCount: 16, min: -20, max: 20, digits: 2 }),
-  closed: bool(DEFAULT.closed),
-  frame: choiceField(['frenet', 'transport', 'rmf', 'three'], 'transport'),
-  shape: choiceField(['ribbon', 'tube'], 'ribbon'),
-  seam: bool(true),
-  clones: int(14, 0, 48),
-  s: num(0.1, { min: 0, max: 1 }),
-  bank: bool(false),
-  roll: rollField,
-};
 
 type RibbonState = StateOf<typeof schema>;
 type FrameId = 'frenet' | 'transport' | 'rmf' | 'three';

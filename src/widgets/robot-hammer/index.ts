@@ -22,8 +22,9 @@ import { statusLine, viewTitle, widgetFrame } from '../../ui/layout';
 import { affineCells, setAffine, texAffine } from '../../ui/live-formula';
 import { Slider } from '../../ui/slider';
 import { vectorFields } from '../../ui/vector-fields';
-import { choice as choiceField, vec2, vec3, type StateOf } from '../schema';
+import type { StateOf } from '../schema';
 import { defineWidget } from '../types';
+import { T_RANGE, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -36,23 +37,6 @@ import './style.css';
  */
 type Part = RobotHammerPart;
 const PARTS = ROBOT_HAMMER_PARTS;
-const T_RANGE = { min: -10, max: 10, digits: 2 };
-const A_RANGE = { min: -180, max: 180, digits: 1 };
-
-/** The lecture's opening move: "translate base by (5, 0, 0)", relative to the origin — only the base moves. */
-const schema = {
-  rel: choiceField(['origin', 'parent'], 'origin'),
-  part: choiceField(PARTS, 'lowerArm'),
-  baseT: vec3(5, 0, 0, T_RANGE),
-  lowerArmT: vec3(0, 0, 0, T_RANGE),
-  upperArmT: vec3(0, 0, 0, T_RANGE),
-  hammerT: vec3(0, 0, 0, T_RANGE),
-  /** Joint angles in degrees: [about local y, about local z]. */
-  baseA: vec2(0, 0, A_RANGE),
-  lowerArmA: vec2(0, 0, A_RANGE),
-  upperArmA: vec2(0, 0, A_RANGE),
-  hammerA: vec2(0, 0, A_RANGE),
-};
 
 type HammerState = StateOf<typeof schema>;
 const tKey = (p: Part) => `${p}T` as const;

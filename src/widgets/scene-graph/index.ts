@@ -8,14 +8,12 @@ import {
   robotHammer,
   setNodePose,
   translationInto,
-  traversal,
   traversalStep,
   worldTransformsInto,
   type ComposeOrder,
   type Matrix,
   type RobotHammerPart,
   type SceneNode,
-  type TraversalEvent,
 } from '../../core';
 import { toThreeMatrix4 } from '../../render/matrix';
 import { PartMeshes } from '../../render/parts';
@@ -28,8 +26,8 @@ import { Label } from '../../ui/labels';
 import { viewTitle, widgetFrame } from '../../ui/layout';
 import { StepPlayer } from '../../ui/step-player';
 import { FormulaSlot, affineCells, setAffine, texAffine } from '../../ui/live-formula';
-import { bool, int, num } from '../schema';
 import { defineWidget } from '../types';
+import { EVENTS, STEP_COUNT, schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -62,16 +60,6 @@ const FIXED_CODE = SLIDE_CODE.map((line, i) =>
 );
 const CHANGED = new Set([9, 11]);
 const LINE = { enter: 0, draw: 3, call: 11, exit: 13 } as const;
-
-/** Start, then the 12 events of the robot hammer's traversal (4 pushes, 4 draws, 4 pops). */
-const EVENTS: readonly TraversalEvent[] = traversal(robotHammer());
-const STEP_COUNT = EVENTS.length + 1;
-
-const schema = {
-  step: int(8, 0, STEP_COUNT - 1),
-  slide: bool(false),
-  baseX: num(1.5, { min: -4, max: 6, digits: 2 }),
-};
 
 export default defineWidget({
   schema,

@@ -26,8 +26,8 @@ import { viewTitle, widgetFrame } from '../../ui/layout';
 import { FormulaSlot, affineCells, setAffine, texAffine } from '../../ui/live-formula';
 import { texCell } from '../../ui/tex';
 import { vectorFields } from '../../ui/vector-fields';
-import { choice as choiceField, choices, int, points3 } from '../schema';
 import { defineWidget } from '../types';
+import { KINDS, MAX_OBJECTS, MIN_SCALE, START, schema, type Kind } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -37,40 +37,6 @@ import './style.css';
  * State: the objects' kinds and, in parallel lists, their translations, rotations (degrees, Euler x, y, z
  * with R = Rx·Ry·Rz) and scales; the order; the selected object.
  */
-type Kind = 'box' | 'cylinder' | 'sphere';
-const KINDS: readonly Kind[] = ['box', 'cylinder', 'sphere'];
-const MAX_OBJECTS = 8;
-const MIN_SCALE = 0.05;
-const LIST = { minCount: 1, maxCount: MAX_OBJECTS };
-
-/** A box, a cylinder and a sphere, already translated, rotated and scaled: the slide's first step. */
-const START = {
-  kinds: ['box', 'cylinder', 'sphere'] as Kind[],
-  t: [
-    [-2.6, 0.9, 0],
-    [0, 1, 0],
-    [2.6, 0.8, 0],
-  ],
-  r: [
-    [0, 0, 30],
-    [0, 0, -20],
-    [0, 0, 0],
-  ],
-  s: [
-    [1.8, 0.6, 1],
-    [0.7, 2, 0.7],
-    [1.4, 1.4, 1.4],
-  ],
-};
-
-const schema = {
-  kinds: choices(KINDS, START.kinds, LIST),
-  t: points3(START.t, { ...LIST, min: -20, max: 20, digits: 3 }),
-  r: points3(START.r, { ...LIST, min: -360, max: 360, digits: 2 }),
-  s: points3(START.s, { ...LIST, min: -20, max: 20, digits: 3 }),
-  order: choiceField(['TRS', 'RTS'], 'TRS'),
-  sel: int(0, 0, MAX_OBJECTS - 1),
-};
 
 const AXES = ['x', 'y', 'z'] as const;
 
