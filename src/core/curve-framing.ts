@@ -159,3 +159,49 @@ export function niceEnd(x: number): number {
   const step = niceStep(Math.max(x, 1e-3) / 10);
   return Math.ceil(x / step - 1e-9) * step;
 }
+
+/**
+ * Where the Frenet frame flips: the parameters u at which Q′ × Q″ (the binormal's direction) passes through
+ * zero and reverses — an inflection of a plane curve, where κ = 0 and N̂, B̂ turn over. Found from sign
+ * changes of C(uₖ)·C(uₖ₋₁) over `samples` + 1 evenly spaced u of [0, segmentCount], each refined by bisection to
+ * ~1e-10 in u. Samples where C vanishes (a straight piece) are skipped, so a straight run between two
+ * opposite bends counts as one flip, placed in it. Allocates a few small arrays.
+ */
+export function binormalFlips(spline: { readonly segmentCount: number; derivative(u: number, order: 1 | 2 | 3, out?: number[]): number[] }, samples = 512): number[] {
+  if (!Number.isInteger(samples) || samples < 2) throw new RangeError(`samples must be an integer ≥ 2, got ${samples}`);
+  const d1 = [0, 0, 0], d2 = [0, 0, 0];
+  const c = (u: number, out: number[]) => {
+    spline.derivative(u, 1, d1);
+    spline.derivative(u, 2, d2);
+    out[0] = d1[1] * d2[2] - d1[2] * d2[1];
+    out[1] = d1[2] * d2[0] - d1[0] * d2[2];
+    out[2] = d1[0] * d2[1] - d1[1] * d2[0];
+    return out;
+  };
+  const small = (v: number[]) => Math.hypot(v[0], v[1], v[2]) <= 1e-12 * Math.max(1, Math.hypot(d1[0], d1[1], d1[2]) * Math.hypot(d2[0], d2[1], d2[2]));
+  const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const n = spline.segmentCount;
+  const out: number[] = [];
+  const ref = [0, 0, 0], cur = [0, 0, 0], mid = [0, 0, 0];
+  let refU = NaN;
+  for (let k = 0; k <= samples; k++) {
+    const u = (n * k) / samples;
+    c(u, cur);
+    if (small(cur)) continue;
+    if (!Number.isNaN(refU) && dot(cur, ref) < 0) {
+      let lo = refU, hi = u;
+      for (let i = 0; i < 60 && hi - lo > 1e-10; i++) {
+        const m = (lo + hi) / 2;
+        c(m, mid);
+        if (small(mid) || dot(mid, ref) >= 0) lo = m;
+        else hi = m;
+      }
+      out.push((lo + hi) / 2);
+    }
+    ref[0] = cur[0];
+    ref[1] = cur[1];
+    ref[2] = cur[2];
+    refU = u;
+  }
+  return out;
+}

@@ -162,7 +162,7 @@ export * as bezierJoint from './joint';
 export * as trackEdit from './key-edit';
 export { armPathInto, armPoseAtInto } from './arm-track';
 export type { ArmSamples } from './arm-track';
-export { angleAboutAxis, countFlips, finiteExtent, firstNormalInto, nearestFramed, nearestSample, niceEnd, osculatingCircleInto, perpendicularInto, ridingCameraInto, spreadSamplesInto } from './curve-framing';
+export { angleAboutAxis, binormalFlips, countFlips, finiteExtent, firstNormalInto, nearestFramed, nearestSample, niceEnd, osculatingCircleInto, perpendicularInto, ridingCameraInto, spreadSamplesInto } from './curve-framing';
 export type { RidingCamera } from './curve-framing';
 export { formatRollKeys, freePercent, movedRollKey, parseRollKeys, rollKeysProblem } from './roll-keys';
 export { bankByKeysInto, withRollKeyAt } from './bank-by-keys';
@@ -185,10 +185,11 @@ export {
   wrappedRunInto,
 } from './curve-parts';
 export { samePoints, c1SeamNets, gridIsoLinesInto, netPolylinesInto } from './patch-c1';
-export { readPlaneCurve } from './plane-curve';
-export type { PlaneCurve, PlaneCurveField, PlaneCurveLimits, PlaneCurveProblem, PlaneCurveReading, PlaneCurveTexts } from './plane-curve';
+export { ellipseTrace, readPlaneCurve } from './plane-curve';
+export type { EllipseTrace, PlaneCurve, PlaneCurveField, PlaneCurveLimits, PlaneCurveProblem, PlaneCurveReading, PlaneCurveTexts } from './plane-curve';
 export { bezierPointCount, curveFacts, indexRuns, samplesInside } from './curve-facts';
 export type { CurveFacts } from './curve-facts';
 export { flattenInto, lerpNeighboursInto, sampleFlatBezierInto, splitFromLevelsInto, unflatten } from './bezier-flat';
 export { formatPins, parsePins, powerCubicInto, solvePins } from './cubic-pins';
 export type { Pin, PinLimits, PinSolution } from './cubic-pins';
+export { bandScore } from './score';

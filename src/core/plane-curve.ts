@@ -54,3 +54,40 @@ export function readPlaneCurve(texts: PlaneCurveTexts, limits: PlaneCurveLimits)
   if (!px.ok || !py.ok || typeof from !== 'number' || typeof to !== 'number' || problems.to) return { problems };
   return { curve: { fx: px.evaluate, fy: py.evaluate, from, to, texX: expressionToTex(px.ast), texY: expressionToTex(py.ast) } };
 }
+
+/** How a sampled plane curve lies on an axis-aligned ellipse (x/a)² + (y/b)² = 1 centred at the origin. */
+export interface EllipseTrace {
+  /** max over the samples of |(x/a)² + (y/b)² − 1| (Infinity if a sample is not finite). */
+  readonly residual: number;
+  /** The signed number of turns about the centre, from the angle of (x/a, y/b): +1 once anticlockwise, −1 once clockwise. */
+  readonly turns: number;
+}
+
+/**
+ * Samples x(t), y(t) at `samples` ≥ 2 evenly spaced t over [from, to] and measures them against the ellipse
+ * with semi-axes a (along x) and b (along y): "type x(t), y(t) of this ellipse", checked by sampling. The turn
+ * count sums each step's angle change (each below π for a fine enough sampling), so a curve that goes round
+ * twice counts 2 and one that goes back and forth counts 0.
+ */
+export function ellipseTrace(fx: (t: number) => number, fy: (t: number) => number, from: number, to: number, a: number, b: number, samples = 721): EllipseTrace {
+  if (!(a > 0) || !(b > 0)) throw new RangeError(`a and b must be > 0, got ${a}, ${b}`);
+  if (!Number.isInteger(samples) || samples < 2) throw new RangeError(`samples must be an integer ≥ 2, got ${samples}`);
+  let residual = 0;
+  let angle = 0;
+  let prev = NaN;
+  for (let k = 0; k < samples; k++) {
+    const t = from + ((to - from) * k) / (samples - 1);
+    const x = fx(t) / a, y = fy(t) / b;
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return { residual: Infinity, turns: 0 };
+    residual = Math.max(residual, Math.abs(x * x + y * y - 1));
+    const phi = Math.atan2(y, x);
+    if (k > 0) {
+      let d = phi - prev;
+      if (d > Math.PI) d -= 2 * Math.PI;
+      else if (d < -Math.PI) d += 2 * Math.PI;
+      angle += d;
+    }
+    prev = phi;
+  }
+  return { residual, turns: angle / (2 * Math.PI) };
+}
