@@ -165,20 +165,21 @@ export function niceEnd(x: number): number {
  * zero and reverses — an inflection of a plane curve, where κ = 0 and N̂, B̂ turn over. Found from sign
  * changes of C(uₖ)·C(uₖ₋₁) over `samples` + 1 evenly spaced u of [0, segmentCount], each refined by bisection to
  * ~1e-10 in u. Samples where C vanishes (a straight piece) are skipped, so a straight run between two
- * opposite bends counts as one flip, placed in it. Allocates a few small arrays.
+ * opposite bends counts as one flip, placed where the run ends. Allocates a few small arrays.
  */
 export function binormalFlips(spline: { readonly segmentCount: number; derivative(u: number, order: 1 | 2 | 3, out?: number[]): number[] }, samples = 512): number[] {
   if (!Number.isInteger(samples) || samples < 2) throw new RangeError(`samples must be an integer ≥ 2, got ${samples}`);
   const d1 = [0, 0, 0], d2 = [0, 0, 0];
+  let a = d1, b = d2;
   const c = (u: number, out: number[]) => {
-    spline.derivative(u, 1, d1);
-    spline.derivative(u, 2, d2);
-    out[0] = d1[1] * d2[2] - d1[2] * d2[1];
-    out[1] = d1[2] * d2[0] - d1[0] * d2[2];
-    out[2] = d1[0] * d2[1] - d1[1] * d2[0];
+    a = spline.derivative(u, 1, d1);
+    b = spline.derivative(u, 2, d2);
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
     return out;
   };
-  const small = (v: number[]) => Math.hypot(v[0], v[1], v[2]) <= 1e-12 * Math.max(1, Math.hypot(d1[0], d1[1], d1[2]) * Math.hypot(d2[0], d2[1], d2[2]));
+  const small = (v: number[]) => Math.hypot(v[0], v[1], v[2]) <= 1e-12 * Math.max(1, Math.hypot(a[0], a[1], a[2]) * Math.hypot(b[0], b[1], b[2]));
   const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   const n = spline.segmentCount;
   const out: number[] = [];

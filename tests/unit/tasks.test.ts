@@ -1,5 +1,7 @@
 // The author test of the practice tasks (issue 30): every task of every widget, found from the declarations
 // (src/widgets/*/tasks.ts), so that a new task file brings its tests with it.
+import { existsSync, readFileSync } from 'node:fs';
+import { dirname, join, relative, resolve, sep } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { defaults, parsePatch, serializeState, type Field, type Schema } from '../../src/widgets/schema';
@@ -145,3 +147,113 @@ for (const { id, module } of widgets) {
     }
   });
 }
+
+// ---- Properties of particular tasks: a check is invariant to what its prompt says it ignores ---------------------
+
+const byId = (widget: string, task: string) => {
+  const m = widgets.find((w) => w.id === widget)!.module;
+  const t = m.tasks.find((x) => x.id === task)! as TaskDeclaration<State>;
+  return { schema: m.schema, task: t, start: startOf(m.schema, t) };
+};
+const runs = { numRuns: 30, ...(SEED === undefined ? {} : { seed: SEED }) };
+
+describe('task properties', () => {
+  it('scene-graph / slide-order-first-wrong: the upper arm is the first misplaced part whatever x of the base (translations commute)', () => {
+    const { task, start } = byId('scene-graph', 'slide-order-first-wrong');
+    const answer = apply(start, task.answer(start));
+    fc.assert(
+      fc.property(fc.double({ min: -4, max: 6, noNaN: true }), (x) => {
+        const st = { ...answer, baseX: x };
+        expect(task.check(st).solved).toBe(true);
+        expect(task.answer(st)).toEqual(task.answer(answer));
+      }),
+      runs,
+    );
+  });
+  it('motion / constant-speed: timing by arc length solves it whatever the path (distinct points)', () => {
+    const { task, start } = byId('motion', 'constant-speed');
+    const pts = fc.array(fc.tuple(fc.integer({ min: -50, max: 50 }), fc.integer({ min: -30, max: 30 })), { minLength: 2, maxLength: 12 });
+    fc.assert(
+      fc.property(pts, fc.constantFrom('catmull-rom', 'bezier'), (list, curve) => {
+        fc.pre(list.every((p, i) => i === 0 || p[0] !== list[i - 1][0] || p[1] !== list[i - 1][1]));
+        const st = { ...start, points: list.map(([x, y]) => [x / 10, y / 10]), curve, timing: 'arc' };
+        expect(task.check(st).solved).toBe(true);
+      }),
+      runs,
+    );
+  });
+  it('bspline / only-the-last-two: moving P9 by any vector solves it; moving any other single point does not', () => {
+    const { task, start } = byId('bspline', 'only-the-last-two');
+    const P = start.points as number[][];
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 10 }), fc.integer({ min: 1, max: 30 }), fc.integer({ min: -30, max: 30 }), (i, dx, dy) => {
+        const points = P.map((p, k) => (k === i ? [p[0] + dx / 10, p[1] + dy / 10] : [...p]));
+        expect(task.check({ ...start, points }).solved).toBe(i === 9);
+      }),
+      runs,
+    );
+  });
+  it('parametric / type-an-ellipse: any phase of the ellipse over one full turn is solved; the same over half a turn is not', () => {
+    const { task, start } = byId('parametric', 'type-an-ellipse');
+    fc.assert(
+      fc.property(fc.integer({ min: -300, max: 300 }), (c) => {
+        const phase = (c / 100).toString();
+        const st = { ...start, x: `cos(t + ${phase})`, y: `1.5sin(t + ${phase})`, from: '0', to: '2pi' };
+        expect(task.check(st).solved).toBe(true);
+        expect(task.check({ ...st, to: 'pi' })).toMatchObject({ solved: false, mistake: 'not-once' });
+      }),
+      runs,
+    );
+  });
+  it('parallel-transport / v0-along-binormal: φ₀ = 90° puts V⃗₀ on B̂₀ whatever the curve (random control points)', () => {
+    const { task, start } = byId('parallel-transport', 'v0-along-binormal');
+    const pt = fc.tuple(fc.integer({ min: -40, max: 40 }), fc.integer({ min: -40, max: 40 }), fc.integer({ min: -40, max: 40 }));
+    fc.assert(
+      fc.property(fc.array(pt, { minLength: 4, maxLength: 8 }), (list) => {
+        const points = list.map((p) => p.map((x) => x / 10));
+        fc.pre(points.every((p, i) => i === 0 || Math.hypot(p[0] - points[i - 1][0], p[1] - points[i - 1][1], p[2] - points[i - 1][2]) > 0.5));
+        const st = { ...start, points, phi: 90 };
+        expect(task.check(st).solved).toBe(true);
+        expect(task.check({ ...st, phi: -90 }).mistake).toBe('minus-b');
+      }),
+      runs,
+    );
+  });
+});
+
+// ---- A task file loads without its widget's mount code: its imports reach no widget index, no render, no DOM part ----
+describe('task files load without mount code', () => {
+  const src = resolve(__dirname, '../../src');
+  /** The parts of src/ui a task chunk may load: the string tables, the curve presets, the timeline's speeds (all DOM-free). */
+  const ALLOWED_UI = new Set(['ui/i18n.ts', 'ui/curve-presets.ts', 'ui/timeline-speeds.ts']);
+  const resolveSpec = (from: string, spec: string) => {
+    const base = resolve(dirname(from), spec);
+    for (const candidate of [`${base}.ts`, join(base, 'index.ts'), base]) if (existsSync(candidate) && candidate.endsWith('.ts')) return candidate;
+    return null;
+  };
+  function reach(file: string, seen = new Set<string>()): Set<string> {
+    if (seen.has(file)) return seen;
+    seen.add(file);
+    const code = readFileSync(file, 'utf8').replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/.*$/gm, '');
+    for (const m of code.matchAll(/^(?:import|export)\s+(?!type\b)[^'"]*?from\s*['"](\.[^'"]+)['"]|^import\s*['"](\.[^'"]+)['"]/gm)) {
+      const spec = m[1] ?? m[2];
+      if (spec.endsWith('.css')) {
+        seen.add(resolve(dirname(file), spec));
+        continue;
+      }
+      const target = resolveSpec(file, spec);
+      if (target) reach(target, seen);
+    }
+    return seen;
+  }
+  for (const path of Object.keys(modules)) {
+    const file = resolve(__dirname, path);
+    it(`${relative(src, file)} reaches only core, widget schemas and DOM-free tables`, () => {
+      for (const f of reach(file)) {
+        const rel = relative(src, f).split(sep).join('/');
+        const ok = rel.startsWith('core/') || ALLOWED_UI.has(rel) || /^widgets\/([^/]+\/)?(schema|tasks|task-kit)\.ts$/.test(rel);
+        expect(ok, `${relative(src, file)} loads ${rel}`).toBe(true);
+      }
+    });
+  }
+});

@@ -56,7 +56,8 @@ export default defineTasks(schema, (task) => [
       return { keys };
     },
     mistakes: {
-      uneven: {},
+      // A near miss: equal steps of 2 but the last of 2.2 (10 % longer).
+      uneven: { keys: [[-5, 0], [-3, 0], [-1, 0], [1, 0], [3, 0], [5.2, 0]] },
       stopped: { keys: [[-4.6, -2.4], [-3, 1.3], [-3, 1.3], [-0.2, 2.7], [2, 1.3], [4.6, -2.4]] },
     },
   }),
