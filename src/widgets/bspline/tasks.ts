@@ -92,7 +92,7 @@ export default defineTasks(schema, (task) => [
       if (gap(st.points[5], p5) > 1e-6) return verdict(false, 0, 'moved-p5');
       const d = distanceTo(st, p5);
       if (d <= 0.02) return verdict(true, 1);
-      return verdict(false, bandScore(d, 0.02, 1), d <= 0.3 ? 'not-midpoint' : undefined);
+      return verdict(false, bandScore(d, 0.02, 0.5), d <= 0.3 ? 'not-midpoint' : undefined);
     },
     // P4 and P6 moved by the same amount, so that P5 is their midpoint.
     answer(st) {

@@ -75,7 +75,7 @@ export default defineTasks(schema, (task) => [
         },
       },
     },
-    start: { param: 'uniform', ends: 'none', closed: false, focus: 2 },
+    start: { points: [[-7, -2], [-4.5, 1.5], [-1.5, -1.2], [-1, 2.8], [4.5, -1.5], [7, 1]], param: 'uniform', ends: 'none', closed: false, focus: 2 },
     check(st) {
       if (st.points.length < 4) return verdict(false, 0);
       const tangent = catmullRomTangents(st.points, { closed: st.closed, ends: st.ends as CatmullRomEnds })[2];
@@ -83,7 +83,7 @@ export default defineTasks(schema, (task) => [
       const error = gap(tangent, TARGET);
       const uniform = st.param === 'uniform';
       if (error <= 0.1 && uniform) return verdict(true, 1);
-      const score = bandScore(error, 0.1, 5) * (uniform ? 1 : 0.5);
+      const score = bandScore(error, 0.1, 3) * (uniform ? 1 : 0.5);
       if (!uniform) return verdict(false, score, error <= 0.1 ? 'not-uniform' : undefined);
       const mistake = gap(tangent, [1.5, 0]) <= 0.1 ? 'whole-chord' : Math.abs(vec.length(tangent) - 3) <= 0.1 ? 'not-horizontal' : undefined;
       return verdict(false, score, mistake);

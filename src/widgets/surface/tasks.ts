@@ -97,7 +97,7 @@ export default defineTasks(schema, (task) => [
       const error = gap(du, TARGET);
       if (error <= 0.1) return verdict(true, 1);
       const mistake = gap(du, [18, 0, 0]) <= 0.3 ? 'no-three' : Math.abs(du[0] - 6) <= 0.3 ? 'tilted' : undefined;
-      return verdict(false, bandScore(error, 0.1, 12), mistake);
+      return verdict(false, bandScore(error, 0.1, 4), mistake);
     },
     answer: (st) => ({ basis: 'bezier', net: st.net.map((p, i) => (i === 4 ? [st.net[0][0] + 2, st.net[0][1], st.net[0][2]] : [...p])) }),
     mistakes: {
