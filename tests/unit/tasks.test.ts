@@ -1,6 +1,6 @@
 // The author test of the practice tasks (issue 30): every task of every widget, found from the declarations
 // (src/widgets/*/tasks.ts), so that a new task file brings its tests with it.
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { dirname, join, relative, resolve, sep } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
@@ -66,7 +66,13 @@ function stateArbitrary(schema: Schema, base: State): fc.Arbitrary<State> {
 }
 
 describe('practice tasks: every widget declares at least two', () => {
-  it('finds the task files', () => {
+  // The four whose tasks are written on another branch (issue 30's named tasks); empty this list when they are merged.
+  const PENDING = ['arm', 'bezier', 'continuity', 'hermite'];
+  it('finds a task file in every widget folder (the test fixtures aside)', () => {
+    const dir = resolve(__dirname, '../../src/widgets');
+    const folders = readdirSync(dir).filter((name) => !name.startsWith('fixture-') && existsSync(join(dir, name, 'index.ts')));
+    const missing = folders.filter((id) => !widgets.some((w) => w.id === id) && !PENDING.includes(id));
+    expect(missing).toEqual([]);
     expect(widgets.length).toBeGreaterThanOrEqual(16);
   });
   for (const { id, module } of widgets) {
@@ -131,6 +137,17 @@ for (const { id, module } of widgets) {
             expect(task.text.en.hints[key as never]).toBeTruthy();
           });
         }
+
+        it('is solved by its model answer from every declared mistake too (Show solution starts from where the student is)', () => {
+          const start = startOf(schema, task);
+          for (const key of mistakes) {
+            const wrong = apply(start, task.mistakes[key as never] as Partial<State>);
+            const patch = task.answer(clone(wrong));
+            const fixed = apply(wrong, patch);
+            expectWithinSchema(schema, fixed, patch);
+            expect(task.check(fixed), `from the mistake “${key}”`).toEqual({ score: 1, solved: true });
+          }
+        });
 
         it('scores any state of the schema in [0, 1], 1 exactly when solved, naming only declared mistakes', () => {
           const start = startOf(schema, task);

@@ -96,9 +96,9 @@ export default defineTasks(schema, (task) => [
     },
     // P4 and P6 moved by the same amount, so that P5 is their midpoint.
     answer(st) {
-      const [p4, p5, p6] = [st.points[4], st.points[5], st.points[6]];
+      const [p4, p5, p6] = [st.points[4], START[5], st.points[6]];
       const shift = [p5[0] - (p4[0] + p6[0]) / 2, p5[1] - (p4[1] + p6[1]) / 2];
-      return { points: st.points.map((p, i) => (i === 4 || i === 6 ? [p[0] + shift[0], p[1] + shift[1]] : [...p])) };
+      return { points: st.points.map((p, i) => (i === 4 || i === 6 ? [p[0] + shift[0], p[1] + shift[1]] : i === 5 ? [...p5] : [...p])) };
     },
     mistakes: {
       'moved-p5': { points: START.map((p, i) => (i === 5 ? [0, 0] : [...p])) },

@@ -44,7 +44,7 @@ export default defineTasks(schema, (task) => [
       if (crossings === 0) return verdict(true, 1);
       return verdict(false, 0.6, 'crossing');
     },
-    answer: () => ({ closed: true, param: 'centripetal' }),
+    answer: () => ({ closed: true, param: 'centripetal', points: PRESET_POINTS.map((p) => [...p]) }),
     mistakes: {
       open: { param: 'centripetal' },
       cusp: { closed: true, points: [[-4, -2], [4, -2], [-4, -2], [0, 2.5]] },

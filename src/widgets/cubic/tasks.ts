@@ -93,7 +93,7 @@ export default defineTasks(schema, (task) => [
       const mistake = offBy(st, (t) => 1 - t + t * t + 3 * t ** 3) <= 1e-3 ? 'wrong-power' : offBy(st, (t) => 1 - t - 3 * t * t - t ** 3) <= 1e-3 ? 'sign' : undefined;
       return verdict(false, bandScore(error, 1e-3, 2), mistake);
     },
-    answer: (st) => ({ pins: '', b: [3, st.b[1]] }),
+    answer: (st) => ({ pins: '', a: [-1, st.a[1]], b: [3, st.b[1]], c: [-1, st.c[1]], d: [1, st.d[1]] }),
     mistakes: { 'wrong-power': { a: [3, 2] }, sign: { b: [-3, -3] } },
   }),
 ]);

@@ -55,9 +55,12 @@ export default defineTasks(schema, (task) => [
       if (error <= 0.01) return verdict(true, 1);
       return verdict(false, bandScore(error, 0.01, 0.5), error <= 0.05 ? 'near' : 'far');
     },
+    // The nearest flip; on a curve without one, the S-curve again and its flip.
     answer: (st) => {
       const at = flips(st);
-      return { t: at.length ? Number(at[0].toFixed(3)) : st.t };
+      if (at.length) return { t: Number(at.reduce((a, b) => (Math.abs(b - st.t) < Math.abs(a - st.t) ? b : a)).toFixed(3)) };
+      const back = { ...st, points: copy(S_CURVE.points), closed: false };
+      return { points: back.points, closed: false, t: Number(flips(back)[0].toFixed(3)) };
     },
     mistakes: { near: { t: 0.53 }, far: {}, 'no-inflection': { points: copy(CURVE_PRESETS.helix.points) } },
   }),

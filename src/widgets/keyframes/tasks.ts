@@ -27,7 +27,9 @@ const stepAt = (track: Track<number>) => trackEdit.setInterpolation(track, HOLD_
 
 const framesOf = (st: State) => frameCount(st.seconds, st.fps);
 const keyCount = (st: State) => keyFrames(CHANNELS.map((c) => st[c])).length;
-const rescaled = (st: State, to: number) => Object.fromEntries(CHANNELS.map((c) => [c, trackEdit.rescaleTrack(st[c], framesOf(st), to) ?? st[c]])) as Pick<State, ChannelId>;
+const rescaled = (st: State, to: number) => Object.fromEntries(CHANNELS.map((c) => [c, trackEdit.rescaleTrack(st[c], lastFrames(st), to) ?? st[c]])) as Pick<State, ChannelId>;
+/** The frames the state's keys were placed in (a link may carry keys past its length: the keys win, as in the widget). */
+const lastFrames = (st: State) => Math.max(framesOf(st), ...CHANNELS.map((c) => st[c].keys[st[c].keys.length - 1].frame + 1));
 const TARGET = 3594;
 
 export default defineTasks(schema, (task) => [
@@ -92,7 +94,8 @@ export default defineTasks(schema, (task) => [
       const score = 0.9 * bandScore(Math.abs(count - TARGET), 0, TARGET);
       return verdict(false, score, st.seconds !== 60 && framesOf(st) >= 3600 ? 'longer' : keys > 6 ? 'more-keys' : undefined);
     },
-    answer: (st) => ({ seconds: 60, fps: 60, frame: Math.min(st.frame * 2, 3599), ...rescaled(st, 3600) }),
+    // The frame rate doubled, the keys where they were in time (on the six keys of the default animation if keys were added).
+    answer: (st) => ({ seconds: 60, fps: 60, frame: Math.min(st.frame * 2, 3599), ...rescaled(keyCount(st) === 6 ? st : DEFAULTS, 3600) }),
     mistakes: {
       longer: { seconds: 120, ...rescaled(DEFAULTS, 3600) },
       'more-keys': { fps: 60, ...rescaled(DEFAULTS, 3600), alpha: trackEdit.insertKey(rescaled(DEFAULTS, 3600).alpha, 100, MAX_KEYS)! },

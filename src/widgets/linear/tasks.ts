@@ -1,5 +1,5 @@
 import { bandScore, linearSpline, vec } from '../../core';
-import type { StateOf } from '../schema';
+import { defaults, type StateOf } from '../schema';
 import { round, verdict } from '../task-kit';
 import { defineTasks } from '../tasks';
 import { schema } from './schema';
@@ -90,7 +90,7 @@ export default defineTasks(schema, (task) => [
       if (n === 45) return verdict(true, 1);
       return verdict(false, bandScore(Math.abs(n - 45), 0, 45), (st.keys.length - 1) * st.fps === 45 ? 'per-interval' : undefined);
     },
-    answer: () => ({ fps: 10 }),
+    answer: (st) => (st.keys.length === 6 ? { fps: 10 } : { fps: 10, keys: defaults(schema).keys.map((p) => [...p]) }),
     mistakes: {
       'per-interval': { fps: 9 },
       'keys-changed': { fps: 10, keys: [[-4.6, -2.4], [-3, 1.3], [-1.2, 2.6], [-0.2, 2.7], [2, 1.3], [3.3, -0.5], [4.6, -2.4]] },
