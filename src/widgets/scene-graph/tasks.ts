@@ -31,7 +31,7 @@ export default defineTasks(schema, (task) => [
       en: {
         title: 'Step to the moment the hammer is drawn',
         prompt:
-          'Step through $\\texttt{renderMesh}$ to the moment $\\texttt{mesh->draw(transform)}$ draws the hammer. Which matrix is on top of the stack then? (It is $L_{\\rm base}\\,L_{\\rm lower}\\,L_{\\rm upper}\\,L_{\\rm hammer}$: the product of the locals from the root down.)',
+          'Step through $\\texttt{renderMesh}$ to the moment $\\texttt{mesh->draw(transform)}$ draws the hammer. Which matrix is on top of the stack then, and which locals is it the product of?',
         hints: {
           'push-only': 'This is the push: the hammer’s matrix has just been put on top of the stack, but the draw is the next line of $\\texttt{renderMesh}$. One step further.',
           'other-part': 'A part is being drawn, but not the hammer: the hammer is the deepest node, drawn after its ancestors with all four locals on the stack.',
@@ -41,7 +41,7 @@ export default defineTasks(schema, (task) => [
       pl: {
         title: 'Przejdź do chwili, gdy rysowany jest młotek',
         prompt:
-          'Przejdź krok po kroku przez $\\texttt{renderMesh}$ do chwili, gdy $\\texttt{mesh->draw(transform)}$ rysuje młotek. Jaka macierz jest wtedy na szczycie stosu? (To $L_{\\rm base}\\,L_{\\rm lower}\\,L_{\\rm upper}\\,L_{\\rm hammer}$: iloczyn macierzy lokalnych od korzenia w dół.)',
+          'Przejdź krok po kroku przez $\\texttt{renderMesh}$ do chwili, gdy $\\texttt{mesh->draw(transform)}$ rysuje młotek. Jaka macierz jest wtedy na szczycie stosu i iloczynem których macierzy lokalnych jest?',
         hints: {
           'push-only': 'To jest push: macierz młotka właśnie trafiła na szczyt stosu, ale rysowanie to następny wiersz $\\texttt{renderMesh}$. Jeszcze jeden krok.',
           'other-part': 'Rysowana jest część, ale nie młotek: młotek to najgłębszy węzeł, rysowany po swoich przodkach, gdy na stosie są wszystkie cztery macierze lokalne.',
