@@ -12,6 +12,22 @@ const TASK_LOADERS: Partial<Record<WidgetId, () => Promise<{ default: TaskModule
   continuity: () => import('./continuity/tasks'),
   hermite: () => import('./hermite/tasks'),
   bezier: () => import('./bezier/tasks'),
+  transforms: () => import('./transforms/tasks'),
+  'robot-hammer': () => import('./robot-hammer/tasks'),
+  'scene-graph': () => import('./scene-graph/tasks'),
+  keyframes: () => import('./keyframes/tasks'),
+  linear: () => import('./linear/tasks'),
+  parametric: () => import('./parametric/tasks'),
+  cubic: () => import('./cubic/tasks'),
+  'natural-cubic': () => import('./natural-cubic/tasks'),
+  bspline: () => import('./bspline/tasks'),
+  'catmull-rom': () => import('./catmull-rom/tasks'),
+  'cubic-compare': () => import('./cubic-compare/tasks'),
+  motion: () => import('./motion/tasks'),
+  surface: () => import('./surface/tasks'),
+  frenet: () => import('./frenet/tasks'),
+  'parallel-transport': () => import('./parallel-transport/tasks'),
+  ribbon: () => import('./ribbon/tasks'),
 };
 
 /** A widget without tasks yet. */

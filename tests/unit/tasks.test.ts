@@ -66,14 +66,12 @@ function stateArbitrary(schema: Schema, base: State): fc.Arbitrary<State> {
 }
 
 describe('practice tasks: every widget declares at least two', () => {
-  // The four whose tasks are written on another branch (issue 30's named tasks); empty this list when they are merged.
-  const PENDING = ['arm', 'bezier', 'continuity', 'hermite'];
   it('finds a task file in every widget folder (the test fixtures aside)', () => {
     const dir = resolve(__dirname, '../../src/widgets');
     const folders = readdirSync(dir).filter((name) => !name.startsWith('fixture-') && existsSync(join(dir, name, 'index.ts')));
-    const missing = folders.filter((id) => !widgets.some((w) => w.id === id) && !PENDING.includes(id));
+    const missing = folders.filter((id) => !widgets.some((w) => w.id === id));
     expect(missing).toEqual([]);
-    expect(widgets.length).toBeGreaterThanOrEqual(16);
+    expect(widgets.length).toBeGreaterThanOrEqual(20);
   });
   for (const { id, module } of widgets) {
     it(`${id}: at least two tasks, ids kebab-case and unique`, () => {

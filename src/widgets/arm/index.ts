@@ -27,9 +27,9 @@ import { Label } from '../../ui/labels';
 import { caption, widgetFrame } from '../../ui/layout';
 import { FormulaSlot, affineCells, setAffine, texAffine } from '../../ui/live-formula';
 import { StepPlayer } from '../../ui/step-player';
-import { bool, int, num, vec2 } from '../schema';
 import { defineWidget } from '../types';
 import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
+import { schema } from './schema';
 import { STRINGS } from './strings';
 import './style.css';
 
@@ -39,17 +39,6 @@ import './style.css';
  * are edited on the untransformed pieces (step 1) in "edit structure" mode.
  */
 const D = ARM_DEFAULTS;
-const deg = (r: number) => Math.round(((r * 180) / Math.PI) * 1e6) / 1e6;
-const schema = {
-  step: int(0, 0, ARM_STEP_COUNT - 1),
-  S: vec2(D.S[0], D.S[1], { min: -20, max: 20 }),
-  alpha: num(deg(D.alpha), { min: -180, max: 180, digits: 2 }),
-  beta: num(deg(D.beta), { min: -180, max: 180, digits: 2 }),
-  a: vec2(D.a[0], D.a[1], { min: -20, max: 20 }),
-  b: vec2(D.b[0], D.b[1], { min: -20, max: 20 }),
-  c: vec2(D.c[0], D.c[1], { min: -20, max: 20 }),
-  edit: bool(false),
-};
 
 /** The step list (ids, TeX labels, which pieces move): independent of the parameters. */
 const STEPS = armConstruction(D);

@@ -1,8 +1,7 @@
 import { ARM_STEP_COUNT, wrapDegrees } from '../../core';
 import { defineTasks } from '../tasks';
-import widget from './index';
+import { schema } from './schema';
 
-const schema = widget.schema;
 
 /** Each angle within this many degrees (mod 360). */
 const ANGLE_TOLERANCE = 2;

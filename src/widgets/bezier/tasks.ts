@@ -1,8 +1,7 @@
 import { bezierPoint, type ReadonlyVec } from '../../core';
 import { defineTasks } from '../tasks';
-import widget from './index';
+import { schema } from './schema';
 
-const schema = widget.schema;
 
 /** Points within this distance (widget units) of where they belong count as there. */
 const TOLERANCE = 0.1;

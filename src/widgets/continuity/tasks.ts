@@ -1,8 +1,7 @@
 import { bezierSegments, continuity, imposeContinuity, type ContinuityReport, type ReadonlyVec } from '../../core';
 import { defineTasks } from '../tasks';
-import widget from './index';
+import { schema } from './schema';
 
-const schema = widget.schema;
 const DEFAULT_POINTS = schema.points.default.map((p) => [p[0], p[1]]);
 
 /**

@@ -10,21 +10,11 @@ import { Label } from '../../ui/labels';
 import { planeView } from '../../ui/figure-view';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
-import { bool, num, vec2 } from '../schema';
 import { defineWidget } from '../types';
 import { hermiteSpline as describedHermite } from '../../core';
 import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
+import { schema } from './schema';
 import { STRINGS } from './strings';
-
-/** Hermite curve state: endpoints p0, p1, velocities v0, v1 (world units), the scrubbed t. */
-const schema = {
-  p0: vec2(-4, -1.5, { min: -50, max: 50 }),
-  p1: vec2(3, 1, { min: -50, max: 50 }),
-  v0: vec2(4.5, 10.5, { min: -300, max: 300 }),
-  v1: vec2(7.5, -6, { min: -300, max: 300 }),
-  t: num(0.35, { min: 0, max: 1 }),
-  bezier: bool(true),
-};
 
 const SAMPLES = 257;
 /** Tangent arrows are drawn at a third of v: then v0's tip is exactly the Bezier point P1 = p0 + v0/3. */

@@ -1,8 +1,7 @@
 import { hermiteSpline, wrapDegrees, type ReadonlyVec } from '../../core';
 import { defineTasks } from '../tasks';
-import widget from './index';
+import { schema } from './schema';
 
-const schema = widget.schema;
 
 /** level-then-up: each tangent's direction within this many degrees. */
 const ANGLE_TOLERANCE = 2;
