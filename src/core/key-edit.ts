@@ -10,7 +10,8 @@ import { bezierHandlesInto, sampleTrack, segmentSlopesInto, type BezierHandle, t
 
 type NumberTrack = Track<number>;
 
-const round4 = (x: number) => Math.round(x * 1e4) / 1e4;
+/** Rounded to 1e-4 (what a link keeps), −0 as 0. */
+const round4 = (x: number) => Math.round(x * 1e4) / 1e4 + 0;
 
 /** The track with key i replaced. */
 export function withKey(track: NumberTrack, i: number, key: Keyframe<number>): NumberTrack {
@@ -103,7 +104,7 @@ export function keyBezierHandles(track: NumberTrack, i: number): { handleIn?: Be
 export function setHandleType(track: NumberTrack, i: number, type: HandleType): NumberTrack | null {
   const k = track.keys[i];
   if (!k) return null;
-  const base: Keyframe<number> = { frame: k.frame, value: k.value, interpolation: 'bezier', ...(k.handleIn ? { handleIn: k.handleIn } : {}), ...(k.handleOut ? { handleOut: k.handleOut } : {}) };
+  const base: Keyframe<number> = { frame: k.frame, value: k.value, interpolation: 'bezier', ...(k.handleType ? { handleType: k.handleType } : {}), ...(k.handleIn ? { handleIn: k.handleIn } : {}), ...(k.handleOut ? { handleOut: k.handleOut } : {}) };
   let key: Keyframe<number>;
   if (isDerivedHandle(type)) key = { frame: k.frame, value: k.value, interpolation: 'bezier', handleType: type };
   else {
