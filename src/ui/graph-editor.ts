@@ -722,10 +722,11 @@ export class GraphEditor {
     this.grabValue = k.value + (h ? h[1] : 0) - pv;
     this.dragging = target;
     this.press = { mode: 'point', target, group };
+    // The gesture first: the selection a focus makes belongs to the drag's undo step.
+    gestureStarted();
     const point = target.kind === 'key' ? lane.points[target.key] : lane.handles.find((p) => p.target.key === target.key && p.target.kind === target.kind);
     point?.hit.focus({ preventScroll: true });
     this.element.classList.add('ib-graph-dragging');
-    gestureStarted();
     if (group) {
       this.groupKeys = this.selection;
       this.groupStartFrame = pf;

@@ -352,7 +352,7 @@ export default defineWidget({
     modeSelect.setAttribute('aria-label', s.interpolationLabel);
     for (const m of INTERPOLATIONS) modeSelect.appendChild(new Option(s[`mode.${m}`], m));
     modeLabel.append(s.interpolation, modeSelect);
-    const typeLabel = scope.element(editor, 'label', 'ib-kf-mode ib-kf-handles');
+    const typeLabel = scope.element(editor, 'label', 'ib-kf-handles');
     const typeSelect = document.createElement('select');
     typeSelect.setAttribute('aria-label', s.handlesLabel);
     for (const t of HANDLE_TYPES) typeSelect.appendChild(new Option(s[`handle.${t}`], t));
@@ -398,9 +398,12 @@ export default defineWidget({
       s.tcbTex,
       true,
     );
+    const tcbNumbers = document.createElement('div');
+    tcbNumbers.className = 'ib-kf-tcb-numbers';
     const tcbOutLine = document.createElement('p');
     const tcbInLine = document.createElement('p');
-    tcbFormula.append(tcbTex, tcbOutLine, tcbInLine);
+    tcbNumbers.append(tcbOutLine, tcbInLine);
+    tcbFormula.append(tcbTex, tcbNumbers);
     const TCB = new Float64Array(6);
     /** The numbers of the formula for key i of a TCB track (text written only when it changes). */
     function showTcbNumbers(t: Track<number>, i: number, digits: number): void {
@@ -413,7 +416,7 @@ export default defineWidget({
       tcbTangentsInto(TCB, k.tension ?? 0, k.continuity ?? 0, k.bias ?? 0, dPrev, dNext);
       const dtPrev = i > 0 ? k.frame - keys[i - 1].frame : n > 1 ? keys[1].frame - keys[0].frame : 1;
       const dtNext = i + 1 < n ? keys[i + 1].frame - k.frame : dtPrev;
-      const f = (x: number, g = digits) => formatNumber(x, g, ctx.lang === 'pl' ? ',' : '.');
+      const f = (x: number, g = digits) => formatNumber(x, g, '');
       const line = (side: string, a: number, b: number, value: number) =>
         fill(s.tcbNumbers, { side, a: f(a, 3), b: f(b, 3), dPrev: f(dPrev), dNext: f(dNext), d: f(value), slope: f((2 * value) / (dtPrev + dtNext), 4) });
       const outText = line(s.tcbOut, TCB[2], TCB[3], TCB[1]);
@@ -528,7 +531,7 @@ export default defineWidget({
           const v = String(k[name] ?? 0);
           const field = tcbFields[name];
           if (field.input.value !== v && document.activeElement !== field.input) field.input.value = v;
-          const shown = formatNumber(k[name] ?? 0, 2, ctx.lang === 'pl' ? ',' : '.');
+          const shown = formatNumber(k[name] ?? 0, 2, '');
           if (field.out.textContent !== shown) field.out.textContent = shown;
         }
         showTcbNumbers(st[chOf(st)], st.key, CHANNEL_SPECS[CHANNELS.indexOf(chOf(st))].digits);
