@@ -136,7 +136,9 @@ function sameKey(a: Keyframe<number>, b: Keyframe<number>): boolean {
 export function moveKeys(track: NumberTrack, indices: readonly number[], df: number, dv: number, frames: number, min: number, max: number): NumberTrack | null {
   const keys = track.keys;
   if (indices.length === 0) return null;
-  const moved = new Uint8Array(keys.length);
+  if (MOVED.length < keys.length) MOVED = new Uint8Array(2 * keys.length);
+  const moved = MOVED;
+  moved.fill(0, 0, keys.length);
   for (const j of indices) if (j >= 0 && j < keys.length) moved[j] = 1;
   const frameAt = (j: number, d: number) => keys[j].frame + (moved[j] ? d : 0);
   const fits = (d: number) => {
@@ -164,6 +166,9 @@ export function moveKeys(track: NumberTrack, indices: readonly number[], df: num
   });
   return changed ? { ...track, keys: next } : null;
 }
+
+/** Which keys a moveKeys call moves (reused: a drag calls it on every move). */
+let MOVED = new Uint8Array(64);
 
 /** The track without the keys at `indices`; null when none is removed or none would be left (a track keeps one). */
 export function deleteKeys(track: NumberTrack, indices: readonly number[]): NumberTrack | null {

@@ -765,10 +765,11 @@ export class GraphEditor {
       // The selection: whole frames, each lane's value offset from the same pixels (on its step with Ctrl).
       const df = Math.round(lane.scale.frameAt(x) - this.groupStartFrame);
       const dy = y - this.groupStartY;
-      this.lanes.forEach((l, i) => {
+      for (let i = 0; i < this.lanes.length; i++) {
+        const l = this.lanes[i];
         const dv = -dy * l.scale.valuePerPx;
         this.groupValues[i] = step ? snapToStep(dv, l.channel.steps.normal) : dv;
-      });
+      }
       this.options.onSelectionMove!(this.groupKeys, df, this.groupValues, 'move');
       return;
     }

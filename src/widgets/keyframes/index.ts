@@ -194,7 +194,12 @@ export default defineWidget({
       ctx.notify(track ? [] : [fill(s.lastKey, { channel: CHANNEL_SPECS[ci].label })]);
       if (track) edit(c, track, Math.min(ki, track.keys.length - 1));
     };
-    const limitsOf = (ci: number): [number, number] => (ci < 2 ? [-20, 20] : [-180, 180]);
+    const LIMITS: readonly (readonly [number, number])[] = [
+      [-20, 20],
+      [-20, 20],
+      [-180, 180],
+      [-180, 180],
+    ];
     /** The key indices of each channel among `keys`. */
     const byChannel = (keys: readonly KeyRef[]): number[][] => {
       const out: number[][] = CHANNELS.map(() => []);
@@ -215,7 +220,7 @@ export default defineWidget({
       channels: CHANNEL_SPECS,
       frames,
       // S within ±20, angles wrapped (their limits ±180 unused).
-      onKeyMove: (ci, ki, f, v) => edit(CHANNELS[ci], trackEdit.moveKey(store.state[CHANNELS[ci]], ki, f, v, frames, ...limitsOf(ci)), ki),
+      onKeyMove: (ci, ki, f, v) => edit(CHANNELS[ci], trackEdit.moveKey(store.state[CHANNELS[ci]], ki, f, v, frames, LIMITS[ci][0], LIMITS[ci][1]), ki),
       onHandleMove: (ci, ki, side, df, dv) => edit(CHANNELS[ci], trackEdit.moveTangent(store.state[CHANNELS[ci]], ki, side, df, dv), ki),
       onKeyDelete: removeKey,
       onKeyFocus: (ci, ki) => store.set({ ch: CHANNELS[ci], key: ki }),
@@ -229,10 +234,12 @@ export default defineWidget({
         }
         if (!moveBase) return;
         const patch: Partial<KeyframesState> = {};
-        CHANNELS.forEach((c, ci) => {
-          if (moveKeys[ci].length === 0) return;
-          patch[c] = trackEdit.moveKeys(moveBase![c], moveKeys[ci], df, values[ci], frames, ...limitsOf(ci)) ?? moveBase![c];
-        });
+        for (let ci = 0; ci < CHANNELS.length; ci++) {
+          const c = CHANNELS[ci];
+          if (moveKeys[ci].length === 0) continue;
+          const [min, max] = LIMITS[ci];
+          patch[c] = trackEdit.moveKeys(moveBase[c], moveKeys[ci], df, values[ci], frames, min, max) ?? moveBase[c];
+        }
         store.set(patch);
       },
       onCommand: (command, keys, dir) => runCommand(command, keys, dir),

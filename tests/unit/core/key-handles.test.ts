@@ -28,7 +28,8 @@ describe('handle types (src/core/key-handles.ts)', () => {
     for (let i = 0; i + 1 < keys.length; i++) {
       const lo = Math.min(keys[i].value, keys[i + 1].value);
       const hi = Math.max(keys[i].value, keys[i + 1].value);
-      for (let f = keys[i].frame; f <= keys[i + 1].frame; f += 0.5) {
+      const span = keys[i + 1].frame - keys[i].frame;
+      for (let f = keys[i].frame; f <= keys[i + 1].frame; f += span / 24) {
         const v = sampleTrack(t, f);
         expect(v).toBeGreaterThanOrEqual(lo - 1e-9);
         expect(v).toBeLessThanOrEqual(hi + 1e-9);
