@@ -43,7 +43,7 @@ const STRINGS = defineStrings({
     key: '{channel} key at frame {frame}, {value}',
     handleIn: '{channel} in tangent of the key at frame {frame}',
     handleOut: '{channel} out tangent of the key at frame {frame}',
-    keyHelp: 'Arrow keys: ← → one frame (Shift 10), ↑ ↓ the value (Shift further, Alt finer), the whole selection when the key is in it; Delete removes the key or the selection; Enter selects, Shift+Enter adds to the selection, Escape clears it; V handle type, T interpolation, E easing (Shift: back); Ctrl+C, Ctrl+V copy and paste at the current frame; Home frames all, Shift+Home the selection; + and − zoom time (Alt: values).',
+    keyHelp: 'Arrow keys: ← → one frame (Shift 10), ↑ ↓ the value (Shift further, Alt finer), the whole selection when the key is in it; Delete removes the key or the selection; Enter selects, Shift+Enter adds to the selection, Escape clears it; V handle type, T interpolation, E easing (Shift: back); Ctrl+C, Ctrl+V copy and paste at the current frame; Home frames all, Shift+Home the selection; + and − zoom time, [ and ] pan it (Alt: the values).',
     handleHelp: 'Arrow keys turn and stretch the tangent.',
     frame: 'frame',
     selected: 'selected',
@@ -52,7 +52,7 @@ const STRINGS = defineStrings({
     key: '{channel}: klucz w klatce {frame}, {value}',
     handleIn: '{channel}: styczna wejściowa klucza w klatce {frame}',
     handleOut: '{channel}: styczna wyjściowa klucza w klatce {frame}',
-    keyHelp: 'Strzałki: ← → o klatkę (Shift o 10), ↑ ↓ wartość (Shift dalej, Alt dokładniej), całe zaznaczenie, gdy klucz do niego należy; Delete usuwa klucz lub zaznaczenie; Enter zaznacza, Shift+Enter dodaje do zaznaczenia, Escape je czyści; V typ uchwytów, T interpolacja, E wygładzanie (Shift: wstecz); Ctrl+C, Ctrl+V kopiuje i wkleja w bieżącej klatce; Home pokazuje wszystko, Shift+Home zaznaczenie; + i − powiększają czas (Alt: wartości).',
+    keyHelp: 'Strzałki: ← → o klatkę (Shift o 10), ↑ ↓ wartość (Shift dalej, Alt dokładniej), całe zaznaczenie, gdy klucz do niego należy; Delete usuwa klucz lub zaznaczenie; Enter zaznacza, Shift+Enter dodaje do zaznaczenia, Escape je czyści; V typ uchwytów, T interpolacja, E wygładzanie (Shift: wstecz); Ctrl+C, Ctrl+V kopiuje i wkleja w bieżącej klatce; Home pokazuje wszystko, Shift+Home zaznaczenie; + i − powiększają czas, [ i ] go przesuwają (Alt: wartości).',
     handleHelp: 'Strzałki obracają i wydłużają styczną.',
     frame: 'klatka',
     selected: 'zaznaczony',
@@ -939,6 +939,12 @@ export class GraphEditor {
       const factor = e.code === 'Equal' || key === '+' || e.code === 'NumpadAdd' ? 1.5 : 1 / 1.5;
       const k = lane.keys[t.key];
       return run(() => (e.altKey ? this.zoomValues(t.lane, factor, k?.value ?? (lane.scale.lo + lane.scale.hi) / 2) : this.zoomTime(factor, k?.frame ?? this.cursorFrame)));
+    }
+    if ((e.code === 'BracketLeft' || e.code === 'BracketRight') && !chord) {
+      // Pan by a quarter of the view: time, or (Alt) the lane's values.
+      const sign = e.code === 'BracketRight' ? 1 : -1;
+      const s = lane.scale;
+      return run(() => (e.altKey ? this.panValues(t.lane, (sign * (s.hi - s.lo)) / 4) : this.panTime((sign * (s.to - s.from)) / 4)));
     }
     if (t.kind !== 'key') return;
     const cmd = this.options.onCommand;

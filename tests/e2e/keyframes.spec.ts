@@ -294,6 +294,22 @@ test.describe('keyframes widget (embed mode)', () => {
     const all = await probe(page);
     expect(all.timeRange).toEqual([0, 1799]);
     expect(all.valueRanges[2][1] - all.valueRanges[2][0]).toBeGreaterThan(150);
+    // By keyboard: + zooms time about the focused key (frame 360), ] pans a quarter on, Shift+Home frames the key.
+    await page.keyboard.press('+');
+    const z = (await probe(page)).timeRange;
+    expect(z[1] - z[0]).toBeCloseTo(1799 / 1.5, 6);
+    expect(z[0]).toBeCloseTo(360 - (360 / 1799) * (1799 / 1.5), 6);
+    await page.keyboard.press(']');
+    const zp = (await probe(page)).timeRange;
+    expect(zp[0]).toBeCloseTo(z[0] + (z[1] - z[0]) / 4, 6);
+    // The pasted key is the selection: Shift+Home frames it; with none (Escape), the focused key.
+    await page.keyboard.press('Shift+Home');
+    expect((await probe(page)).timeRange).toEqual([1590, 1610]);
+    await page.keyboard.press('Escape');
+    await page.keyboard.press('Shift+Home');
+    expect((await probe(page)).timeRange).toEqual([350, 370]);
+    await page.keyboard.press('Home');
+    expect((await probe(page)).timeRange).toEqual([0, 1799]);
     const after = await state(page);
     for (const c of ['sx', 'sy', 'alpha', 'beta'] as const) expect(after[c]).toEqual(before[c]); // the view is not the animation
 
