@@ -326,6 +326,24 @@ test.describe('keyframes widget (embed mode)', () => {
   test('the key editor shows the TCB sliders and tangents of a Kochanek–Bartels key and eases a segment; a refused track is explained in Polish', async ({ page }) => {
     const problems = watchConsole(page);
     const frame = await openWidget(page, 'keyframes');
+    // A finger 19 px right and below β's first key (outside the mouse's 14 px reach, inside the 44 × 44 px square
+    // of a coarse pointer) grabs it; a mouse pressed there grabs nothing.
+    const key0 = (await page.locator('[data-handle="beta-key0"]').boundingBox())!;
+    const [x, y] = [key0.x + key0.width / 2 + 19, key0.y + key0.height / 2 + 19];
+    const b0 = (await state(page)).beta.keys[0].value;
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x, y - 20, { steps: 3 });
+    await page.mouse.up();
+    expect((await state(page)).beta.keys[0].value).toBe(b0);
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+    for (let i = 1; i <= 4; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y - i * 6 }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await cdp.detach();
+    await settle(page);
+    expect((await state(page)).beta.keys[0].value).toBeGreaterThan(b0 + 5);
+    await page.evaluate(() => window.__inbetween.action('keyframes', 'undo'));
     // β's key at 1440 is Kochanek–Bartels (T = 0.5): its sliders and the tangents with their numbers.
     await page.locator('[data-handle="beta-key4"]').focus();
     await expect(frame.locator('.ib-kf-tcb')).toBeVisible();
