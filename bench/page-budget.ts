@@ -17,6 +17,8 @@ export const PAGE_BUDGET = 350 * KB;
 export const EMBED_FRAME_BUDGET_MS = 1500;
 /** First drawn frame of the lecture page's first widget, ms after navigation start. */
 export const PAGE_FRAME_BUDGET_MS = 2000;
+/** The longest main-thread task while the lecture page is scrolled through (RAIL's response budget). */
+export const SCROLL_TASK_BUDGET_MS = 100;
 
 interface ManifestChunk {
   readonly file: string;

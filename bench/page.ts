@@ -5,6 +5,11 @@
  *   - the lecture page before any widget loads ≤ 350 KB gzip
  *   - first drawn frame of an embed ≤ 1.5 s (every widget, median of ROUNDS fresh loads)
  *   - the lecture page's first widget drawn ≤ 2 s (median of ROUNDS fresh loads)
+ *   - scrolling the whole lecture page (1280 × 800, the wheel 200 px every 50 ms, from the first widget drawn
+ *     to the bottom) blocks the main thread ≤ 100 ms at once: the longest of the long tasks a
+ *     PerformanceObserver ('longtask', tasks over 50 ms) reports, the median of ROUNDS fresh loads; printed
+ *     with their count and the total blocked time (the sum of each task's time over 50 ms), and the
+ *     widgets seen on screen before they had mounted (must be none)
  * Times are from navigation start to the first frame the shared stage drew (the test hook's frame count,
  * polled every animation frame in the page). Prints a pass/fail line per budget and one JSON line. A
  * measurement, not a test: exits 0 when over budget, non-zero only when the bench itself failed. The size
@@ -19,7 +24,7 @@ import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import e2e from '../playwright.config';
 import { WIDGETS } from '../src/widgets/registry';
-import { EMBED_FRAME_BUDGET_MS, EMBED_JS_BUDGET, KB, measureSizes, PAGE_BUDGET, PAGE_FRAME_BUDGET_MS } from './page-budget';
+import { EMBED_FRAME_BUDGET_MS, EMBED_JS_BUDGET, KB, measureSizes, PAGE_BUDGET, PAGE_FRAME_BUDGET_MS, SCROLL_TASK_BUDGET_MS } from './page-budget';
 
 const ROUNDS = 3;
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -76,27 +81,117 @@ async function firstFrame(browser: Browser, url: string): Promise<number> {
   }
 }
 
+type ScrollWindow = { __scroll?: { tasks: Array<{ start: number; duration: number }>; late: Set<string> } };
+
+export interface ScrollRun {
+  /** Long tasks during the scroll: count, the longest, total blocked time (ms over 50 per task). */
+  readonly count: number;
+  readonly longest: number;
+  readonly blocked: number;
+  /** Widgets on screen (their frame intersecting the window) while still unmounted. */
+  readonly late: readonly string[];
+  readonly distance: number;
+}
+
+/**
+ * Scroll the lecture page from the top to the bottom in a fresh context, the wheel 200 px every 50 ms over
+ * the middle of the window (the lecture page's views zoom only with Ctrl held), from the moment its first
+ * widget is drawn; long tasks are collected from that moment until a second after the bottom.
+ */
+async function scrollPage(browser: Browser, url: string): Promise<ScrollRun> {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    await page.addInitScript(() => {
+      const w = window as unknown as ScrollWindow;
+      const record = { tasks: [] as Array<{ start: number; duration: number }>, late: new Set<string>() };
+      w.__scroll = record;
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) record.tasks.push({ start: e.startTime, duration: e.duration });
+      }).observe({ type: 'longtask', buffered: true });
+      // Every frame: a widget frame on screen that has not mounted yet is late.
+      const check = () => {
+        for (const el of document.querySelectorAll<HTMLElement>('.ib-widget.ib-widget-pending')) {
+          const r = el.getBoundingClientRect();
+          if (r.bottom > 0 && r.top < window.innerHeight && r.height > 0) record.late.add(el.dataset.widget ?? '?');
+        }
+        requestAnimationFrame(check);
+      };
+      requestAnimationFrame(check);
+    });
+    await page.goto(url, { waitUntil: 'commit' });
+    await page.waitForFunction(() => {
+      const hook = (window as unknown as HookWindow).__inbetween;
+      return !!hook && hook.frames() > 0;
+    }, undefined, { polling: 'raf', timeout: 60_000 });
+    const t0 = await page.evaluate(() => {
+      (window as unknown as ScrollWindow).__scroll!.late.clear();
+      return performance.now();
+    });
+    await page.mouse.move(640, 400);
+    let last = -1;
+    let still = 0;
+    // Until the page stops moving (the bottom; the page may still grow while widgets mount above it).
+    while (still < 10) {
+      await page.mouse.wheel(0, 200);
+      await page.waitForTimeout(50);
+      const y = await page.evaluate(() => window.scrollY);
+      still = y === last ? still + 1 : 0;
+      last = y;
+    }
+    await page.waitForTimeout(1000);
+    const out = await page.evaluate((start) => {
+      const rec = (window as unknown as ScrollWindow).__scroll!;
+      const tasks = rec.tasks.filter((t) => t.start >= start);
+      return {
+        count: tasks.length,
+        longest: tasks.reduce((m, t) => Math.max(m, t.duration), 0),
+        blocked: tasks.reduce((s, t) => s + Math.max(0, t.duration - 50), 0),
+        late: [...rec.late],
+        distance: window.scrollY,
+      };
+    }, t0);
+    return out;
+  } finally {
+    await context.close();
+  }
+}
+
 const median = (xs: readonly number[]) => {
   const s = [...xs].sort((a, b) => a - b);
   return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
 };
 
+const showScroll = (r: ScrollRun) =>
+  `${r.count} long tasks, longest ${Math.round(r.longest)} ms, blocked ${Math.round(r.blocked)} ms, ${r.distance} px${r.late.length ? `, late: ${r.late.join(' ')}` : ''}`;
+
 async function main(): Promise<void> {
+  // `npm run bench:page -- scroll`: only the lecture page's scroll (a quicker loop while working on it).
+  const onlyScroll = process.argv.includes('scroll');
   execFileSync(process.execPath, ['scripts/ensure-build.mjs'], { cwd: ROOT, stdio: 'inherit' });
-  const ids = WIDGETS.map((w) => w.id);
+  const ids = onlyScroll ? [] : WIDGETS.map((w) => w.id);
   const sizes = measureSizes(DIST, ids);
   const server = await serve();
   const browser = await chromium.launch(e2e.use?.launchOptions);
   const embedMs: Record<string, number[]> = Object.fromEntries(ids.map((id) => [id, []]));
   const pageMs: number[] = [];
+  const scrolls: ScrollRun[] = [];
   try {
     for (let round = 0; round < ROUNDS; round++) {
       for (const id of ids) embedMs[id].push(await firstFrame(browser, `${server.origin}/?embed=${id}&test=1`));
-      pageMs.push(await firstFrame(browser, `${server.origin}/?test=1`));
+      if (!onlyScroll) pageMs.push(await firstFrame(browser, `${server.origin}/?test=1`));
+      scrolls.push(await scrollPage(browser, `${server.origin}/?test=1`));
+      console.log(`scroll ${round + 1}: ${showScroll(scrolls[round])}`);
     }
   } finally {
     await browser.close();
     server.close();
+  }
+  const scrollLongest = median(scrolls.map((r) => r.longest));
+  const late = [...new Set(scrolls.flatMap((r) => r.late))];
+  if (onlyScroll) {
+    console.log(`${scrollLongest <= SCROLL_TASK_BUDGET_MS && late.length === 0 ? 'PASS' : 'FAIL'}  scroll: longest task ${Math.round(scrollLongest)} ms (median of ${ROUNDS}) ≤ ${SCROLL_TASK_BUDGET_MS} ms${late.length ? `; late: ${late.join(' ')}` : ''}`);
+    return;
   }
 
   const kb = (n: number) => `${(n / KB).toFixed(1)} KB`;
@@ -111,11 +206,14 @@ async function main(): Promise<void> {
     { name: 'lecture page before any widget (gzip)', value: sizes.page, budget: PAGE_BUDGET, show: kb, worst: '' },
     { name: 'embed first drawn frame', value: frameMax, budget: EMBED_FRAME_BUDGET_MS, show: ms, worst: frameId },
     { name: 'lecture page first widget drawn', value: pageFrame, budget: PAGE_FRAME_BUDGET_MS, show: ms, worst: '' },
+    { name: 'lecture page scroll: longest task', value: scrollLongest, budget: SCROLL_TASK_BUDGET_MS, show: ms, worst: '' },
+    { name: 'lecture page scroll: widgets late on screen', value: late.length, budget: 0, show: (n: number) => String(n), worst: late.join(' ') },
   ];
 
   console.log(`\nper widget (embed): JS gzip · first frame (median of ${ROUNDS}, runs)`);
   for (const id of ids) console.log(`  ${id.padEnd(16)} ${kb(sizes.embedJs[id]).padStart(10)}   ${ms(embedMedian[id]).padStart(8)}   [${embedMs[id].map((x) => Math.round(x)).join(', ')}]`);
-  console.log(`lecture page: ${kb(sizes.page)} (html ${kb(sizes.pageParts.html)}, js ${kb(sizes.pageParts.js)}, css ${kb(sizes.pageParts.css)}); first widget ${ms(pageFrame)} [${pageMs.map((x) => Math.round(x)).join(', ')}]\n`);
+  console.log(`lecture page: ${kb(sizes.page)} (html ${kb(sizes.pageParts.html)}, js ${kb(sizes.pageParts.js)}, css ${kb(sizes.pageParts.css)}); first widget ${ms(pageFrame)} [${pageMs.map((x) => Math.round(x)).join(', ')}]`);
+  console.log(`lecture page scroll (1280 × 800, 200 px per 50 ms):\n${scrolls.map((r) => `  ${showScroll(r)}`).join('\n')}\n`);
   for (const b of budgets) {
     const ok = b.value <= b.budget;
     console.log(`${ok ? 'PASS' : 'FAIL'}  ${b.name.padEnd(40)} ${b.show(b.value).padStart(10)}  ≤ ${b.show(b.budget)}${b.worst ? `  (worst: ${b.worst})` : ''}`);
@@ -129,6 +227,7 @@ async function main(): Promise<void> {
       embedFirstFrameMs: Object.fromEntries(ids.map((id) => [id, Math.round(embedMedian[id])])),
       pageBytes: sizes.pageParts,
       pageFirstWidgetMs: Math.round(pageFrame),
+      scroll: scrolls.map((r) => ({ count: r.count, longestMs: Math.round(r.longest), blockedMs: Math.round(r.blocked), late: r.late })),
     }),
   );
 }

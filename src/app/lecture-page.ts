@@ -26,12 +26,14 @@ export function startLecturePage(
   const s = pick(lang, APP_STRINGS);
   const hosts: WidgetHost[] = [];
   root.replaceChildren();
+  const ahead = mountAhead(stage, hosts);
   const near = new IntersectionObserver(
     (entries) => {
       for (const e of entries) {
         if (!e.isIntersecting) continue;
         near.unobserve(e.target);
-        void hosts.find((h) => h.frame === e.target)?.load();
+        const host = hosts.find((h) => h.frame === e.target);
+        if (host) ahead.soon(host);
       }
     },
     { rootMargin: '600px 0px' },
@@ -97,6 +99,78 @@ export function startLecturePage(
   openDeepLink(hosts);
   window.addEventListener('hashchange', () => openDeepLink(hosts));
   return hosts;
+}
+
+/** The next turn of the event loop (a task of its own; frames and input may run before it). */
+const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
+/** The browser's next idle period (at the latest after `timeout` ms), or the next task where there are none. */
+const idle = (timeout = 300): Promise<void> =>
+  'requestIdleCallback' in window ? new Promise((resolve) => window.requestIdleCallback(() => resolve(), { timeout })) : nextTask();
+
+/**
+ * Mount every widget before it scrolls into view, in pieces that each leave the main thread free (RAIL: no
+ * task over 100 ms while the page is scrolled): one at a time, the nearest to the window first, in idle time
+ * from the moment the first widget near the window has drawn; each mount is split into the widget's mount,
+ * its parts' first drawing, each shader program it needs and one hidden draw per view (buffers uploaded),
+ * each a task of its own. A widget coming near the window (`soon`) is taken next and
+ * paced by tasks rather than idle periods. Off-screen views are not drawn (the stage draws what is on screen).
+ */
+function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: WidgetHost): void } {
+  const urgent = new Set<WidgetHost>();
+  const done = new Set<WidgetHost>();
+  let running = false;
+  const pace = (host: WidgetHost) => () => (urgent.has(host) ? nextTask() : idle());
+  /** The first widget not yet mounted below the window's top, else the nearest above it. */
+  const next = (): WidgetHost | null => {
+    for (const h of hosts) if (!done.has(h) && urgent.has(h)) return h;
+    let best: WidgetHost | null = null;
+    let above: WidgetHost | null = null;
+    for (const h of hosts) {
+      if (done.has(h)) continue;
+      if (h.frame.getBoundingClientRect().bottom >= 0) {
+        best = h;
+        break;
+      }
+      above = h;
+    }
+    return best ?? above;
+  };
+  const mount = async (host: WidgetHost) => {
+    const wait = pace(host);
+    await host.load(wait);
+    const views = stage.viewsWithin(host.body);
+    for (const v of views) {
+      for (const step of stage.warmSteps(v)) {
+        await wait();
+        step();
+      }
+    }
+    for (const v of views) {
+      await wait();
+      stage.prerender(v);
+    }
+  };
+  const run = async () => {
+    if (running) return;
+    running = true;
+    try {
+      for (let host = next(); host; host = next()) {
+        done.add(host);
+        await mount(host);
+        urgent.delete(host);
+        if (urgent.size === 0) await idle();
+      }
+    } finally {
+      running = false;
+    }
+  };
+  return {
+    soon(host) {
+      if (done.has(host)) return;
+      urgent.add(host);
+      void run();
+    },
+  };
 }
 
 /** The chapter nearest the top of the window is marked current in the table of contents. */

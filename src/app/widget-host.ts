@@ -218,13 +218,20 @@ export class WidgetHost implements SyncTarget {
     return this.instance !== null;
   }
 
-  /** Load the widget's code and mount it (once, however often it is asked for). */
-  load(): Promise<void> {
+  /**
+   * Load the widget's code and mount it (once, however often it is asked for). `pace`, when given, is
+   * awaited between the pieces of the first mount (the widget's mount, its parts' first drawing): the lecture
+   * page mounts ahead of the scroll in pieces that leave the main thread free in between.
+   */
+  load(pace?: () => Promise<void>): Promise<void> {
     this.loading ??= (async () => {
       try {
         this.module = await this.entry.load();
         const { state, problems } = this.stateFromUrl(this.module);
-        this.mountWith(state);
+        if (pace) await pace();
+        const rest = this.mountParts(state);
+        if (pace && rest) await pace();
+        rest?.();
         this.svgButton.hidden = !figureView(this.options.stage, this.body, '2d');
         this.showProblems(problems);
         // `autoplay=1` in a slide's link starts the widget playing, unless the viewer prefers reduced motion.
@@ -239,8 +246,13 @@ export class WidgetHost implements SyncTarget {
   }
 
   private mountWith(state: Record<string, unknown>): void {
+    this.mountParts(state)?.();
+  }
+
+  /** Mount the widget; returns the rest (its parts' first drawing), or null when there is nothing more to do. */
+  private mountParts(state: Record<string, unknown>): (() => void) | null {
     const module = this.module;
-    if (!module) return;
+    if (!module) return null;
     const scope = new Scope();
     this.scope = scope;
     this.openedState ??= state;
@@ -269,16 +281,26 @@ export class WidgetHost implements SyncTarget {
         random: this.options.testMode ? seededRandom(1) : Math.random,
         notify: (problems) => this.showProblems(problems, 'widget'),
       });
-      // Every part's first drawing, now that all of them exist; settings it corrects are not undo steps.
-      unrecorded(() => store.start());
-      // Views follow the theme's background (the dark scheme), also where a widget left the default white.
-      for (const view of this.options.stage.viewsWithin(this.body)) view.background.set(this.options.theme.background);
-      this.options.stage.requestRender();
     } catch (err) {
       this.disposeScope();
       this.showFailure(err);
+      return null;
     }
-    if (this.instance && this.scope === scope) this.emit('mounted');
+    return () => {
+      // Unmounted or failed meanwhile (a paced first mount).
+      if (this.scope !== scope) return;
+      try {
+        // Every part's first drawing, now that all of them exist; settings it corrects are not undo steps.
+        unrecorded(() => store.start());
+        // Views follow the theme's background (the dark scheme), also where a widget left the default white.
+        for (const view of this.options.stage.viewsWithin(this.body)) view.background.set(this.options.theme.background);
+        this.options.stage.requestRender();
+      } catch (err) {
+        this.disposeScope();
+        this.showFailure(err);
+      }
+      if (this.instance && this.scope === scope) this.emit('mounted');
+    };
   }
 
   private disposeScope(): void {

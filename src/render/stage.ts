@@ -1,4 +1,4 @@
-import { WebGLRenderer, Color, ShaderMaterial, Vector2, type Material } from 'three';
+import { WebGLRenderer, Color, ShaderMaterial, Vector2, type Material, type Object3D } from 'three';
 import type { View } from './view';
 
 /**
@@ -278,6 +278,69 @@ export class Stage {
     renderer.setScissorTest(false);
     this.keepPrograms(renderer);
     this.frameCount++;
+  }
+
+  /**
+   * The shader programs `view` needs, as one step per material not compiled yet, to be run in tasks of
+   * their own before the view is first on screen: each compiles one material's program (with the view's
+   * lights) and waits for its link. Under SwiftShader a program takes tens of milliseconds to link and
+   * a query about it waits for that (there is no KHR_parallel_shader_compile to ask without waiting), so a
+   * widget's first draw with all its programs at once was a task of several hundred.
+   */
+  warmSteps(view: View): Array<() => void> {
+    const renderer = this.renderer;
+    if (!renderer) return [];
+    const steps: Array<() => void> = [];
+    const seen = new Set<Material>();
+    const program = (m: Material) => (renderer.properties.get(m) as { currentProgram?: { getUniforms(): unknown } }).currentProgram;
+    view.scene.traverse((object) => {
+      const o = object as Object3D & { isMesh?: boolean; isLine?: boolean; isPoints?: boolean; isSprite?: boolean; material?: Material | Material[] };
+      if (!o.material || !(o.isMesh || o.isLine || o.isPoints || o.isSprite)) return;
+      for (const m of Array.isArray(o.material) ? o.material : [o.material]) {
+        if (seen.has(m) || program(m)) continue;
+        seen.add(m);
+        steps.push(() => {
+          if (this.contextLost || !this.views.has(view) || program(m)) return;
+          try {
+            renderer.compile(o, view.camera, view.scene);
+            program(m)?.getUniforms();
+          } catch {
+            // The view's first draw meets the same problem and reports it to its widget.
+          }
+        });
+      }
+    });
+    return steps;
+  }
+
+  /**
+   * Draw `view` once into an empty scissor box, off screen or not (the canvas is unchanged): its programs
+   * are linked and its buffers uploaded now, in a task of their own, rather than in the frame in which the
+   * view scrolls into sight. The lecture page calls it for each view of a widget mounted ahead of the scroll.
+   */
+  prerender(view: View): void {
+    const renderer = this.renderer;
+    const canvas = this.canvas;
+    if (!renderer || !canvas || this.contextLost || !this.views.has(view)) return;
+    if (!this.layoutValid) this.measure(canvas.ownerDocument);
+    const rect = this.rects.get(view);
+    if (!rect || rect.width < 1 || rect.height < 1) return;
+    try {
+      this.preparing = view;
+      view.layout(rect);
+      view.beforeRender();
+      this.preparing = null;
+      renderer.setScissorTest(true);
+      renderer.setViewport(0, 0, rect.width, rect.height);
+      renderer.setScissor(0, 0, 0, 0);
+      renderer.render(view.scene, view.camera);
+      renderer.setScissorTest(false);
+      this.keepPrograms(renderer);
+    } catch {
+      this.preparing = null;
+      renderer.setScissorTest(false);
+      // Its real first draw meets the same problem and reports it to its widget.
+    }
   }
 
   /**

@@ -2,25 +2,76 @@ import { formatNumber } from '../core/format';
 import type { Scope } from '../render/scope';
 import { renderTex } from './tex';
 
-/** What to run when web fonts finish loading: every live formula's placement. */
-const onFontsLoaded = new Set<() => void>();
+/** Every live formula's placement, run together (see placeAll). */
+interface Placeable {
+  readonly element: HTMLElement;
+  /** Write the slots' widest text; then read; write; read; write (each phase over every formula at once). */
+  placeSteps(): PlaceSteps | null;
+}
+type PlaceSteps = { read1(): void; write2(): void; read2(): void; write3(): void };
+
+const live = new Set<Placeable>();
+const pending = new Set<Placeable>();
+const byElement = new WeakMap<Element, Placeable>();
 let listeningForFonts = false;
+let resizes: ResizeObserver | null = null;
 
 /**
- * Run `fn` whenever the document's web fonts finish loading (a new formula's glyphs may start a load of a
- * KaTeX face); returns the unsubscribe. One `loadingdone` listener for all formulas, not
- * `document.fonts.ready` per formula: reading `ready` lays the whole page out (Chromium updates style and
- * layout to find new loads), which was a forced layout per formula on every mount.
+ * Place the given formulas' numbers: every formula's writes, then every formula's reads, twice: two forced
+ * layouts however many formulas there are. One at a time, each formula laid the page out twice, and a font
+ * arriving placed every formula of the lecture page (a forced layout of the whole page each): a second and
+ * more of one task while the page was scrolled.
  */
-function whenFontsLoad(fn: () => void): () => void {
+function placeAll(formulas: Iterable<Placeable>): void {
+  const steps: PlaceSteps[] = [];
+  for (const f of formulas) {
+    const s = f.placeSteps();
+    if (s) steps.push(s);
+  }
+  for (const s of steps) s.read1();
+  for (const s of steps) s.write2();
+  for (const s of steps) s.read2();
+  for (const s of steps) s.write3();
+}
+
+function flush(): void {
+  const list = [...pending];
+  pending.clear();
+  placeAll(list);
+}
+
+/**
+ * A live formula, placed once it is laid out, again when the document's web fonts finish loading (a new
+ * formula's glyphs may start a load of a KaTeX face) and when its size changes; returns the unsubscribe. One
+ * `loadingdone` listener and one ResizeObserver for all formulas, not `document.fonts.ready` per formula:
+ * reading `ready` lays the whole page out (Chromium updates style and layout to find new loads), which was a
+ * forced layout per formula on every mount.
+ */
+function track(f: Placeable): () => void {
   if (!listeningForFonts && typeof document.fonts?.addEventListener === 'function') {
     listeningForFonts = true;
     document.fonts.addEventListener('loadingdone', () => {
-      for (const f of onFontsLoaded) f();
+      for (const x of live) pending.add(x);
+      flush();
     });
   }
-  onFontsLoaded.add(fn);
-  return () => onFontsLoaded.delete(fn);
+  resizes ??= new ResizeObserver((entries) => {
+    for (const e of entries) {
+      const x = byElement.get(e.target);
+      if (x && live.has(x)) pending.add(x);
+    }
+    flush();
+  });
+  live.add(f);
+  byElement.set(f.element, f);
+  // Its first size (reported once it is laid out, after the frame's layout: the first reads cost nothing)
+  // places it; a formula not shown yet (size 0) is placed when it appears.
+  resizes.observe(f.element);
+  return () => {
+    live.delete(f);
+    pending.delete(f);
+    resizes?.unobserve(f.element);
+  };
 }
 
 /**
@@ -85,14 +136,7 @@ export class Formula<Cell extends string = string> {
     this.element.appendChild(layer);
     this.widest = options.widest ?? null;
     // Place the numbers once laid out, again when web fonts change the glyphs and when the formula resizes.
-    const place = () => {
-      if (!scope.isDisposed) this.place();
-    };
-    requestAnimationFrame(place);
-    scope.onDispose(whenFontsLoad(place));
-    const ro = new ResizeObserver(place);
-    ro.observe(this.element);
-    scope.onDispose(() => ro.disconnect());
+    scope.onDispose(track(this));
   }
 
   /** Names of the live cells found in the typeset formula. */
@@ -101,12 +145,13 @@ export class Formula<Cell extends string = string> {
   }
 
   /**
-   * Size every slot for its widest number and put each number's box over its slot, on its baseline.
-   * All writes, then all reads, twice: two layouts per formula. (Reading a box between the writes for
-   * each cell laid the whole page out twice per cell — most of transforms' time to its first frame.)
+   * Size every slot for its widest number and put each number's box over its slot, on its baseline:
+   * all writes, then all reads, twice (placeAll runs each step over every formula due). Reading a box
+   * between the writes for each cell laid the whole page out twice per cell — most of transforms' time to
+   * its first frame.
    */
-  private place(): void {
-    if (!this.element.isConnected) return;
+  placeSteps(): PlaceSteps | null {
+    if (!this.element.isConnected) return null;
     const probes = new Map<string, HTMLElement>();
     const probeIn = (name: string, parent: HTMLElement) => {
       let probe = probes.get(name);
@@ -123,38 +168,50 @@ export class Formula<Cell extends string = string> {
       slot.classList.add('ib-cell-slot-placed');
       probeIn(name, slot);
     }
-    // 2. Read: every slot's box and baseline.
-    const origin = this.element.getBoundingClientRect();
-    const scrollLeft = this.element.scrollLeft;
+    let origin: DOMRect;
     const boxes = new Map<string, { left: number; top: number; width: number; height: number; baseline: number; fontSize: string }>();
-    for (const [name, slot] of this.slots) {
-      const box = slot.getBoundingClientRect();
-      // The number's size is its slot's, that of KaTeX's digits there (read here, with the layout, rather
-      // than at construction, where it recomputed the page's style once per formula on every mount).
-      const fontSize = getComputedStyle(slot).fontSize;
-      boxes.set(name, { left: box.left, top: box.top, width: box.width, height: box.height, baseline: probes.get(name)!.getBoundingClientRect().top - origin.top, fontSize });
-    }
-    // 3. Write: each number's box over its slot, a probe in each number.
-    for (const [name, cell] of this.cells) {
-      const box = boxes.get(name)!;
-      const style = cell.style;
-      style.left = `${(box.left - origin.left + scrollLeft).toFixed(2)}px`;
-      style.width = `${box.width.toFixed(2)}px`;
-      style.top = `${(box.top - origin.top).toFixed(2)}px`;
-      style.height = style.lineHeight = `${box.height.toFixed(2)}px`;
-      style.fontSize = box.fontSize;
-      cell.hidden = box.width <= 0;
-      if (cell.hidden) probes.get(name)!.remove();
-      else probeIn(name, cell);
-    }
-    // 4. Read: each number's baseline; 5. write: move it onto its slot's (fonts differ in ascent and descent).
     const offsets = new Map<string, number>();
-    for (const [name, cell] of this.cells) if (!cell.hidden) offsets.set(name, boxes.get(name)!.baseline - (probes.get(name)!.getBoundingClientRect().top - origin.top));
-    for (const probe of probes.values()) probe.remove();
-    for (const [name, off] of offsets) {
-      const box = boxes.get(name)!;
-      this.cells.get(name)!.style.top = `${(box.top - origin.top + off).toFixed(2)}px`;
-    }
+    return {
+      // 2. Read: every slot's box and baseline.
+      read1: () => {
+        origin = this.element.getBoundingClientRect();
+        const scrollLeft = this.element.scrollLeft;
+        for (const [name, slot] of this.slots) {
+          const box = slot.getBoundingClientRect();
+          // The number's size is its slot's, that of KaTeX's digits there (read here, with the layout, rather
+          // than at construction, where it recomputed the page's style once per formula on every mount).
+          const fontSize = getComputedStyle(slot).fontSize;
+          boxes.set(name, { left: box.left - origin.left + scrollLeft, top: box.top, width: box.width, height: box.height, baseline: probes.get(name)!.getBoundingClientRect().top - origin.top, fontSize });
+        }
+      },
+      // 3. Write: each number's box over its slot, a probe in each number.
+      write2: () => {
+        for (const [name, cell] of this.cells) {
+          const box = boxes.get(name)!;
+          const style = cell.style;
+          style.left = `${box.left.toFixed(2)}px`;
+          style.width = `${box.width.toFixed(2)}px`;
+          style.top = `${(box.top - origin.top).toFixed(2)}px`;
+          style.height = style.lineHeight = `${box.height.toFixed(2)}px`;
+          style.fontSize = box.fontSize;
+          cell.hidden = box.width <= 0;
+          if (cell.hidden) probes.get(name)!.remove();
+          else probeIn(name, cell);
+        }
+      },
+      // 4. Read: each number's baseline.
+      read2: () => {
+        for (const [name, cell] of this.cells) if (!cell.hidden) offsets.set(name, boxes.get(name)!.baseline - (probes.get(name)!.getBoundingClientRect().top - origin.top));
+      },
+      // 5. Write: move it onto its slot's (fonts differ in ascent and descent).
+      write3: () => {
+        for (const probe of probes.values()) probe.remove();
+        for (const [name, off] of offsets) {
+          const box = boxes.get(name)!;
+          this.cells.get(name)!.style.top = `${(box.top - origin.top + off).toFixed(2)}px`;
+        }
+      },
+    };
   }
 
   set(name: Cell, value: number, digits = 2): void {

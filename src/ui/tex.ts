@@ -4,17 +4,35 @@ import { formatNumber } from '../core/format';
 
 export { formatNumber, formatTick } from '../core/format';
 
+/** What KaTeX made of each TeX (by display mode and source), cloned for every later use of the same TeX. */
+const typeset = new Map<string, Node>();
+/** Enough for every formula of the lecture page in one language (about 1,900 distinct), bounded for live forms. */
+const TYPESET_KEPT = 4000;
+
 /**
  * Typeset TeX into an element with KaTeX. Only `\htmlData` is trusted (it marks live number cells);
- * everything else is plain KaTeX, and errors render in red instead of throwing.
+ * everything else is plain KaTeX, and errors render in red instead of throwing. KaTeX's output depends on
+ * nothing but the TeX and the mode, so each is typeset once and cloned after that: the same handle name,
+ * label and caption recur across widgets and on every remount (cloning is several times cheaper than
+ * parsing and building, which was a large share of a widget's mount).
  */
 export function renderTex(element: HTMLElement, tex: string, displayMode = false): void {
-  katex.render(tex, element, {
-    displayMode,
-    throwOnError: false,
-    strict: 'ignore',
-    trust: (ctx) => ctx.command === '\\htmlData',
-  });
+  const key = (displayMode ? 'D' : 'I') + tex;
+  let node = typeset.get(key);
+  if (!node) {
+    const holder = element.ownerDocument.createElement('span');
+    katex.render(tex, holder, {
+      displayMode,
+      throwOnError: false,
+      strict: 'ignore',
+      trust: (ctx) => ctx.command === '\\htmlData',
+    });
+    node = holder.firstChild!;
+    if (typeset.size >= TYPESET_KEPT) typeset.clear();
+    typeset.set(key, node);
+  }
+  element.textContent = '';
+  element.appendChild(node.cloneNode(true));
 }
 
 /** TeX for a live number cell named `name`, initially showing `x`. */
