@@ -1,5 +1,6 @@
 /// <reference types="vitest/config" />
 import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 
@@ -18,6 +19,53 @@ function katexWoff2Only(): Plugin {
   };
 }
 
+/**
+ * three.js ships the GLSL of every material it has (physical, toon, matcap, points, sprites, shadow maps,
+ * backgrounds …) in its renderer, about 15 KB of every embed's gzip. The app draws with MeshBasicMaterial,
+ * MeshLambertMaterial, LineBasicMaterial (three's "basic" shaders) and LineMaterial (its own, from three's
+ * chunks), so every shader chunk those cannot reach through `#include` is replaced by a line that fails
+ * to compile with its name: a material that would need one says so at once (WebGL's compile error in the
+ * console, naming this plugin) instead of drawing wrongly. What those four compile is unchanged, byte for byte.
+ */
+const THREE_SHADERS_KEPT = ['meshbasic_vert', 'meshbasic_frag', 'meshlambert_vert', 'meshlambert_frag'];
+/** Chunks three's WebGLProgram pastes in by name (not through #include). */
+const THREE_CHUNKS_KEPT = ['tonemapping_pars_fragment', 'colorspace_pars_fragment'];
+function threeShaderDiet(): Plugin {
+  const includes = (glsl: string) => [...glsl.matchAll(/#include <(\w+)>/g)].map((m) => m[1]);
+  return {
+    name: 'inbetween:three-shader-diet',
+    apply: 'build',
+    transform(code, id) {
+      if (!/three\/build\/three\.module\.js$/.test(id)) return null;
+      const block = /^const ShaderChunk = \{\n([\s\S]*?)\n\};$/m.exec(code);
+      if (!block) throw new Error('three-shader-diet: no ShaderChunk in three.module.js (three changed: update vite.config.ts)');
+      const varOf = new Map([...block[1].matchAll(/^\t(\w+): ([\w$]+),?$/gm)].map((m) => [m[1], m[2]]));
+      const literal = (v: string) => new RegExp(`^(?:var|const) ${v.replace(/\$/g, '\\$')} = ("(?:[^"\\\\]|\\\\.)*");$`, 'm');
+      const glslOf = (name: string) => {
+        const m = literal(varOf.get(name) ?? '').exec(code);
+        return m ? (JSON.parse(m[1]) as string) : '';
+      };
+      const roots = [...THREE_SHADERS_KEPT, ...THREE_CHUNKS_KEPT];
+      const extra = [readFileSync('node_modules/three/examples/jsm/lines/LineMaterial.js', 'utf8'), readFileSync('src/render/swept-mesh.ts', 'utf8')];
+      const keep = new Set<string>();
+      const stack = [...roots, ...extra.flatMap(includes)];
+      while (stack.length) {
+        const name = stack.pop()!;
+        if (keep.has(name) || !varOf.has(name)) continue;
+        keep.add(name);
+        stack.push(...includes(glslOf(name)));
+      }
+      for (const name of roots) if (!keep.has(name)) throw new Error(`three-shader-diet: three has no shader chunk ${name}`);
+      let out = code;
+      for (const [name, v] of varOf) {
+        if (keep.has(name)) continue;
+        out = out.replace(literal(v), (line, lit: string) => line.replace(lit, JSON.stringify(`#error ${name} was left out of the build (vite.config.ts, threeShaderDiet)`)));
+      }
+      return { code: out, map: null };
+    },
+  };
+}
+
 /** The favicon as a data URL: a file opened from file:// has no public/ folder beside it. */
 function inlineFavicon(): Plugin {
   return {
@@ -31,12 +79,20 @@ function inlineFavicon(): Plugin {
 
 // One config for the app (vite) and the unit tests (vitest). `vite build --mode single` (npm run
 // build:single) writes release/inbetween.html: the lecture page with every widget, CSS and font inlined.
-export default defineConfig(({ mode }) => {
+export default defineConfig(({ mode, command }) => {
   const single = mode === 'single';
   return {
+    // KaTeX built from its own TypeScript sources (shipped in the package) rather than its ES5 bundle: the
+    // same code, 11 KB less gzip in every page (no transpiled classes and helpers).
+    ...(command === 'build'
+      ? {
+          resolve: { alias: [{ find: /^katex$/, replacement: fileURLToPath(new URL('node_modules/katex/katex.ts', import.meta.url)) }] },
+          define: { __VERSION__: JSON.stringify(JSON.parse(readFileSync('node_modules/katex/package.json', 'utf8')).version) },
+        }
+      : {}),
     // Relative asset paths: the built app works from any folder (a slide deck's subfolder, a USB stick).
     base: './',
-    plugins: single ? [katexWoff2Only(), inlineFavicon(), viteSingleFile({ removeViteModuleLoader: true, outputFileName: 'inbetween.html' })] : [],
+    plugins: single ? [threeShaderDiet(), katexWoff2Only(), inlineFavicon(), viteSingleFile({ removeViteModuleLoader: true, outputFileName: 'inbetween.html' })] : [threeShaderDiet()],
     publicDir: single ? false : 'public',
     build: {
       target: 'es2022',
