@@ -119,7 +119,12 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
   const urgent = new Set<WidgetHost>();
   const done = new Set<WidgetHost>();
   let running = false;
-  const pace = (host: WidgetHost) => () => (urgent.has(host) ? nextTask() : idle());
+  // Each piece ends with the page laid out (a box read), so that its style and layout are its own task's
+  // work, not that of the next frame the scroll draws.
+  const pace = (host: WidgetHost) => () => {
+    host.frame.getBoundingClientRect();
+    return urgent.has(host) ? nextTask() : idle();
+  };
   /** The first widget not yet mounted below the window's top, else the nearest above it. */
   const next = (): WidgetHost | null => {
     for (const h of hosts) if (!done.has(h) && urgent.has(h)) return h;
