@@ -292,6 +292,9 @@ test.describe('hermite widget on the lecture page', () => {
     expect(s1.p1[0]).toBeLessThan(s0.p1[0] - 0.3);
     // On the lecture page the widget's parameters are namespaced by its id.
     await expect.poll(() => new URL(page.url()).searchParams.get('hermite.p1')).toBe(s1.p1.map((x) => Number(x.toFixed(3))).join(','));
+    // The page mounts every widget ahead of the scroll in idle time; the position of this one (to a fraction of a
+    // pixel, which changes how its text rasterises) is final once those above it have mounted.
+    await expect(page.locator('.ib-widget-pending')).toHaveCount(0, { timeout: 60_000 });
     await expect(chapter.locator('.ib-widget')).toHaveScreenshot('hermite-lecture.png');
     expect(problems).toEqual([]);
   });
