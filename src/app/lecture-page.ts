@@ -3,6 +3,7 @@ import { appendRichText } from '../ui/controls';
 import { pick, type Lang } from '../ui/i18n';
 import { CHAPTERS, chapterText } from '../widgets/chapters';
 import { titleOf, widgets, type WidgetEntry } from '../widgets/registry';
+import { saidOnce } from './said-once';
 import { APP_STRINGS } from './strings';
 import type { HostOptions } from './widget-host';
 import { WidgetHost } from './widget-host';
@@ -64,6 +65,8 @@ export function startLecturePage(
       tocLinks.set(section, a);
     }
     const sub = inChapter.length > 1 && li ? document.createElement('ol') : null;
+    // What the chapter has said so far: its slide text, then each intro (said once, src/app/said-once.ts).
+    let saidSoFar: Promise<string[]> = Promise.resolve([...text.text]);
     for (const w of inChapter) {
       const ws = document.createElement('section');
       ws.className = 'ib-widget-section';
@@ -74,7 +77,13 @@ export function startLecturePage(
       const intro = document.createElement('p');
       intro.className = 'ib-widget-intro';
       // Filled when the intros' chunk arrives (a few ms): no embed carries every widget's intro.
-      void intros.then((table) => appendRichText(intro, table[w.id]?.[lang] ?? ''));
+      const full = intros.then((table) => table[w.id]?.[lang] ?? '');
+      saidSoFar = Promise.all([saidSoFar, full]).then(([before, mine]) => {
+        const kept = saidOnce(mine, before);
+        appendRichText(intro, kept);
+        intro.hidden = kept === '';
+        return [...before, mine];
+      });
       ws.append(h3, intro);
       section.appendChild(ws);
       const host = new WidgetHost(w, ws, options(stage));
@@ -92,11 +101,46 @@ export function startLecturePage(
     if (sub && li) li.appendChild(sub);
     root.appendChild(section);
   }
-  if (toc) toc.setAttribute('aria-label', s.contents);
+  if (toc) {
+    toc.setAttribute('aria-label', s.contents);
+    chapterMenu(toc, s.contents);
+  }
   followScroll(tocLinks);
   openDeepLink(hosts);
   window.addEventListener('hashchange', () => openDeepLink(hosts));
   return hosts;
+}
+
+/**
+ * On a narrow screen (src/app/style.css: the page without its side column) the chapter list is a menu: a
+ * button that opens and closes it (aria-expanded), closed again by a chosen chapter or Escape. Elsewhere the
+ * button is not shown and the list always is.
+ */
+function chapterMenu(list: HTMLElement, label: string): void {
+  const nav = list.parentElement;
+  if (!nav) return;
+  list.id ||= 'toc';
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.className = 'ib-button ib-toc-toggle';
+  button.textContent = label;
+  button.setAttribute('aria-expanded', 'false');
+  button.setAttribute('aria-controls', list.id);
+  const show = (open: boolean) => {
+    nav.classList.toggle('ib-toc-open', open);
+    button.setAttribute('aria-expanded', String(open));
+  };
+  button.addEventListener('click', () => show(!nav.classList.contains('ib-toc-open')));
+  list.addEventListener('click', (e) => {
+    if ((e.target as Element | null)?.closest('a')) show(false);
+  });
+  nav.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && nav.classList.contains('ib-toc-open')) {
+      show(false);
+      button.focus();
+    }
+  });
+  nav.prepend(button);
 }
 
 /** The chapter nearest the top of the window is marked current in the table of contents. */

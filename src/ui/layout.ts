@@ -1,11 +1,21 @@
 import type { Scope } from '../render/scope';
 import { appendRichText } from './controls';
-import { pick, type Lang, type StringTable } from './i18n';
+import { defineStrings, langOf, pick, type Lang, type StringTable } from './i18n';
+
+const LAYOUT_STRINGS = defineStrings({
+  en: { controls: 'Controls', scrolls: 'Formula (scrolls sideways)' },
+  pl: { controls: 'Sterowanie', scrolls: 'Wzór (przewija się w bok)' },
+});
+
+let toggles = 0;
 
 /**
  * The common widget layout: a main view, a side panel (plots), a formula strip, a control bar and a
- * caption, as CSS grid areas that stack on narrow screens. Widgets ask for the areas they use; a widget
- * with two main views asks for 'main' and 'side' and puts a view in each.
+ * caption, as CSS grid areas. Widgets ask for the areas they use; a widget with two main views asks for
+ * 'main' and 'side' and puts a view in each. On small screens (src/app/style.css, "Small screens") the
+ * figure comes first: one column of main, controls, side, formula, caption on phones in portrait and portrait
+ * tablets, the figure beside a scrolling column on phones in landscape; the controls then open and close by a
+ * toggle button (`.ib-controls-toggle`, aria-expanded; hidden on larger screens, its state only in the page).
  */
 export type Area = 'main' | 'side' | 'formula' | 'controls' | 'caption';
 
@@ -26,7 +36,12 @@ export function widgetLayout<A extends Area>(scope: Scope, host: HTMLElement, id
     e.className = `ib-area ib-area-${a}`;
     root.appendChild(e);
     out[a] = e;
+    if (a === 'controls') {
+      e.id = `ib-controls-${++toggles}`;
+      root.insertBefore(controlsToggle(root, e), e);
+    }
   }
+  fitFormulas(scope, root);
   return out as Record<A, HTMLElement> & { root: HTMLElement };
 }
 
@@ -76,4 +91,96 @@ export function caption(area: HTMLElement, text: string): { paragraph: HTMLEleme
   paragraph.append(' ', warning);
   area.appendChild(paragraph);
   return { paragraph, warning };
+}
+
+/** The small screens' toggle of the controls area: one tap or Enter opens and closes it (`ib-controls-closed`). */
+function controlsToggle(root: HTMLElement, controls: HTMLElement): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.className = 'ib-button ib-controls-toggle';
+  b.textContent = pick(langOf(root.parentElement ?? root), LAYOUT_STRINGS).controls;
+  b.setAttribute('aria-expanded', 'true');
+  b.setAttribute('aria-controls', controls.id);
+  b.addEventListener('click', () => {
+    const open = root.classList.toggle('ib-controls-closed');
+    b.setAttribute('aria-expanded', String(!open));
+  });
+  return b;
+}
+
+/** The smallest a wide formula is scaled to before it scrolls sideways instead (a readable minimum). */
+export const FORMULA_MIN_SCALE = 0.72;
+
+/**
+ * No formula is cut off: a typeset formula (`.ib-formula`) wider than its box on a small screen is scaled down
+ * to at least FORMULA_MIN_SCALE (`--ib-fit`), and what is still too wide scrolls sideways inside its own box
+ * (`ib-scrolls`: a shadow at the edge that hides more, keyboard-reachable with tabindex 0 and a label). Checked
+ * when the layout's size changes (a rotation), when fonts arrive and when a formula is typeset again; never
+ * on a drag (a number written into a cell adds no typeset element).
+ */
+function fitFormulas(scope: Scope, root: HTMLElement): void {
+  const label = pick(langOf(root.parentElement ?? root), LAYOUT_STRINGS).scrolls;
+  let pending = 0;
+  const check = () => {
+    pending = 0;
+    if (scope.isDisposed || !root.isConnected) return;
+    const boxes = root.querySelectorAll<HTMLElement>('.ib-formula');
+    // All reads first, then all writes.
+    const fits: { el: HTMLElement; scale: number; natural: number }[] = [];
+    for (const el of boxes) {
+      if (getComputedStyle(el).overflowX === 'visible') {
+        fits.push({ el, scale: 1, natural: 0 });
+        continue;
+      }
+      const scale = Number(el.dataset.fit ?? 1);
+      const natural = el.scrollWidth / scale;
+      const room = el.clientWidth;
+      fits.push({ el, scale: room > 0 && natural > room + 1 ? Math.max(FORMULA_MIN_SCALE, Math.floor((room / natural) * 50) / 50) : 1, natural });
+    }
+    for (const f of fits) {
+      const old = f.el.dataset.fit ?? '1';
+      if (String(f.scale) !== old) {
+        if (f.scale === 1) {
+          delete f.el.dataset.fit;
+          f.el.style.removeProperty('--ib-fit');
+        } else {
+          f.el.dataset.fit = String(f.scale);
+          f.el.style.setProperty('--ib-fit', String(f.scale));
+        }
+      }
+    }
+    for (const f of fits) {
+      const scrolls = f.el.scrollWidth > f.el.clientWidth + 1;
+      if (scrolls === f.el.classList.contains('ib-scrolls')) continue;
+      f.el.classList.toggle('ib-scrolls', scrolls);
+      if (scrolls) {
+        f.el.tabIndex = 0;
+        if (!f.el.hasAttribute('aria-label')) {
+          f.el.setAttribute('aria-label', label);
+          f.el.dataset.fitLabel = '';
+        }
+      } else {
+        f.el.removeAttribute('tabindex');
+        if (f.el.dataset.fitLabel !== undefined) {
+          f.el.removeAttribute('aria-label');
+          delete f.el.dataset.fitLabel;
+        }
+      }
+    }
+  };
+  const schedule = () => {
+    if (!pending) pending = requestAnimationFrame(check);
+  };
+  const resize = new ResizeObserver(schedule);
+  resize.observe(root);
+  const typeset = new MutationObserver((records) => {
+    for (const r of records) for (const n of r.addedNodes) if (n instanceof Element && (n.classList.contains('ib-formula') || n.querySelector('.ib-formula'))) return schedule();
+  });
+  typeset.observe(root, { childList: true, subtree: true });
+  void document.fonts?.ready.then(schedule);
+  scope.onDispose(() => {
+    resize.disconnect();
+    typeset.disconnect();
+    if (pending) cancelAnimationFrame(pending);
+  });
 }
