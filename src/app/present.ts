@@ -33,7 +33,20 @@ export function startPresentation(root: HTMLElement, stage: Stage, options: (sta
   progress.setAttribute('aria-valuemax', '100');
   const fillBar = document.createElement('div');
   progress.appendChild(fillBar);
-  bar.append(title, counter, progress);
+  // Buttons for a touch screen (a tablet, a phone in landscape), where there are no PageUp / PageDown keys.
+  const step = (text: string, label: string, className: string, go: () => void) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = `ib-button ib-present-step ${className}`;
+    b.textContent = text;
+    b.setAttribute('aria-label', label);
+    b.title = label;
+    b.addEventListener('click', () => go());
+    return b;
+  };
+  const back = step('‹', s.previousScreen, 'ib-present-prev', () => prev());
+  const forward = step('›', s.nextScreen, 'ib-present-next', () => next());
+  bar.append(title, counter, back, forward, progress);
   const slot = document.createElement('div');
   slot.className = 'ib-present-slot';
   root.append(bar, slot);

@@ -3,8 +3,8 @@ import { appendRichText } from './controls';
 import { defineStrings, langOf, pick, type Lang, type StringTable } from './i18n';
 
 const LAYOUT_STRINGS = defineStrings({
-  en: { controls: 'Controls', scrolls: 'Formula (scrolls sideways)' },
-  pl: { controls: 'Sterowanie', scrolls: 'Wzór (przewija się w bok)' },
+  en: { controls: 'Controls', scrolls: 'Formula (scrolls sideways)', scrollsPanel: 'Panel (scrolls sideways)' },
+  pl: { controls: 'Sterowanie', scrolls: 'Wzór (przewija się w bok)', scrollsPanel: 'Panel (przewija się w bok)' },
 });
 
 let toggles = 0;
@@ -114,59 +114,68 @@ export const FORMULA_MIN_SCALE = 0.72;
 /**
  * No formula is cut off: a typeset formula (`.ib-formula`) wider than its box on a small screen is scaled down
  * to at least FORMULA_MIN_SCALE (`--ib-fit`), and what is still too wide scrolls sideways inside its own box
- * (`ib-scrolls`: a shadow at the edge that hides more, keyboard-reachable with tabindex 0 and a label). Checked
+ * (`ib-scrolls`: a shadow at the edge that hides more, keyboard-reachable with tabindex 0 and a label); so does an
+ * area (or an area's child) that scrolls sideways, a wide table on a phone in landscape. Checked
  * when the layout's size changes (a rotation), when fonts arrive and when a formula is typeset again; never
  * on a drag (a number written into a cell adds no typeset element).
  */
 function fitFormulas(scope: Scope, root: HTMLElement): void {
-  const label = pick(langOf(root.parentElement ?? root), LAYOUT_STRINGS).scrolls;
+  const s = pick(langOf(root.parentElement ?? root), LAYOUT_STRINGS);
   let pending = 0;
   const check = () => {
     pending = 0;
     if (scope.isDisposed || !root.isConnected) return;
-    const boxes = root.querySelectorAll<HTMLElement>('.ib-formula');
+    // Typeset formulas are scaled; they and the areas (a wide table, a row of matrices) may scroll sideways.
+    const boxes = root.querySelectorAll<HTMLElement>('.ib-formula, .ib-area, .ib-area > *');
     // All reads first, then all writes.
-    const fits: { el: HTMLElement; scale: number; natural: number }[] = [];
+    const fits: { el: HTMLElement; clips: boolean; scale: number }[] = [];
     for (const el of boxes) {
-      if (getComputedStyle(el).overflowX === 'visible') {
-        fits.push({ el, scale: 1, natural: 0 });
+      const x = getComputedStyle(el).overflowX;
+      const clips = x === 'auto' || x === 'scroll';
+      const formula = el.classList.contains('ib-formula');
+      if (!clips || !formula) {
+        fits.push({ el, clips, scale: 1 });
         continue;
       }
-      const scale = Number(el.dataset.fit ?? 1);
-      const natural = el.scrollWidth / scale;
+      const natural = el.scrollWidth / Number(el.dataset.fit ?? 1);
       const room = el.clientWidth;
-      fits.push({ el, scale: room > 0 && natural > room + 1 ? Math.max(FORMULA_MIN_SCALE, Math.floor((room / natural) * 50) / 50) : 1, natural });
+      fits.push({ el, clips, scale: room > 0 && natural > room + 1 ? Math.max(FORMULA_MIN_SCALE, Math.floor((room / natural) * 50) / 50) : 1 });
     }
     for (const f of fits) {
-      const old = f.el.dataset.fit ?? '1';
-      if (String(f.scale) !== old) {
-        if (f.scale === 1) {
-          delete f.el.dataset.fit;
-          f.el.style.removeProperty('--ib-fit');
-        } else {
-          f.el.dataset.fit = String(f.scale);
-          f.el.style.setProperty('--ib-fit', String(f.scale));
-        }
+      if (String(f.scale) === (f.el.dataset.fit ?? '1')) continue;
+      if (f.scale === 1) {
+        delete f.el.dataset.fit;
+        f.el.style.removeProperty('--ib-fit');
+      } else {
+        f.el.dataset.fit = String(f.scale);
+        f.el.style.setProperty('--ib-fit', String(f.scale));
       }
     }
-    for (const f of fits) {
-      const scrolls = f.el.scrollWidth > f.el.clientWidth + 1;
-      if (scrolls === f.el.classList.contains('ib-scrolls')) continue;
-      f.el.classList.toggle('ib-scrolls', scrolls);
+    const scrolling = fits.map((f) => f.clips && f.el.scrollWidth > f.el.clientWidth + 1);
+    fits.forEach(({ el }, i) => {
+      const scrolls = scrolling[i];
+      if (scrolls === el.classList.contains('ib-scrolls')) return;
+      el.classList.toggle('ib-scrolls', scrolls);
       if (scrolls) {
-        f.el.tabIndex = 0;
-        if (!f.el.hasAttribute('aria-label')) {
-          f.el.setAttribute('aria-label', label);
-          f.el.dataset.fitLabel = '';
+        if (!el.hasAttribute('tabindex')) {
+          el.tabIndex = 0;
+          el.dataset.fitTab = '';
+        }
+        if (!el.hasAttribute('aria-label') && !el.hasAttribute('aria-labelledby')) {
+          el.setAttribute('aria-label', el.classList.contains('ib-formula') ? s.scrolls : s.scrollsPanel);
+          el.dataset.fitLabel = '';
         }
       } else {
-        f.el.removeAttribute('tabindex');
-        if (f.el.dataset.fitLabel !== undefined) {
-          f.el.removeAttribute('aria-label');
-          delete f.el.dataset.fitLabel;
+        if (el.dataset.fitTab !== undefined) {
+          el.removeAttribute('tabindex');
+          delete el.dataset.fitTab;
+        }
+        if (el.dataset.fitLabel !== undefined) {
+          el.removeAttribute('aria-label');
+          delete el.dataset.fitLabel;
         }
       }
-    }
+    });
   };
   const schedule = () => {
     if (!pending) pending = requestAnimationFrame(check);

@@ -1,0 +1,297 @@
+import { expect, test, type Page } from '@playwright/test';
+import { WIDGETS } from '../../src/widgets/registry';
+import { PNG } from 'pngjs';
+import { openWidget, settle, waitForWidget, watchConsole, widgetState } from './helpers';
+
+/**
+ * Phones and tablets (issue 29, layout): every widget in Playwright's mobile emulation (touch, a mobile
+ * viewport honouring the page's meta viewport), its layout measured from the page. One page load per widget
+ * per device; the landscape and 320 px checks resize that same page (a rotation), which must re-lay it out
+ * without a reload.
+ */
+
+const PHONE = { width: 390, height: 844 };
+const LANDSCAPE = { width: 844, height: 390 };
+const SMALL = { width: 320, height: 568 };
+const TABLET = { width: 820, height: 1180 };
+
+interface Box {
+  top: number;
+  left: number;
+  width: number;
+  height: number;
+}
+interface Layout {
+  /** How much wider the page is than the window (its own scroll width against the device's width). */
+  overflow: number;
+  /** The figure area (`.ib-area-main`) and its first view, in page coordinates. */
+  main: Box | null;
+  view: Box | null;
+  controls: Box | null;
+  /** Formulas that are cut off: neither inside the window nor inside a box that scrolls sideways. */
+  clipped: string[];
+  /** Boxes that scroll sideways but cannot be reached by the keyboard or have no name. */
+  unreachable: string[];
+}
+
+/** The layout of the page in a window `vw` wide (the device's width: a mobile page wider than it zooms out). */
+function measure(page: Page, vw: number): Promise<Layout> {
+  return page.evaluate((vw) => {
+    const box = (e: Element | null): Box | null => {
+      if (!e) return null;
+      const r = e.getBoundingClientRect();
+      return { top: r.top + scrollY, left: r.left + scrollX, width: r.width, height: r.height };
+    };
+    const scrolls = (e: Element) => {
+      const x = getComputedStyle(e).overflowX;
+      return (x === 'auto' || x === 'scroll') && e.scrollWidth > e.clientWidth + 1;
+    };
+    const clipped: string[] = [];
+    for (const k of document.querySelectorAll('.katex')) {
+      const r = k.getBoundingClientRect();
+      // Labels inside a figure go where their point is (the view clips them like the drawing).
+      if (r.width === 0 || k.closest('.ib-view-host, [hidden]')) continue;
+      let inScroller = false;
+      let cut = '';
+      for (let e = k.parentElement; e && e !== document.body; e = e.parentElement) {
+        if (getComputedStyle(e).overflowX === 'visible') continue;
+        const er = e.getBoundingClientRect();
+        if (r.left >= er.left - 0.5 && r.right <= er.right + 0.5) continue;
+        if (scrolls(e)) inScroller = true;
+        else cut = `cut by .${[...e.classList].join('.')}`;
+        break;
+      }
+      if (!cut && !inScroller && (r.left < -0.5 || r.right > vw + 0.5)) cut = 'outside the window';
+      if (cut) clipped.push(`${(k.textContent ?? '').slice(0, 40)} (${Math.round(r.left)}…${Math.round(r.right)}): ${cut}`);
+    }
+    const unreachable: string[] = [];
+    for (const e of document.querySelectorAll<HTMLElement>('body *')) {
+      if (!scrolls(e) || e.closest('.ib-view-host')) continue;
+      const focusable = e.tabIndex >= 0 || e.querySelector('a[href], button, input, select, textarea, [tabindex]:not([tabindex="-1"])');
+      const named = e.getAttribute('aria-label') || e.getAttribute('aria-labelledby');
+      if (!focusable || (e.tabIndex >= 0 && !named)) unreachable.push(`.${[...e.classList].join('.')}`);
+    }
+    return {
+      overflow: document.scrollingElement!.scrollWidth - vw,
+      main: box(document.querySelector('.ib-area-main')),
+      view: box(document.querySelector('.ib-area-main .ib-view-host')),
+      controls: box(document.querySelector('.ib-area-controls')),
+      clipped,
+      unreachable,
+    };
+  }, vw);
+}
+
+/** The rules of the layout in a window of `size`: no sideways scrolling, nothing cut off, the figure first. */
+function expectFigureFirst(l: Layout, size: { width: number; height: number }, what: string): void {
+  expect(l.overflow, `${what}: page wider than the window`).toBeLessThanOrEqual(0);
+  expect(l.clipped, `${what}: formulas cut off`).toEqual([]);
+  expect(l.unreachable, `${what}: scrolling boxes out of the keyboard's reach`).toEqual([]);
+  const { main, view } = l;
+  expect(main && view, `${what}: a main view`).toBeTruthy();
+  if (!main || !view) return;
+  expect(view.top, `${what}: the view starts in the upper half of the first screen`).toBeLessThan(size.height / 2);
+  expect(main.height, `${what}: the figure at least 40 % of the width tall`).toBeGreaterThanOrEqual(0.4 * size.width);
+  // Not a strip: the view itself is at least 40 % as high as it is wide (parametric's three forms included).
+  expect(view.height, `${what}: the view's proportions`).toBeGreaterThanOrEqual(0.4 * view.width - 1);
+  expect(view.left + view.width, `${what}: the view inside the window`).toBeLessThanOrEqual(size.width + 0.5);
+}
+
+const mobile = { hasTouch: true, isMobile: true, deviceScaleFactor: 1 };
+
+/** The mean colour of the 4 × 4 CSS px of the page at the centre of a handle's proxy (what is drawn under it). */
+async function colourUnder(page: Page, name: string): Promise<number[]> {
+  const b = (await page.locator(`[data-handle="${name}"]`).boundingBox())!;
+  const png = PNG.sync.read(await page.screenshot({ clip: { x: b.x + b.width / 2 - 2, y: b.y + b.height / 2 - 2, width: 4, height: 4 } }));
+  const sum = [0, 0, 0];
+  for (let i = 0; i < png.data.length; i += 4) for (let c = 0; c < 3; c++) sum[c] += png.data[i + c];
+  return sum.map((v) => v / (png.data.length / 4));
+}
+
+test.describe('on a phone (390 × 844, touch), then turned to landscape (844 × 390) and at 320 px', () => {
+  test.use({ viewport: PHONE, ...mobile });
+  for (const { id } of WIDGETS) {
+    test(`${id}: the figure first, nothing cut off or wider than the screen; its screenshot; the controls' toggle`, async ({ page }) => {
+      test.setTimeout(60_000);
+      const problems = watchConsole(page);
+      const frame = await openWidget(page, id);
+      const portrait = await measure(page, PHONE.width);
+      expectFigureFirst(portrait, PHONE, 'portrait');
+      // The controls follow the figure, in the same column.
+      expect(portrait.controls!.top).toBeGreaterThanOrEqual(portrait.main!.top + portrait.main!.height - 1);
+      await expect(page).toHaveScreenshot(`${id}-phone.png`);
+
+      // The controls' panel opens and closes with one tap, and from the keyboard; the address does not change.
+      const toggle = frame.locator('.ib-controls-toggle');
+      const url = page.url();
+      await expect(toggle).toHaveAttribute('aria-expanded', 'true');
+      await toggle.tap();
+      await expect(toggle).toHaveAttribute('aria-expanded', 'false');
+      await expect(frame.locator('.ib-area-controls')).toBeHidden();
+      await toggle.focus();
+      await page.keyboard.press('Enter');
+      await expect(toggle).toHaveAttribute('aria-expanded', 'true');
+      await expect(frame.locator('.ib-area-controls')).toBeVisible();
+      expect(page.url()).toBe(url);
+
+      // Turned to landscape: the figure at the left as high as the window, the rest in the column beside it.
+      await page.setViewportSize(LANDSCAPE);
+      await settle(page);
+      const landscape = await measure(page, LANDSCAPE.width);
+      expectFigureFirst(landscape, LANDSCAPE, 'landscape');
+      expect(landscape.controls!.left).toBeGreaterThanOrEqual(landscape.main!.left + landscape.main!.width - 1);
+
+      await page.setViewportSize(SMALL);
+      await settle(page);
+      expectFigureFirst(await measure(page, SMALL.width), SMALL, '320 px');
+      expect(problems).toEqual([]);
+    });
+  }
+
+  test('a rotation re-lays out without a reload and keeps the state, the closed panel and the drawing', async ({ page }) => {
+    await openWidget(page, 'hermite');
+    await page.evaluate(() => ((window as unknown as { notReloaded: boolean }).notReloaded = true));
+    const handle = page.locator('[data-handle="p0"]');
+    await handle.focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowUp');
+    const before = await widgetState(page, 'hermite');
+    await page.locator('.ib-controls-toggle').tap();
+    const width = async () => (await page.locator('.ib-area-main .ib-view-host').boundingBox())!.width;
+    const portraitWidth = await width();
+    const disc = await colourUnder(page, 'p0');
+    // The disc is p0's colour, not the background (the check below means something).
+    expect(Math.max(...disc) - Math.min(...disc)).toBeGreaterThan(60);
+
+    await page.setViewportSize(LANDSCAPE);
+    await settle(page);
+    expect(await page.evaluate(() => (window as unknown as { notReloaded?: boolean }).notReloaded)).toBe(true);
+    expect(await widgetState(page, 'hermite')).toEqual(before);
+    await expect(page.locator('.ib-controls-toggle')).toHaveAttribute('aria-expanded', 'false');
+    expect(await width()).toBeGreaterThan(portraitWidth + 50);
+    // p0's proxy still sits over its drawn disc: the view was laid out again and drawn where it now is.
+    const after = await colourUnder(page, 'p0');
+    for (let c = 0; c < 3; c++) expect(Math.abs(after[c] - disc[c])).toBeLessThan(40);
+
+    await page.setViewportSize(PHONE);
+    await settle(page);
+    expect(await widgetState(page, 'hermite')).toEqual(before);
+    expect(await width()).toBeCloseTo(portraitWidth, 0);
+  });
+
+  test('the lecture page: the chapter list is a menu button, the first chapter on the first screen, each introduction said once', async ({ page }) => {
+    const problems = watchConsole(page);
+    await page.goto('./?test=1');
+    await waitForWidget(page, WIDGETS[0].id);
+    const menu = page.locator('.ib-toc-toggle');
+    await expect(menu).toBeVisible();
+    await expect(menu).toHaveAttribute('aria-expanded', 'false');
+    await expect(page.locator('#toc')).toBeHidden();
+    const first = page.locator('.ib-chapter').first();
+    expect((await first.locator('h2').boundingBox())!.y).toBeLessThan(PHONE.height / 2);
+    const l = await measure(page, PHONE.width);
+    expect(l.overflow).toBeLessThanOrEqual(0);
+    expect(l.clipped).toEqual([]);
+    expect(l.view!.height).toBeGreaterThanOrEqual(0.4 * PHONE.width);
+    // "Modeling with transformations": the widget's introduction does not say the chapter's sentences again.
+    const chapterText = await first.locator(':scope > p').first().textContent();
+    await expect(first.locator('.ib-widget-intro').first()).not.toBeEmpty();
+    const intro = (await first.locator('.ib-widget-intro').first().textContent())!;
+    expect(chapterText).toContain('Create elementary geometric objects');
+    expect(intro).not.toContain('Create elementary geometric objects');
+    expect(intro).not.toContain('do not move in a constrained way');
+    expect(intro).toContain('Each object is placed by one matrix');
+    await expect(page).toHaveScreenshot('lecture-phone.png');
+
+    // The menu opens by a tap and from the keyboard, and a chosen chapter closes it.
+    await menu.tap();
+    await expect(menu).toHaveAttribute('aria-expanded', 'true');
+    await expect(page.locator('#toc')).toBeVisible();
+    await page.keyboard.press('Escape');
+    await expect(menu).toHaveAttribute('aria-expanded', 'false');
+    await expect(menu).toBeFocused();
+    await page.keyboard.press('Enter');
+    await expect(page.locator('#toc')).toBeVisible();
+    await page.locator('#toc a[href="#ch-continuity"]').tap();
+    await expect(menu).toHaveAttribute('aria-expanded', 'false');
+    await expect(page).toHaveURL(/#ch-continuity$/);
+    expect(problems).toEqual([]);
+  });
+});
+
+test.describe('on a tablet (820 × 1180, touch)', () => {
+  test.use({ viewport: TABLET, ...mobile });
+  for (const { id } of WIDGETS) {
+    test(`${id}: the figure first, nothing cut off or wider than the screen, every handle reachable`, async ({ page }) => {
+      const frame = await openWidget(page, id);
+      expectFigureFirst(await measure(page, TABLET.width), TABLET, 'tablet');
+      // Every visible handle is the element at its own centre (none lies under a panel).
+      const covered = await frame.evaluate((f) =>
+        [...f.querySelectorAll<HTMLElement>('[data-handle]')]
+          .filter((h) => !h.hidden && h.offsetParent !== null)
+          .filter((h) => {
+            const r = h.getBoundingClientRect();
+            const x = r.left + r.width / 2;
+            const y = r.top + r.height / 2;
+            const view = (h.closest('.ib-view-host, svg') ?? h.parentElement!).getBoundingClientRect();
+            // Off its view (not shown) or below the first screen: not asked here.
+            if (x < view.left || x > view.right || y < view.top || y > view.bottom || y < 0 || y > innerHeight) return false;
+            const at = document.elementFromPoint(x, y);
+            return !(at && (at === h || h.contains(at) || at.closest('[data-handle]')));
+          })
+          .map((h) => h.dataset.handle),
+      );
+      expect(covered).toEqual([]);
+    });
+  }
+
+  test('present mode on a tablet and on a phone in landscape: the widget fills the screen below the bar, the buttons step through', async ({ page }) => {
+    const problems = watchConsole(page);
+    await page.goto('./?present=hermite&test=1');
+    await waitForWidget(page, 'hermite');
+    const l = await measure(page, TABLET.width);
+    expectFigureFirst(l, TABLET, 'present, tablet');
+    await page.setViewportSize(LANDSCAPE);
+    await settle(page);
+    expectFigureFirst(await measure(page, LANDSCAPE.width), LANDSCAPE, 'present, landscape');
+    await page.locator('.ib-present-next').tap();
+    await waitForWidget(page, 'bezier');
+    await expect(page.locator('.ib-present-title')).toContainText('Bezier');
+    expectFigureFirst(await measure(page, LANDSCAPE.width), LANDSCAPE, 'present, landscape, next');
+    await page.locator('.ib-present-prev').tap();
+    await waitForWidget(page, 'hermite');
+    expect(problems).toEqual([]);
+  });
+});
+
+test('a wide formula on a phone scales down to its minimum, then scrolls in its own box: focusable, named, a shadow at its edge', async ({ page }) => {
+  await page.setViewportSize(SMALL);
+  await openWidget(page, 'catmull-rom');
+  const boxes = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.ib-formula')].map((f) => ({
+      fit: Number(f.dataset.fit ?? 1),
+      scrolls: f.classList.contains('ib-scrolls'),
+      wider: f.scrollWidth > f.clientWidth + 1,
+      tabIndex: f.tabIndex,
+      label: f.getAttribute('aria-label'),
+      shadow: getComputedStyle(f).backgroundImage,
+    })),
+  );
+  const scrolling = boxes.filter((b) => b.wider);
+  expect(scrolling.length).toBeGreaterThan(0);
+  for (const b of scrolling) {
+    expect(b.fit).toBe(0.72); // FORMULA_MIN_SCALE in src/ui/layout.ts
+    expect(b.scrolls).toBe(true);
+    expect(b.tabIndex).toBe(0);
+    expect(b.label).toBeTruthy();
+    expect(b.shadow).toContain('radial-gradient');
+  }
+  // Boxes that fit are neither scaled nor focusable.
+  for (const b of boxes.filter((x) => !x.wider && x.fit === 1)) expect(b.tabIndex).toBe(-1);
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await settle(page);
+  await settle(page);
+  // Back on a desktop window: nothing scaled or scrolling, as before.
+  const desktop = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.ib-formula')].map((f) => [f.dataset.fit ?? null, f.tabIndex]));
+  for (const [fit, tab] of desktop) expect([fit, tab]).toEqual([null, -1]);
+});
