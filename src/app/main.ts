@@ -246,6 +246,14 @@ function start(): void {
         return fresh;
       },
       frames: () => stage.frames,
+      /** Pan and zoom of the widget's views, in document order (View.viewState). */
+      views: (id: string) => {
+        const host = hostById(id);
+        return host ? stage.viewsWithin(host.frame).map((v) => v.viewState()) : null;
+      },
+      /** The handle a press of `pointerType` at client (x, y) would grab, and the one selected for tap-to-place. */
+      handleAt: async (x: number, y: number, pointerType: string) => (await import('../ui/handles')).handleAt(x, y, pointerType),
+      selectedHandle: async () => (await import('../ui/handles')).selectedForPlacing()?.spec.name ?? null,
       renderNow: () => stage.renderNow(),
       /** Vertex buffers holding NaN or Infinity, in every view ("object.attribute[index]"). */
       nonFinite: () => {

@@ -9,6 +9,7 @@ import {
   Vector3,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { isDoubleTap, pinchInto, tapSlop, type PanZoom, type PointerPair } from '../core/gestures';
 import { clampToRectInto } from '../core/rect';
 import { Scope } from './scope';
 import type { Stage } from './stage';
@@ -27,7 +28,8 @@ export interface View2DOptions {
   readonly bounds: Bounds2;
   /**
    * Drag on empty space pans, wheel (Ctrl/⌘ + wheel on the lecture page) zooms, double-click resets
-   * (unless a double-click handler is set with `onEmptyDoubleClick`, e.g. to add a point).
+   * (unless a double-click handler is set with `onEmptyDoubleClick`, e.g. to add a point). By touch: one
+   * finger pans, two fingers pinch (zoom about their midpoint) and pan together, a double tap resets.
    */
   readonly panZoom?: boolean;
 }
@@ -84,6 +86,9 @@ export class View {
   private readonly controls: OrbitControls | null = null;
   private readonly detach: () => void;
   private emptyDoubleClick: ((x: number, y: number) => void) | null = null;
+  private readonly tapListeners = new Set<(x: number, y: number, e: PointerEvent) => boolean>();
+  /** The type of the pointer last pressed on this view's empty space ('mouse', 'touch', 'pen'). */
+  private lastDownType = 'mouse';
 
   /** The view registers itself with `owner` (the widget's scope), so it is disposed with the widget. */
   constructor(
@@ -119,10 +124,11 @@ export class View {
         const controls = new OrbitControls(cam, element);
         const target = options.target ?? [0, 0, 0];
         controls.target.set(target[0], target[1], target[2]);
-        controls.enableZoom = options.wheelZoom ?? false;
         controls.update();
+        controls.saveState(); // the home the view resets to (double-click, double tap, '0')
         controls.addEventListener('change', () => this.invalidate());
         this.controls = controls;
+        this.guardOrbit(controls, options.wheelZoom ?? false);
       }
     }
 
@@ -136,16 +142,19 @@ export class View {
       element.appendChild(msg);
       element.classList.add('ib-view-unavailable');
     }
-    // Double-click on empty space: the widget's handler (add a point) or, in a pannable 2D view, reset.
+    // Double-click on empty space: the widget's handler (add a point) or reset (a pannable 2D view, an orbit).
+    const resettable = options.kind === '3d' || options.panZoom === true;
     const dbl = (e: MouseEvent) => {
       if (e.target !== element && e.target !== this.overlay) return;
+      if (this.lastDownType !== 'mouse') return; // a finger's or a pen's double tap is watchTaps' business
       if (this.emptyDoubleClick) {
         const r = element.getBoundingClientRect();
         this.emptyDoubleClick(e.clientX - r.left, e.clientY - r.top);
-      } else if (options.kind === '2d' && options.panZoom) this.resetView();
+      } else if (resettable) this.resetView();
     };
     element.addEventListener('dblclick', dbl);
     this.cleanups.push(() => element.removeEventListener('dblclick', dbl));
+    this.watchTaps(resettable);
     this.detach = stage.addView(this);
     owner.add(this);
   }
@@ -161,6 +170,128 @@ export class View {
    */
   onEmptyDoubleClick(fn: ((x: number, y: number) => void) | null): void {
     this.emptyDoubleClick = fn;
+  }
+
+  /**
+   * A tap (a pointer down and up on empty space, moved less than `tapSlop`, no second pointer meanwhile)
+   * calls `fn` with local px; `fn` returns true when it used the tap (a selected handle placed there), which
+   * then does not count as half of a double tap. Returns the removal.
+   */
+  onEmptyTap(fn: (x: number, y: number, e: PointerEvent) => boolean): () => void {
+    this.tapListeners.add(fn);
+    return () => this.tapListeners.delete(fn);
+  }
+
+  /**
+   * Taps on empty space: each goes to the `onEmptyTap` listeners; for a finger or a pen, two in a row
+   * (isDoubleTap) reset the view, whatever a mouse double-click does here (adding a point has its button;
+   * a finger has no '0' key).
+   */
+  private watchTaps(resettable: boolean): void {
+    const el = this.element;
+    const down = new Set<number>();
+    let id = -1;
+    let x0 = 0;
+    let y0 = 0;
+    let slop = 0;
+    let lastTime = -Infinity;
+    let lastX = 0;
+    let lastY = 0;
+    const onDown = (e: PointerEvent) => {
+      if (e.target !== el && e.target !== this.overlay) return;
+      this.lastDownType = e.pointerType;
+      down.add(e.pointerId);
+      if (down.size === 1 && e.button === 0) {
+        id = e.pointerId;
+        x0 = e.clientX;
+        y0 = e.clientY;
+        slop = tapSlop(e.pointerType);
+      } else {
+        id = -1; // a second finger: a pinch, not a tap
+        lastTime = -Infinity;
+      }
+    };
+    const onMove = (e: PointerEvent) => {
+      if (e.pointerId !== id) return;
+      const dx = e.clientX - x0;
+      const dy = e.clientY - y0;
+      if (dx * dx + dy * dy > slop * slop) id = -1;
+    };
+    const onUp = (e: PointerEvent) => {
+      if (!down.delete(e.pointerId) || e.pointerId !== id) return;
+      id = -1;
+      if (e.type !== 'pointerup') return;
+      const r = el.getBoundingClientRect();
+      const x = e.clientX - r.left;
+      const y = e.clientY - r.top;
+      for (const fn of this.tapListeners) {
+        if (fn(x, y, e)) {
+          lastTime = -Infinity;
+          return;
+        }
+      }
+      if (e.pointerType === 'mouse') return;
+      if (isDoubleTap(lastX, lastY, lastTime, e.clientX, e.clientY, e.timeStamp)) {
+        lastTime = -Infinity;
+        if (resettable) this.resetView();
+      } else {
+        lastTime = e.timeStamp;
+        lastX = e.clientX;
+        lastY = e.clientY;
+      }
+    };
+    el.addEventListener('pointerdown', onDown);
+    el.addEventListener('pointermove', onMove, { passive: true });
+    el.addEventListener('pointerup', onUp);
+    el.addEventListener('pointercancel', onUp);
+    this.cleanups.push(() => {
+      el.removeEventListener('pointerdown', onDown);
+      el.removeEventListener('pointermove', onMove);
+      el.removeEventListener('pointerup', onUp);
+      el.removeEventListener('pointercancel', onUp);
+    });
+  }
+
+  /**
+   * Orbit controls with touch in mind: a pinch zooms everywhere (the wheel only in embed mode or with
+   * Ctrl/⌘, as in 2D, so the lecture page scrolls), and pointers the controls are not tracking (a second
+   * finger dragging a handle) do not turn the camera — three's controls read every pointer's moves.
+   */
+  private guardOrbit(controls: OrbitControls, wheelAlways: boolean): void {
+    const el = this.element;
+    controls.enableZoom = true;
+    const gate = (e: WheelEvent) => {
+      if (!wheelAlways && !e.ctrlKey && !e.metaKey) e.stopImmediatePropagation();
+    };
+    // A capturing listener on the element runs before the controls' own (a bubbling one on the same element).
+    el.addEventListener('wheel', gate, { capture: true });
+    this.cleanups.push(() => el.removeEventListener('wheel', gate, { capture: true }));
+    const inner = controls as unknown as { _pointers: number[]; _onPointerMove: (e: PointerEvent) => void; _onPointerUp: (e: PointerEvent) => void };
+    const move = inner._onPointerMove;
+    const up = inner._onPointerUp;
+    if (typeof move !== 'function' || typeof up !== 'function' || !Array.isArray(inner._pointers)) return;
+    // The controls add these two to the document at their first pointer down, so replacing them here works.
+    inner._onPointerMove = (e) => {
+      if (inner._pointers.includes(e.pointerId)) move(e);
+    };
+    inner._onPointerUp = (e) => {
+      if (inner._pointers.includes(e.pointerId)) up(e);
+    };
+    el.removeEventListener('pointercancel', up);
+    el.addEventListener('pointercancel', inner._onPointerUp);
+    this.cleanups.push(() => el.removeEventListener('pointercancel', inner._onPointerUp));
+  }
+
+  /** Pan and zoom for tests: 2D centre and world units per px; 3D camera distance to the orbit target. */
+  viewState(): { kind: '2d' | '3d'; center: [number, number]; unitsPerPixel: number; distance: number; target: [number, number, number] } {
+    const t = this.controls?.target;
+    return {
+      kind: this.kind,
+      center: [this.center.x, this.center.y],
+      unitsPerPixel: this.unitsPerPixel,
+      distance: t ? this.camera.position.distanceTo(t) : 0,
+      target: t ? [t.x, t.y, t.z] : [0, 0, 0],
+    };
   }
 
   /** Ask the stage for a frame that redraws this view (later, while held). */
@@ -226,8 +357,12 @@ export class View {
     for (const fn of this.lateRenderListeners) fn(this);
   }
 
-  /** Fit the home bounds into the view (2D), keeping unit aspect ratio, and redraw. */
+  /** Fit the home bounds into the view (2D), keeping unit aspect ratio, or put the orbit back home (3D); redraw. */
   resetView(): void {
+    if (this.controls) {
+      if (this.controls.enabled) this.controls.reset();
+      return;
+    }
     if (!this.homeBounds) return;
     this.userMoved = false;
     this.fitHome();
@@ -326,6 +461,18 @@ export class View {
     this.cameraChanged(true);
   }
 
+  /** A two-finger move (local px): zoom by the fingers' spread about their midpoint, pan by its move (pinchInto). */
+  private pinch(before: Readonly<PointerPair>, after: Readonly<PointerPair>): void {
+    PZ.cx = this.center.x;
+    PZ.cy = this.center.y;
+    PZ.upp = this.unitsPerPixel;
+    pinchInto(PZ, PZ, Math.max(this.size.x, 1), Math.max(this.size.y, 1), before, after);
+    this.center.set(PZ.cx, PZ.cy);
+    this.unitsPerPixel = PZ.upp;
+    this.userMoved = true;
+    this.cameraChanged(true);
+  }
+
   private zoomAt(factor: number, x: number, y: number): void {
     const before = this.localToWorld(TMP_A, x, y)!.clone();
     this.unitsPerPixel = Math.min(Math.max(this.unitsPerPixel * factor, 1e-4), 1e3);
@@ -337,26 +484,58 @@ export class View {
     this.cameraChanged(true);
   }
 
+  /**
+   * Pan by dragging empty space; with two pointers down (fingers) a pinch: pinchInto over their last two
+   * positions on every move. A third pointer is ignored. No allocation per move.
+   */
   private enablePanZoom(wheelAlways: boolean): void {
     const el = this.element;
-    let last: { id: number; x: number; y: number } | null = null;
+    const ids = [-1, -1];
+    const xs = [0, 0];
+    const ys = [0, 0];
+    let count = 0;
+    let originX = 0;
+    let originY = 0;
     const down = (e: PointerEvent) => {
       if (e.target !== el && e.target !== this.overlay) return; // handles and controls keep their events
-      if (e.button !== 0) return;
+      if (e.button !== 0 || count === 2) return;
+      const slot = ids[0] === -1 ? 0 : 1;
       el.setPointerCapture(e.pointerId);
-      last = { id: e.pointerId, x: e.clientX, y: e.clientY };
+      const r = el.getBoundingClientRect();
+      originX = r.left;
+      originY = r.top;
+      ids[slot] = e.pointerId;
+      xs[slot] = e.clientX;
+      ys[slot] = e.clientY;
+      count++;
       el.classList.add('ib-panning');
     };
     const move = (e: PointerEvent) => {
-      if (!last || e.pointerId !== last.id) return;
-      this.panBy(e.clientX - last.x, e.clientY - last.y);
-      last.x = e.clientX;
-      last.y = e.clientY;
+      const slot = ids[0] === e.pointerId ? 0 : ids[1] === e.pointerId ? 1 : -1;
+      if (slot < 0) return;
+      if (count === 1) {
+        this.panBy(e.clientX - xs[slot], e.clientY - ys[slot]);
+      } else {
+        const other = 1 - slot;
+        PAIR_BEFORE.ax = xs[slot] - originX;
+        PAIR_BEFORE.ay = ys[slot] - originY;
+        PAIR_BEFORE.bx = xs[other] - originX;
+        PAIR_BEFORE.by = ys[other] - originY;
+        PAIR_AFTER.ax = e.clientX - originX;
+        PAIR_AFTER.ay = e.clientY - originY;
+        PAIR_AFTER.bx = PAIR_BEFORE.bx;
+        PAIR_AFTER.by = PAIR_BEFORE.by;
+        this.pinch(PAIR_BEFORE, PAIR_AFTER);
+      }
+      xs[slot] = e.clientX;
+      ys[slot] = e.clientY;
     };
     const up = (e: PointerEvent) => {
-      if (!last || e.pointerId !== last.id) return;
-      last = null;
-      el.classList.remove('ib-panning');
+      const slot = ids[0] === e.pointerId ? 0 : ids[1] === e.pointerId ? 1 : -1;
+      if (slot < 0) return;
+      ids[slot] = -1;
+      count--;
+      if (count === 0) el.classList.remove('ib-panning');
     };
     const wheel = (e: WheelEvent) => {
       if (!wheelAlways && !e.ctrlKey && !e.metaKey) return; // let the lecture page scroll
@@ -368,12 +547,14 @@ export class View {
     el.addEventListener('pointermove', move);
     el.addEventListener('pointerup', up);
     el.addEventListener('pointercancel', up);
+    el.addEventListener('lostpointercapture', up);
     el.addEventListener('wheel', wheel, { passive: false });
     this.cleanups.push(() => {
       el.removeEventListener('pointerdown', down);
       el.removeEventListener('pointermove', move);
       el.removeEventListener('pointerup', up);
       el.removeEventListener('pointercancel', up);
+      el.removeEventListener('lostpointercapture', up);
       el.removeEventListener('wheel', wheel);
     });
   }
@@ -399,3 +580,6 @@ const NDC = new Vector2();
 const RAY = new Raycaster();
 const PLANE = new Plane();
 const ORIGIN = new Vector3();
+const PAIR_BEFORE: PointerPair = { ax: 0, ay: 0, bx: 0, by: 0 };
+const PAIR_AFTER: PointerPair = { ax: 0, ay: 0, bx: 0, by: 0 };
+const PZ: PanZoom = { cx: 0, cy: 0, upp: 1 };

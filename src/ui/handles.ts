@@ -1,5 +1,6 @@
 import { Vector2, Vector3 } from 'three';
 import { formatNumber } from '../core/format';
+import { nearestTarget, tapSlop, type HitTarget } from '../core/gestures';
 import { scaleAndAdd } from '../core/vec';
 import { HandleDisc } from '../render/handle-discs';
 import { HIT_RADIUS_PX, type Theme } from '../render/theme';
@@ -8,6 +9,7 @@ import type { Constraint } from './constraints';
 import { gestureEnded, gestureStarted } from './interaction';
 import { editAs, endEdit } from './history';
 import { defineStrings, fill, langOf, pick, type Lang } from './i18n';
+import './handles.css';
 
 /** What a widget says about one draggable point. */
 export interface HandleSpec {
@@ -137,7 +139,7 @@ export function handleDescription(lang: Lang, label: string, p: readonly number[
  * Per frame it writes the proxy's transform only when its screen position changed; per pointer move it
  * allocates only the new position array handed to `spec.set` (the widget's immutable state keeps it).
  */
-export class Handle {
+export class Handle implements HitTarget {
   readonly proxy: HTMLElement;
   private readonly description: HTMLElement;
   private readonly disc: HandleDisc;
@@ -155,6 +157,13 @@ export class Handle {
   private focus = false;
   private shown = true;
   private dragId: number | null = null;
+  /** Where the pointer went down, and whether it has since travelled past the tap slop (then it is a drag). */
+  private downX = 0;
+  private downY = 0;
+  private slop = 0;
+  private moved = false;
+  private selected = false;
+  private readonly targets: ViewTargets;
   private label: string;
   private readonly offRender: () => void;
   private readonly described = new Vector3(NaN, NaN, NaN);
@@ -162,7 +171,7 @@ export class Handle {
   private disposed = false;
 
   constructor(
-    private readonly view: View,
+    readonly view: View,
     readonly spec: HandleSpec,
     theme: Theme,
     private readonly steps: KeySteps,
@@ -183,7 +192,8 @@ export class Handle {
     proxy.setAttribute('aria-label', spec.label);
     // --ib-hit-scale (set on the root by a deck that scales the slide down, src/app/deck-bridge.ts) keeps the
     // hit radius HIT_RADIUS_PX on screen.
-    proxy.style.setProperty('--ib-hit', `calc(${HIT_RADIUS_PX}px * var(--ib-hit-scale, 1))`);
+    proxy.style.setProperty('--ib-hit', `calc(var(--ib-hit-r, ${HIT_RADIUS_PX}px) * var(--ib-hit-scale, 1))`);
+    proxy.style.setProperty('--ib-disc', `${theme.handleRadius}px`); // the tap-to-place selection ring goes round it
     proxy.style.zIndex = String(spec.layer ?? 1);
     this.description = document.createElement('span');
     this.description.className = 'ib-visually-hidden';
@@ -193,18 +203,41 @@ export class Handle {
     view.overlay.appendChild(proxy);
     this.proxy = proxy;
 
-    proxy.addEventListener('pointerdown', this.onDown);
+    proxy.setAttribute('aria-pressed', 'false'); // true while selected for tap-to-place
+    // pointerdown arrives through the view's ViewTargets (nearest handle wins), hover too.
     proxy.addEventListener('pointermove', this.onMove);
     proxy.addEventListener('pointerup', this.onUp);
     proxy.addEventListener('pointercancel', this.onUp);
     proxy.addEventListener('lostpointercapture', this.onUp);
-    proxy.addEventListener('pointerenter', this.onEnter);
-    proxy.addEventListener('pointerleave', this.onLeave);
     proxy.addEventListener('focus', this.onFocus);
     proxy.addEventListener('blur', this.onBlur);
     proxy.addEventListener('keydown', this.onKey);
     this.offRender = view.onBeforeRender(() => this.place());
     if (!view.stage.available) proxy.hidden = true;
+    this.targets = ViewTargets.of(view);
+    this.targets.add(this);
+  }
+
+  /** Hit-testing (ViewTargets): the disc's centre in the view's local px, the spec's layer, whether it can be grabbed. */
+  get hitX(): number {
+    return this.placedX;
+  }
+
+  get hitY(): number {
+    return this.placedY;
+  }
+
+  get hitLayer(): number {
+    return this.spec.layer ?? 1;
+  }
+
+  get hitEnabled(): boolean {
+    return this.shown && this.dragId === null && !this.proxy.hidden;
+  }
+
+  /** Selected for tap-to-place (a tap on it; the next tap on the view's empty space moves it there). */
+  get isSelected(): boolean {
+    return this.selected;
   }
 
   /** The accessible name (a point list renumbers its points). */
@@ -222,6 +255,7 @@ export class Handle {
     this.shown = v;
     this.disc.visible = v;
     this.proxy.hidden = !v || !this.view.stage.available;
+    if (!v && this.selected) selectHandle(null);
     this.view.invalidate();
   }
 
@@ -288,7 +322,8 @@ export class Handle {
 
   private readonly onScroll = () => this.readOrigin();
 
-  private readonly onDown = (e: PointerEvent) => {
+  /** A pointer pressed on this handle (chosen by ViewTargets, which calls this): a drag or a tap begins. */
+  readonly onDown = (e: PointerEvent) => {
     if (e.button !== 0 || this.dragId !== null) return;
     e.preventDefault(); // no text selection, no focus steal by the page
     e.stopPropagation(); // the view must not start panning or orbiting
@@ -297,21 +332,68 @@ export class Handle {
     if (!at) return;
     this.proxy.setPointerCapture(e.pointerId);
     this.dragId = e.pointerId;
+    // A tap (up within the slop) selects; the point moves only once the pointer has gone past the slop.
+    this.downX = e.clientX;
+    this.downY = e.clientY;
+    this.slop = tapSlop(e.pointerType);
+    this.moved = false;
     const p = this.spec.get();
     // Keep the offset between pointer and point, so grabbing off-centre does not make the point jump.
     this.grab.set(p[0] - at.x, p[1] - at.y, (this.dim > 2 ? p[2] : 0) - at.z);
     window.addEventListener('scroll', this.onScroll, { capture: true, passive: true });
-    // The gesture starts before the focus: what a widget sets on focus (a selected point) is part of the drag's
-    // one undo step, not a step of its own.
+    this.startGesture();
+  };
+
+  /**
+   * The start of a drag: the gesture starts before the focus, so what a widget sets on focus (a selected
+   * point) is part of the drag's one undo step, not a step of its own.
+   */
+  private startGesture(): void {
     gestureStarted();
     this.proxy.focus({ preventScroll: true });
     this.proxy.classList.add('ib-dragging');
     this.refreshDisc();
     this.spec.onDragChange?.(true);
-  };
+  }
+
+  /**
+   * Tap-to-place, the single-pointer alternative to a drag (WCAG 2.5.7): the selected handle moves to where
+   * `e` (a tap on its view's empty space) is, as a drag from its centre ending there would — through its
+   * setter and constraint, one undo step, ended by onUp like any drag.
+   */
+  placeAt(e: PointerEvent): void {
+    if (this.dragId !== null || !this.shown) return;
+    this.readOrigin();
+    this.dragId = e.pointerId;
+    this.moved = true;
+    this.grab.set(0, 0, 0);
+    this.startGesture();
+    this.onMove(e);
+    this.onUp(e);
+  }
+
+  /** Shown and said (aria-pressed) by the proxy; set through selectHandle, one at a time. */
+  setSelected(v: boolean): void {
+    if (v === this.selected) return;
+    this.selected = v;
+    this.proxy.setAttribute('aria-pressed', v ? 'true' : 'false');
+    this.proxy.classList.toggle('ib-selected', v);
+  }
+
+  /** A hover from ViewTargets (mouse or pen: the nearest handle in reach). */
+  setHover(v: boolean): void {
+    if (v !== this.hover) this.setFlags(v, this.focus);
+  }
 
   private readonly onMove = (e: PointerEvent) => {
     if (e.pointerId !== this.dragId) return;
+    if (!this.moved) {
+      const dx = e.clientX - this.downX;
+      const dy = e.clientY - this.downY;
+      if (dx * dx + dy * dy <= this.slop * this.slop) return;
+      this.moved = true;
+      if (this.selected) selectHandle(null); // dragged instead
+    }
     const at = this.localPointer(e);
     if (!at) return;
     const next = this.dim > 2 ? [at.x + this.grab.x, at.y + this.grab.y, at.z + this.grab.z] : [at.x + this.grab.x, at.y + this.grab.y];
@@ -321,6 +403,7 @@ export class Handle {
 
   private readonly onUp = (e: PointerEvent) => {
     if (e.pointerId !== this.dragId) return;
+    const tapped = !this.moved && e.type === 'pointerup';
     this.dragId = null;
     window.removeEventListener('scroll', this.onScroll, { capture: true });
     if (this.proxy.hasPointerCapture(e.pointerId)) this.proxy.releasePointerCapture(e.pointerId);
@@ -329,10 +412,9 @@ export class Handle {
     this.describe();
     gestureEnded();
     this.spec.onDragChange?.(false);
+    if (tapped) selectHandle(this.selected ? null : this);
   };
 
-  private readonly onEnter = () => this.setFlags(true, this.focus);
-  private readonly onLeave = () => this.setFlags(false, this.focus);
   private readonly onFocus = () => {
     this.describe();
     this.setFlags(this.hover, true);
@@ -387,6 +469,8 @@ export class Handle {
       this.dragId = null;
       gestureEnded();
     }
+    if (this.selected) selectHandle(null);
+    this.targets.remove(this);
     window.removeEventListener('scroll', this.onScroll, { capture: true });
     this.offRender();
     this.disc.dispose();
@@ -395,6 +479,177 @@ export class Handle {
 }
 
 let HANDLE_IDS = 0;
+
+/** Hit radius (CSS px) for a finger or a pen: a circle of 64 px holds a 44 × 44 px square (WCAG 2.5.5). */
+export const COARSE_HIT_RADIUS_PX = 32;
+
+/**
+ * The hit radius for a pointer type, times the deck's --ib-hit-scale: HIT_RADIUS_PX for a mouse,
+ * COARSE_HIT_RADIUS_PX for touch and pen (and for an unknown type on a coarse-pointer device).
+ */
+export function hitRadiusFor(pointerType: string): number {
+  const scale = typeof document === 'undefined' ? 1 : Number(document.documentElement.style.getPropertyValue('--ib-hit-scale')) || 1;
+  const coarse = pointerType === 'touch' || pointerType === 'pen' || (pointerType !== 'mouse' && typeof matchMedia === 'function' && matchMedia('(pointer: coarse)').matches);
+  return (coarse ? COARSE_HIT_RADIUS_PX : HIT_RADIUS_PX) * scale;
+}
+
+/** The handle selected for tap-to-place (one on the page at a time). */
+let selectedHandle: Handle | null = null;
+
+/** Select `h` for tap-to-place (null clears): Escape or a press outside its view clears it too. */
+export function selectHandle(h: Handle | null): void {
+  if (h === selectedHandle) return;
+  const had = selectedHandle !== null;
+  selectedHandle?.setSelected(false);
+  selectedHandle = h;
+  h?.setSelected(true);
+  if (h && !had) {
+    document.addEventListener('pointerdown', clearOutside, true);
+    document.addEventListener('keydown', clearOnEscape, true);
+  } else if (!h && had) {
+    document.removeEventListener('pointerdown', clearOutside, true);
+    document.removeEventListener('keydown', clearOnEscape, true);
+  }
+}
+
+/** The handle selected for tap-to-place, or null (tests, widgets). */
+export function selectedForPlacing(): Handle | null {
+  return selectedHandle;
+}
+
+function clearOutside(e: PointerEvent): void {
+  const h = selectedHandle;
+  if (h && !(e.target instanceof Node && h.view.element.contains(e.target))) selectHandle(null);
+}
+
+function clearOnEscape(e: KeyboardEvent): void {
+  if (e.key === 'Escape') selectHandle(null);
+}
+
+const VIEW_TARGETS = new WeakMap<View, ViewTargets>();
+const TARGETS_BY_ELEMENT = new WeakMap<Element, ViewTargets>();
+
+/**
+ * The pointer side of a view's handles, however many HandleLayers made them: a press on the view (capture
+ * phase, before the view's pan or orbit) goes to the nearest handle within the pointer's hit radius
+ * (nearestTarget: the nearer centre wins where targets overlap, not the proxy on top); a mouse or pen hover
+ * highlights that same handle; a tap on empty space places the handle selected for tap-to-place.
+ */
+class ViewTargets {
+  private readonly handles: Handle[] = [];
+  private hovered: Handle | null = null;
+  private originX = 0;
+  private originY = 0;
+  private readonly offTap: () => void;
+
+  static of(view: View): ViewTargets {
+    let t = VIEW_TARGETS.get(view);
+    if (!t) {
+      t = new ViewTargets(view);
+      VIEW_TARGETS.set(view, t);
+      TARGETS_BY_ELEMENT.set(view.element, t);
+    }
+    return t;
+  }
+
+  private constructor(private readonly view: View) {
+    const el = view.element;
+    el.addEventListener('pointerdown', this.onDown, true);
+    el.addEventListener('pointerenter', this.onEnter);
+    el.addEventListener('pointermove', this.onHover, { passive: true });
+    el.addEventListener('pointerleave', this.onLeave);
+    this.offTap = view.onEmptyTap(this.onTap);
+    view.scope.onDispose(() => this.dispose());
+  }
+
+  add(h: Handle): void {
+    this.handles.push(h);
+  }
+
+  remove(h: Handle): void {
+    const i = this.handles.indexOf(h);
+    if (i >= 0) this.handles.splice(i, 1);
+    if (this.hovered === h) this.hovered = null;
+  }
+
+  /** The handle a pointer of `pointerType` at client (x, y) grabs, or null (also the tests' hook). */
+  pick(clientX: number, clientY: number, pointerType: string): Handle | null {
+    this.readOrigin();
+    const i = nearestTarget(this.handles, clientX - this.originX, clientY - this.originY, hitRadiusFor(pointerType));
+    return i >= 0 ? this.handles[i] : null;
+  }
+
+  private readonly onDown = (e: PointerEvent) => {
+    const t = e.target;
+    if (!(t instanceof Node) || (t !== this.view.element && !this.view.overlay.contains(t))) return; // a control inside the view keeps its press
+    const h = this.pick(e.clientX, e.clientY, e.pointerType);
+    if (h) h.onDown(e);
+  };
+
+  /**
+   * The overlay's client rect (the proxies' frame, inside the view's border), read when a pointer enters
+   * the view, at a press, or when the page scrolls meanwhile (not per move).
+   */
+  private readonly readOrigin = () => {
+    const r = this.view.overlay.getBoundingClientRect();
+    this.originX = r.left;
+    this.originY = r.top;
+  };
+
+  private readonly onEnter = () => {
+    this.readOrigin();
+    window.addEventListener('scroll', this.readOrigin, { capture: true, passive: true });
+  };
+
+  /** Hover by mouse or pen (a pen reports it where it can): per move only arithmetic over the handles. */
+  private readonly onHover = (e: PointerEvent) => {
+    if (e.pointerType === 'touch' || e.buttons !== 0) return;
+    const i = nearestTarget(this.handles, e.clientX - this.originX, e.clientY - this.originY, hitRadiusFor(e.pointerType));
+    const h = i >= 0 ? this.handles[i] : null;
+    if (h === this.hovered) return;
+    this.hovered?.setHover(false);
+    this.hovered = h;
+    h?.setHover(true);
+  };
+
+  private readonly onLeave = (e: PointerEvent) => {
+    if (e.target !== this.view.element) return;
+    window.removeEventListener('scroll', this.readOrigin, { capture: true });
+    this.hovered?.setHover(false);
+    this.hovered = null;
+  };
+
+  private readonly onTap = (_x: number, _y: number, e: PointerEvent): boolean => {
+    const h = selectedHandle;
+    if (!h || h.view !== this.view) return false;
+    selectHandle(null);
+    h.placeAt(e);
+    return true;
+  };
+
+  private dispose(): void {
+    const el = this.view.element;
+    el.removeEventListener('pointerdown', this.onDown, true);
+    el.removeEventListener('pointerenter', this.onEnter);
+    el.removeEventListener('pointermove', this.onHover);
+    el.removeEventListener('pointerleave', this.onLeave);
+    window.removeEventListener('scroll', this.readOrigin, { capture: true });
+    this.offTap();
+    VIEW_TARGETS.delete(this.view);
+    TARGETS_BY_ELEMENT.delete(el);
+  }
+}
+
+/**
+ * Test hook: the data-handle name a pointer of `pointerType` pressed at client (x, y) would grab (null: none;
+ * undefined: no view with handles there), decided as a real press is.
+ */
+export function handleAt(clientX: number, clientY: number, pointerType: string): string | null | undefined {
+  const el = document.elementFromPoint(clientX, clientY)?.closest('.ib-view');
+  const targets = el ? TARGETS_BY_ELEMENT.get(el) : undefined;
+  if (!targets) return undefined;
+  return targets.pick(clientX, clientY, pointerType)?.spec.name ?? null;
+}
 
 /** Creates and owns the handles of one view (disposed with the view). */
 export class HandleLayer {
