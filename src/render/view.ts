@@ -189,7 +189,6 @@ export class View {
    */
   private watchTaps(resettable: boolean): void {
     const el = this.element;
-    const down = new Set<number>();
     let id = -1;
     let x0 = 0;
     let y0 = 0;
@@ -200,8 +199,8 @@ export class View {
     const onDown = (e: PointerEvent) => {
       if (e.target !== el && e.target !== this.overlay) return;
       this.lastDownType = e.pointerType;
-      down.add(e.pointerId);
-      if (down.size === 1 && e.button === 0) {
+      // The first finger is the primary pointer (a mouse or a pen always is); a second one makes a pinch.
+      if (e.isPrimary && e.button === 0) {
         id = e.pointerId;
         x0 = e.clientX;
         y0 = e.clientY;
@@ -218,7 +217,7 @@ export class View {
       if (dx * dx + dy * dy > slop * slop) id = -1;
     };
     const onUp = (e: PointerEvent) => {
-      if (!down.delete(e.pointerId) || e.pointerId !== id) return;
+      if (e.pointerId !== id) return;
       id = -1;
       if (e.type !== 'pointerup') return;
       const r = el.getBoundingClientRect();

@@ -382,7 +382,9 @@ export class Handle implements HitTarget {
 
   /** A hover from ViewTargets (mouse or pen: the nearest handle in reach). */
   setHover(v: boolean): void {
-    if (v !== this.hover) this.setFlags(v, this.focus);
+    if (v === this.hover) return;
+    this.proxy.classList.toggle('ib-hover', v);
+    this.setFlags(v, this.focus);
   }
 
   private readonly onMove = (e: PointerEvent) => {

@@ -140,6 +140,16 @@ test('a finger drags bezier’s P0 with the finger, two fingers drag two points 
   expect(await scroll(page)).toEqual(before);
   expect(await undoDepth(page, 'bezier')).toBe(depth0 + 2);
   expect(await inGesture(page)).toBe(false);
+
+  // A pen hovering (where it reports hover) lights the handle it would grab, as a mouse does; away, none.
+  const c0 = await centreOf(page, '[data-handle="P0"]');
+  const p0 = page.locator('[data-handle="P0"]');
+  await cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x: c0.x + 26, y: c0.y, pointerType: 'pen' });
+  await expect(p0).toHaveClass(/ib-hover/);
+  await expect(page.locator('.ib-handle.ib-hover')).toHaveCount(1);
+  const away = await emptySpot(page, box, 0.5, 0.5, 60);
+  await cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x: away.x, y: away.y, pointerType: 'pen' });
+  await expect(page.locator('.ib-handle.ib-hover')).toHaveCount(0);
   await cdp.detach();
 });
 
@@ -192,6 +202,7 @@ test('2D (bezier): a pinch zooms about the fingers, two fingers pan, a double ta
   expect(reset.center).toEqual([expect.closeTo(home.center[0], 9), expect.closeTo(home.center[1], 9)]);
   // Two taps far apart in time are not a double tap.
   await gesture(cdp, [{ x: m.x - 40, y: m.y, id: 1 }, { x: m.x + 40, y: m.y, id: 2 }], [{ x: m.x - 60, y: m.y, id: 1 }, { x: m.x + 60, y: m.y, id: 2 }], 4);
+  await settle(page);
   const zoomedAgain = (await views(page, 'bezier'))[0].unitsPerPixel;
   await tap(cdp, d.x, d.y, t0 + 20);
   await tap(cdp, d.x, d.y, t0 + 21);
@@ -254,6 +265,7 @@ test('2D (bezier): a pinch zooms about the fingers, two fingers pan, a double ta
   await settle(page);
   const c3 = await centreOf(page, '[data-handle="P3"]');
   await gesture(cdp, [{ ...c3, id: 1 }], [{ x: c3.x - 40, y: c3.y - 30, id: 1 }], 5, false);
+  await settle(page); // moves are delivered with the frame: the last one has arrived
   const mid = await widgetState<{ points: number[][] }>(page, 'bezier');
   expect(await inGesture(page)).toBe(true);
   await send(cdp, 'touchCancel', []);
