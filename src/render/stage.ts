@@ -169,6 +169,15 @@ export class Stage {
     // The layout viewport without scrollbars: the box the fixed canvas covers and rects are measured in.
     this.viewportWidth = doc.documentElement.clientWidth;
     this.viewportHeight = doc.documentElement.clientHeight;
+    // The canvas covers exactly that box: a phone widens its layout viewport over a page wider than the screen
+    // (innerWidth 407 for clientWidth 390), and a canvas at 100 % of it stretched the drawing off the handles.
+    const canvas = this.canvas;
+    if (canvas) {
+      const w = `${this.viewportWidth}px`;
+      const h = `${this.viewportHeight}px`;
+      if (canvas.style.width !== w) canvas.style.width = w;
+      if (canvas.style.height !== h) canvas.style.height = h;
+    }
     for (const view of this.views) {
       const r = view.element.getBoundingClientRect();
       let cached = this.rects.get(view);

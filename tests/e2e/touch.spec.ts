@@ -105,6 +105,12 @@ test('a finger drags bezier’s P0 with the finger, two fingers drag two points 
   expect(await page.evaluate(() => matchMedia('(pointer: coarse)').matches)).toBe(true);
   const proxyBox = (await page.locator('[data-handle="P0"]').boundingBox())!;
   expect([proxyBox.width, proxyBox.height]).toEqual([64, 64]);
+  // The drawing covers the layout box the views are measured in, so the discs sit under their proxies (a
+  // phone widens its layout viewport over a page wider than the screen; a canvas at 100 % of it was stretched).
+  expect(await page.evaluate(() => {
+    const r = document.querySelector('.ib-stage-canvas')!.getBoundingClientRect();
+    return [r.width - document.documentElement.clientWidth, r.height - document.documentElement.clientHeight];
+  })).toEqual([0, 0]);
   await bringToMiddle(page, '.ib-view-host');
   const cdp = await page.context().newCDPSession(page);
   const s0 = await widgetState<{ points: number[][] }>(page, 'bezier');
