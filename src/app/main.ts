@@ -179,7 +179,9 @@ function localizeHeader(): void {
   set('tagline', s.tagline);
   set('present-link', s.present, s.presentLabel);
   set('theme-button', s.projector, s.projectorLabel);
-  set('help-button', s.help, s.helpLabel);
+  set('help-button', s.help);
+  // Named by its text "? Help" (WCAG 2.5.3); what it opens is its tooltip and description.
+  document.getElementById('help-button')?.setAttribute('title', s.helpLabel);
   set('scheme-button', s.dark, s.darkLabel);
 }
 

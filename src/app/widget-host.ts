@@ -16,6 +16,7 @@ import { startAutoplay } from '../ui/playback';
 import type { SyncTarget } from './sync';
 import { Store } from '../ui/store';
 import { History, editAs, unrecorded } from '../ui/history';
+import { keyboardScrollers } from '../ui/scroll-focus';
 
 /** Four corner brackets (SVG, so no font needs the glyph). */
 function fullscreenIcon(): SVGSVGElement {
@@ -113,7 +114,8 @@ export class WidgetHost implements SyncTarget {
     copy.type = 'button';
     copy.className = 'ib-button ib-copy-link';
     copy.textContent = options.embed ? this.s.copyLink : this.s.copyEmbedLink;
-    copy.setAttribute('aria-label', fill(this.s.copyLabel, { title: titleOf(entry, options.lang) }));
+    // Named by what it shows (WCAG 2.5.3); the sentence with the widget's title is the tooltip and description.
+    copy.title = fill(this.s.copyLabel, { title: titleOf(entry, options.lang) });
     this.linkOut = document.createElement('input');
     this.linkOut.className = 'ib-link-out';
     this.linkOut.readOnly = true;
@@ -126,7 +128,7 @@ export class WidgetHost implements SyncTarget {
       embed.type = 'button';
       embed.className = 'ib-button ib-embed-snippet';
       embed.textContent = this.s.embed;
-      embed.setAttribute('aria-label', fill(this.s.embedLabel, { title: titleOf(entry, options.lang) }));
+      embed.title = fill(this.s.embedLabel, { title: titleOf(entry, options.lang) });
       embed.addEventListener('click', () => void this.copyText(this.iframeSnippet()));
       bar.appendChild(embed);
     }
@@ -136,23 +138,24 @@ export class WidgetHost implements SyncTarget {
     // In embed mode the bar shares the top row with the widget's controls: an icon is enough there.
     if (options.embed) full.appendChild(fullscreenIcon());
     else full.textContent = this.s.fullscreen;
-    full.title = this.s.fullscreen;
-    full.setAttribute('aria-label', fill(this.s.fullscreenLabel, { title: titleOf(entry, options.lang) }));
+    full.title = fill(this.s.fullscreenLabel, { title: titleOf(entry, options.lang) });
+    // The icon alone (embed mode) has no text to name it.
+    if (options.embed) full.setAttribute('aria-label', this.s.fullscreen);
     full.addEventListener('click', () => void this.toggleFullscreen());
     // Handout exports of the figure: PNG at 2×, SVG of the first 2D view (hidden when the widget has none).
     const png = document.createElement('button');
     png.type = 'button';
     png.className = 'ib-button ib-export ib-export-png';
     png.textContent = options.embed ? 'PNG' : this.s.exportPng;
-    png.title = this.s.exportPng;
-    png.setAttribute('aria-label', fill(this.s.exportPngLabel, { title: titleOf(entry, options.lang) }));
+    png.title = fill(this.s.exportPngLabel, { title: titleOf(entry, options.lang) });
+    if (options.embed) png.setAttribute('aria-label', this.s.exportPng);
     png.addEventListener('click', () => void this.exportPng());
     this.svgButton = document.createElement('button');
     this.svgButton.type = 'button';
     this.svgButton.className = 'ib-button ib-export ib-export-svg';
     this.svgButton.textContent = options.embed ? 'SVG' : this.s.exportSvg;
-    this.svgButton.title = this.s.exportSvg;
-    this.svgButton.setAttribute('aria-label', fill(this.s.exportSvgLabel, { title: titleOf(entry, options.lang) }));
+    this.svgButton.title = fill(this.s.exportSvgLabel, { title: titleOf(entry, options.lang) });
+    if (options.embed) this.svgButton.setAttribute('aria-label', this.s.exportSvg);
     this.svgButton.addEventListener('click', () => this.exportSvg());
     this.undoButton = this.historyButton(this.s.undo, this.s.undoLabel, 'ib-undo', () => this.undo());
     this.redoButton = this.historyButton(this.s.redo, this.s.redoLabel, 'ib-redo', () => this.redo());
@@ -174,7 +177,7 @@ export class WidgetHost implements SyncTarget {
     b.type = 'button';
     b.className = `ib-button ib-history ${className}`;
     b.textContent = text;
-    b.setAttribute('aria-label', fill(label, { title: titleOf(this.entry, this.options.lang) }));
+    b.title = fill(label, { title: titleOf(this.entry, this.options.lang) });
     b.addEventListener('click', onClick);
     return b;
   }
@@ -271,6 +274,8 @@ export class WidgetHost implements SyncTarget {
       });
       // Every part's first drawing, now that all of them exist; settings it corrects are not undo steps.
       unrecorded(() => store.start());
+      // Parts that scroll (a wide formula, a code listing) take the focus while their content overflows.
+      scope.onDispose(keyboardScrollers(this.body));
       // Views follow the theme's background (the dark scheme), also where a widget left the default white.
       for (const view of this.options.stage.viewsWithin(this.body)) view.background.set(this.options.theme.background);
       this.options.stage.requestRender();

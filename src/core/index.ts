@@ -192,3 +192,4 @@ export type { CurveFacts } from './curve-facts';
 export { flattenInto, lerpNeighboursInto, sampleFlatBezierInto, splitFromLevelsInto, unflatten } from './bezier-flat';
 export { formatPins, parsePins, powerCubicInto, solvePins } from './cubic-pins';
 export type { Pin, PinLimits, PinSolution } from './cubic-pins';
+export { CONTRAST_GRAPHIC, CONTRAST_LARGE_TEXT, CONTRAST_TEXT, contrastRatio, parseRgb, relativeLuminance } from './contrast';

@@ -31,13 +31,66 @@ export function checkbox(scope: Scope, host: HTMLElement, label: string, value: 
   };
 }
 
-export function button(scope: Scope, host: HTMLElement, text: string, onClick: () => void, ariaLabel?: string): HTMLButtonElement {
+/**
+ * A button whose accessible name contains its visible text (WCAG 2.5.3: a speech user says what they see).
+ * `description`, the longer sentence of what it does, is its name when it contains the text's words in
+ * order ("+ sphere": "Add a sphere"), and when the text has no letter to say (|◀); otherwise the text names
+ * the button and the sentence is its tooltip and accessible description (`title`). Arrows and other symbols
+ * at either end of the text (⇤ Start, Next ▶) are drawn but not spoken.
+ */
+export function button(scope: Scope, host: HTMLElement, text: string, onClick: () => void, description?: string): HTMLButtonElement {
   const b = scope.element(host, 'button', 'ib-button');
   b.type = 'button';
-  appendRichText(b, text);
-  if (ariaLabel) b.setAttribute('aria-label', ariaLabel);
+  appendButtonText(b, text);
+  // (An empty text is filled in later by the caller, with setRichText: a description.)
+  if (description && text && (nameContains(description, text) || !/\p{L}/u.test(text))) b.setAttribute('aria-label', description);
+  else if (description) b.title = description;
   b.addEventListener('click', onClick);
   return b;
+}
+
+/** The words (letters and digits) of a text, lower case, without parenthesised asides; TeX spans are not words. */
+function words(text: string): string[] {
+  return text
+    .normalize('NFKD')
+    .toLowerCase()
+    .replace(/\$[^$]*\$/g, ' \u0000 ')
+    .replace(/\([^()]*\)/g, ' ')
+    .split(/[^\p{L}\p{N}\u0000]+/u)
+    .filter(Boolean);
+}
+
+/**
+ * Whether `name` contains the visible words of `text` in order, as one run (how WCAG 2.5.3 "label in name"
+ * is checked); text with TeX never matches (its glyphs are not its source).
+ */
+export function nameContains(name: string, text: string): boolean {
+  const t = words(text);
+  if (t.length === 0 || t.includes('\u0000')) return false;
+  const n = words(name);
+  for (let i = 0; i + t.length <= n.length; i++) if (t.every((w, j) => n[i + j] === w)) return true;
+  return false;
+}
+
+/** Symbols at the ends of a button's text (arrows, pause bars): decoration, hidden from assistive technology. */
+const END_SYMBOLS = /^([\u2190-\u21ff\u2500-\u27bf\u2b00-\u2bff|]+\s*)?(.*?)(\s*[\u2190-\u21ff\u2500-\u27bf\u2b00-\u2bff|]+)?$/s;
+
+/** A button's text with its end symbols aria-hidden (rich text otherwise, as appendRichText). */
+export function appendButtonText(host: HTMLElement, text: string): void {
+  const m = END_SYMBOLS.exec(text);
+  if (!m || (!m[1] && !m[3]) || !m[2].trim()) {
+    appendRichText(host, text);
+    return;
+  }
+  const symbol = (s: string) => {
+    const span = document.createElement('span');
+    span.setAttribute('aria-hidden', 'true');
+    span.textContent = s;
+    host.appendChild(span);
+  };
+  if (m[1]) symbol(m[1]);
+  appendRichText(host, m[2]);
+  if (m[3]) symbol(m[3]);
 }
 
 export interface ChoiceOption<V extends string> {

@@ -183,7 +183,7 @@ export class Handle {
     proxy.setAttribute('aria-label', spec.label);
     // --ib-hit-scale (set on the root by a deck that scales the slide down, src/app/deck-bridge.ts) keeps the
     // hit radius HIT_RADIUS_PX on screen.
-    proxy.style.setProperty('--ib-hit', `calc(${HIT_RADIUS_PX}px * var(--ib-hit-scale, 1))`);
+    proxy.style.setProperty('--ib-hit', HIT_CSS);
     proxy.style.zIndex = String(spec.layer ?? 1);
     this.description = document.createElement('span');
     this.description.className = 'ib-visually-hidden';
@@ -205,6 +205,40 @@ export class Handle {
     proxy.addEventListener('keydown', this.onKey);
     this.offRender = view.onBeforeRender(() => this.place());
     if (!view.stage.available) proxy.hidden = true;
+    joinSpacing(view, this);
+  }
+
+  /** Where the proxy was last placed, CSS px in its view; NaN before the first frame and while hidden. */
+  get placedLeft(): number {
+    return this.shown && !this.proxy.hidden ? this.placedX : NaN;
+  }
+
+  get placedTop(): number {
+    return this.placedY;
+  }
+
+  private hitRadius = HIT_RADIUS_PX;
+  /** Set by spaceHandles: under a handle closer than 24 px, this one leaves the pointer to it (keys still move it). */
+  yielded = false;
+  private yieldedShown = false;
+
+  /** Stacking among overlapping handles (HandleSpec.layer). */
+  get layer(): number {
+    return this.spec.layer ?? 1;
+  }
+
+  /** Apply `yielded`: no pointer target while it is set (a style write only on a change). */
+  applyYield(): void {
+    if (this.yielded === this.yieldedShown) return;
+    this.yieldedShown = this.yielded;
+    this.proxy.style.pointerEvents = this.yielded ? 'none' : '';
+  }
+
+  /** The hit radius, CSS px (at most HIT_RADIUS_PX; spaceHandles makes it smaller near another handle). */
+  setHitRadius(r: number): void {
+    if (r === this.hitRadius) return;
+    this.hitRadius = r;
+    this.proxy.style.setProperty('--ib-hit', r >= HIT_RADIUS_PX ? HIT_CSS : `min(${HIT_CSS}, ${r}px)`);
   }
 
   /** The accessible name (a point list renumbers its points). */
@@ -389,12 +423,82 @@ export class Handle {
     }
     window.removeEventListener('scroll', this.onScroll, { capture: true });
     this.offRender();
+    leaveSpacing(this.view, this);
     this.disc.dispose();
     this.proxy.remove();
   }
 }
 
 let HANDLE_IDS = 0;
+
+/** A handle's hit radius in CSS: HIT_RADIUS_PX on screen, also in a slide the deck scales down. */
+const HIT_CSS = `calc(${HIT_RADIUS_PX}px * var(--ib-hit-scale, 1))`;
+/** No hit area gets smaller than a 24 px square (WCAG 2.5.8), even where two handles sit closer than that. */
+const MIN_HIT_RADIUS_PX = 12;
+
+/**
+ * Hit areas that do not overlap (WCAG 2.5.8, target size: a handle half covered by its neighbour is a
+ * small target). After every placing of a view's handles (the view's late before-render step, so all of
+ * them are where this frame draws them), each handle's hit radius is HIT_RADIUS_PX, or half the distance
+ * (the larger of |dx| and |dy|, so the square boxes do not overlap either) to the nearest shown handle,
+ * in half pixels, at least MIN_HIT_RADIUS_PX: the pointer grabs the nearer handle. O(n²) for a view's
+ * dozen handles; a proxy's style changes only when its radius does.
+ */
+export function spaceHandles(handles: readonly Handle[]): void {
+  // Two handles closer than two minimum radii (a 3D view seen along the line through them): the one
+  // underneath (lower layer, else created first) is no pointer target until they part (orbit, drag).
+  for (const a of handles) a.yielded = false;
+  for (let i = 0; i < handles.length; i++) {
+    const a = handles[i];
+    const ax = a.placedLeft;
+    if (!Number.isFinite(ax)) continue;
+    for (let j = i + 1; j < handles.length; j++) {
+      const b = handles[j];
+      const bx = b.placedLeft;
+      if (!Number.isFinite(bx) || Math.max(Math.abs(ax - bx), Math.abs(a.placedTop - b.placedTop)) >= 2 * MIN_HIT_RADIUS_PX) continue;
+      // A dragged handle keeps its pointer (its capture), whatever it passes over.
+      if (a.dragging || (!b.dragging && a.layer > b.layer)) b.yielded = true;
+      else a.yielded = true;
+    }
+  }
+  for (const a of handles) {
+    a.applyYield();
+    const ax = a.placedLeft;
+    if (a.yielded || !Number.isFinite(ax)) continue;
+    const ay = a.placedTop;
+    let r = HIT_RADIUS_PX;
+    for (const b of handles) {
+      const bx = b.placedLeft;
+      if (b === a || b.yielded || !Number.isFinite(bx)) continue;
+      const half = Math.max(Math.abs(ax - bx), Math.abs(ay - b.placedTop)) / 2;
+      if (half < r) r = half;
+    }
+    a.setHitRadius(Math.max(MIN_HIT_RADIUS_PX, Math.floor(r * 2) / 2));
+  }
+}
+
+const SPACED = new WeakMap<View, { readonly handles: Handle[]; readonly off: () => void }>();
+
+function joinSpacing(view: View, handle: Handle): void {
+  let group = SPACED.get(view);
+  if (!group) {
+    const handles: Handle[] = [];
+    group = { handles, off: view.onLateBeforeRender(() => spaceHandles(handles)) };
+    SPACED.set(view, group);
+  }
+  group.handles.push(handle);
+}
+
+function leaveSpacing(view: View, handle: Handle): void {
+  const group = SPACED.get(view);
+  if (!group) return;
+  const i = group.handles.indexOf(handle);
+  if (i >= 0) group.handles.splice(i, 1);
+  if (group.handles.length === 0) {
+    group.off();
+    SPACED.delete(view);
+  }
+}
 
 /** Creates and owns the handles of one view (disposed with the view). */
 export class HandleLayer {

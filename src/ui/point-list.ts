@@ -71,7 +71,7 @@ export class PointList {
       b.type = 'button';
       b.className = 'ib-button';
       appendRichText(b, this.s.add);
-      b.setAttribute('aria-label', this.s.addLabel);
+      b.title = this.s.addLabel; // named by its text (WCAG 2.5.3), described by the sentence
       b.addEventListener('click', () => this.add());
       const status = document.createElement('span');
       status.className = 'ib-warning ib-points-status';

@@ -57,7 +57,7 @@ test.describe('lecture page', () => {
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     await page.goto('./?test=1&hermite.t=0.6#hermite');
     const frame = await waitForWidget(page, 'hermite');
-    await frame.getByRole('button', { name: /iframe snippet/i }).click();
+    await frame.getByTitle(/iframe snippet/i).click();
     const snippet = await page.evaluate(() => navigator.clipboard.readText());
     expect(snippet).toMatch(/^<iframe src="[^"]*\?embed=hermite[^"]*t=0\.6[^"]*" width="1280" height="720"/);
   });

@@ -131,7 +131,7 @@ test.describe('arm widget (embed mode)', () => {
       [0, 0, 1],
     ]);
 
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=arm');
     await page.goto(`${link}&test=1`);

@@ -92,7 +92,7 @@ test.describe('bezier widget (embed mode)', () => {
 
   test('points are added and removed (degree 1 to 10), dragged, and the toggles draw what the core computes', async ({ page }) => {
     const frame = await openWidget(page, 'bezier');
-    const add = frame.getByRole('button', { name: /add a control point/i });
+    const add = frame.getByRole('button', { name: /add point/i });
     await add.click();
     let s = await state(page);
     expect(s.points.length).toBe(5);
@@ -169,7 +169,7 @@ test.describe('bezier widget (embed mode)', () => {
   test('the copied link restores points, t, step and toggles; a step past the degree is refused with a notice', async ({ page, context }) => {
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     const frame = await openWidget(page, 'bezier');
-    await frame.getByRole('button', { name: /add a control point/i }).click();
+    await frame.getByRole('button', { name: /add point/i }).click();
     await page.keyboard.press('Shift+ArrowUp');
     await frame.locator('.ib-slider input[type="range"]').fill('0.7');
     await page.locator('.ib-widget').click({ position: { x: 5, y: 5 } });
@@ -178,7 +178,7 @@ test.describe('bezier widget (embed mode)', () => {
     const saved = await state(page);
     expect(saved.step).toBe(3);
     const levels = (await probe(page)).levels;
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=bezier');
     expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(link);

@@ -124,7 +124,7 @@ test.describe('bspline widget (embed mode)', () => {
     await expect(frame.locator('.ib-bspline-live')).toContainText('[9,11]∪[0,2]');
     await page.locator('[data-handle="P8"]').focus();
 
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=bspline');
     expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(link);

@@ -92,7 +92,7 @@ test.describe('catmull-rom widget (embed mode)', () => {
     // Focus P1, then the Add button by keyboard: a point halfway to P2 is inserted and focused.
     await page.locator('[data-handle="P1"]').focus();
     expect((await state(page)).focus).toBe(1);
-    const add = frame.getByRole('button', { name: /add a control point/i });
+    const add = frame.getByRole('button', { name: /add point/i });
     await add.focus();
     await page.keyboard.press('Enter');
     let s = await state(page);
@@ -150,7 +150,7 @@ test.describe('catmull-rom widget (embed mode)', () => {
     // The slider spans the whole spline, u ∈ [0, segmentCount].
     await expect(frame.locator('input[type="range"]')).toHaveAttribute('max', '3');
 
-    await frame.getByRole('button', { name: /uniform catmull-rom loops/i }).click();
+    await frame.getByTitle(/uniform catmull-rom loops/i).click();
     let p = await probe(page);
     expect(p.crossings.map((c) => c.segment)).toEqual([0]);
     expect(p.otherCrossings).toEqual({ centripetal: 0, chordal: 0 });
@@ -167,7 +167,7 @@ test.describe('catmull-rom widget (embed mode)', () => {
     await page.keyboard.press('ArrowLeft');
     await frame.locator('input[type="range"]').fill('0.8');
     const before = await state(page);
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=catmull-rom');
     await page.goto(`${link}&test=1`);

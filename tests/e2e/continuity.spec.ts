@@ -133,7 +133,7 @@ test.describe('continuity widget (embed mode)', () => {
     const before = await state(page);
     expect(before.u).toBeGreaterThan(u0 + 0.1);
     const cls = (await probe(page)).class;
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=continuity');
     await page.goto(`${link}&test=1`);

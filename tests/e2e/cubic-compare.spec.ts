@@ -88,7 +88,7 @@ test.describe('cubic-compare widget (embed mode)', () => {
     expect(t.bspline.local).toBe('3 of 4'); // P2 is in segments 0, 1, 2
 
     // An eighth point: Bezier draws its complete segments only and says what is left over.
-    await frame.getByRole('button', { name: /add a control point/i }).click();
+    await frame.getByRole('button', { name: /add point/i }).click();
     expect((await state(page)).points).toHaveLength(8);
     await expect(frame.locator('.ib-compare-note').last()).toContainText('left over');
     t = await table(page);
@@ -107,7 +107,7 @@ test.describe('cubic-compare widget (embed mode)', () => {
     await frame.getByRole('checkbox', { name: 'Convex hull' }).uncheck();
     const before = await state(page);
     const shown = await table(page);
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=cubic-compare');
     await page.goto(`${link}&test=1`);

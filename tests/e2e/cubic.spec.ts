@@ -110,7 +110,7 @@ test.describe('cubic widget (embed mode)', () => {
     await expect(t4).toHaveValue('1');
 
     // The second slide example releases every pin.
-    await frame.getByRole('button', { name: /1 - t \+ 3t\^2 - t\^3/ }).click();
+    await frame.getByTitle(/1 - t \+ 3t\^2 - t\^3/).click();
     p = await probe(page);
     expect(p.pins).toEqual([]);
     expect(p.free).toEqual(['a', 'b', 'c', 'd']);
@@ -139,7 +139,7 @@ test.describe('cubic widget (embed mode)', () => {
     const saved = await state(page);
     const savedProbe = await probe(page);
     expect(savedProbe.pins[2].value[1]).toBeCloseTo(1.2, 9);
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=cubic');
     await page.goto(`${link}&test=1`);

@@ -179,7 +179,7 @@ test.describe('hermite widget (embed mode)', () => {
     await page.keyboard.press('Shift+ArrowUp');
     await page.locator('input[type="range"]').first().fill('0.8');
     const state = await widgetState<HermiteState>(page, 'hermite');
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=hermite');
     expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(link);

@@ -155,7 +155,7 @@ test.describe('keyframes widget (embed mode)', () => {
     const s = await state(page);
     expect(s.beta.keys[3]).toMatchObject({ interpolation: 'tcb', tension: 0.5 });
     const p = await probe(page);
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=keyframes');
     await page.goto(link.includes('test=1') ? link : `${link}&test=1`);

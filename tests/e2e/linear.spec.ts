@@ -117,7 +117,7 @@ test.describe('linear widget (embed mode)', () => {
     });
 
     // A seventh key: the time control now runs to 6 s.
-    await frame.getByRole('button', { name: /add a control point/i }).click();
+    await frame.getByRole('button', { name: /add point/i }).click();
     s = await state(page);
     expect(s.keys).toHaveLength(7);
     p = await probe(page);
@@ -147,7 +147,7 @@ test.describe('linear widget (embed mode)', () => {
     await frame.locator('input[type="range"]').first().fill('3.25');
     const saved = await state(page);
     const savedProbe = await probe(page);
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=linear');
     await page.goto(`${link}&test=1`);

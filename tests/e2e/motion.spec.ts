@@ -126,7 +126,7 @@ test.describe('motion widget (embed mode)', () => {
     expect((await probe(page)).segments).toBe(2);
     await expect(frame.locator('.ib-area-caption .ib-warning')).toContainText('quadratic');
 
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=motion');
     await page.goto(`${link}&test=1`);

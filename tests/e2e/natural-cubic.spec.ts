@@ -99,7 +99,7 @@ test.describe('natural-cubic widget (embed mode)', () => {
     expect(differingPixels(before, await view.screenshot())).toBeGreaterThan(500);
 
     // The spline: a sixth point, still C² at all (now 4) joints; Delete takes it away again.
-    await frame.getByRole('button', { name: /add a control point/i }).click();
+    await frame.getByRole('button', { name: /add point/i }).click();
     expect((await state(page)).spline).toHaveLength(6);
     p = await probe(page);
     expect(p.spline.joints).toEqual(['C2', 'C2', 'C2', 'C2']);
@@ -113,13 +113,13 @@ test.describe('natural-cubic widget (embed mode)', () => {
   test('the copied link restores points and tᵢ; tᵢ out of order in a URL are refused with a notice', async ({ page, context }) => {
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     const frame = await openWidget(page, ID);
-    await frame.getByRole('button', { name: /next to each other/i }).click();
+    await frame.getByTitle(/next to each other/i).click();
     await dragHandle(page, 'Q1', 40, 40);
     await dragHandle(page, 'P2', -30, 20);
     const before = await state(page);
     expect([before.t2, before.t3]).toEqual([0.332, 0.334]);
     const kappa = (await probe(page)).kappa;
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=natural-cubic');
     await page.goto(`${link}&test=1`);

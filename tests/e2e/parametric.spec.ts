@@ -155,7 +155,7 @@ test.describe('parametric widget (embed mode)', () => {
     const savedProbe = await probe(page);
     expect(savedProbe.custom.from).toBeCloseTo(Math.PI, 12);
     expect(savedProbe.custom.point[0]).toBeCloseTo((10 * Math.cos(10)) / (3 * Math.PI), 9);
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=parametric');
     await page.goto(`${link}&test=1`);

@@ -174,7 +174,7 @@ test.describe('ribbon widget (embed mode)', () => {
     await page.keyboard.press('Shift+ArrowUp');
     const state = await widgetState<RibbonState>(page, 'ribbon');
     expect(state.shape).toBe('tube');
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     await page.goto(`${link}&test=1`);
     await waitForWidget(page, 'ribbon');
@@ -212,7 +212,7 @@ test.describe('ribbon widget (embed mode)', () => {
     expect(turned.length).toBeGreaterThan(0);
 
     // Copy link restores the keys and the banked frame.
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('roll=');
     await page.goto(`${link}&test=1`);

@@ -60,7 +60,7 @@ test.describe('robot-hammer widget (embed mode)', () => {
     await expect(page).toHaveScreenshot('robot-hammer-embed.png');
 
     // The slide's repetition: translate lower arm, upper arm and hammer by (5, 0, 0) one by one.
-    const translate = frame.getByRole('button', { name: 'Translate the selected part by (5, 0, 0)' });
+    const translate = frame.getByTitle('Translate the selected part by (5, 0, 0)');
     await translate.click(); // the lower arm is selected
     expect((await probe(page)).outOfPlace).toEqual(['upperArm', 'hammer']);
     for (const name of ['upper arm', 'hammer']) {
@@ -73,7 +73,7 @@ test.describe('robot-hammer widget (embed mode)', () => {
 
     // Rotating the lower arm relative to the origin leaves its descendants behind.
     const upperBefore = p.solid.upperArm;
-    await frame.getByRole('button', { name: 'Rotate the lower arm by −90 degrees about its local y axis' }).click();
+    await frame.getByTitle('Rotate the lower arm by −90 degrees about its local y axis').click();
     p = await probe(page);
     expect((await state(page)).lowerArmA).toEqual([-90, 0]);
     expectMatrix(p.solid.upperArm, upperBefore);
@@ -87,7 +87,7 @@ test.describe('robot-hammer widget (embed mode)', () => {
     p = await probe(page);
     expect([p.rel, p.ghostVisible, p.outOfPlace]).toEqual(['parent', false, []]);
     expectPoint(origin(p.solid.hammer), hammerJoint(5));
-    await frame.getByRole('button', { name: 'Rotate the lower arm by −90 degrees about its local y axis' }).click();
+    await frame.getByTitle('Rotate the lower arm by −90 degrees about its local y axis').click();
     p = await probe(page);
     // W_lower = T(5, 0.5, 0)·Ry(−90°) by hand; the hammer's joint swings from +x to +z about the lower arm.
     expectMatrix(p.solid.lowerArm, [
@@ -149,7 +149,7 @@ test.describe('robot-hammer widget (embed mode)', () => {
     expect(top[0]).toBeCloseTo(0.1 - 2.6 * Math.sin((5 * Math.PI) / 180), 9);
     expect(top[1]).toBeCloseTo(0.5 + 2.6 * Math.cos((5 * Math.PI) / 180), 9);
 
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=robot-hammer');
     const saved = await state(page);

@@ -66,7 +66,7 @@ test.describe('scene-graph widget (embed mode)', () => {
     expect([p.kind, p.node, p.depth]).toEqual(['pop', 'base', 0]);
     expect(p.drawn).toEqual(['base', 'lowerArm', 'upperArm', 'hammer']);
 
-    await frame.getByRole('button', { name: 'Go to the first step' }).click();
+    await frame.getByTitle('Go to the first step').click();
     p = await probe(page);
     expect([p.kind, p.depth, p.drawn.length]).toEqual(['start', 0, 0]);
     const depths: number[] = [];
@@ -109,7 +109,7 @@ test.describe('scene-graph widget (embed mode)', () => {
     await page.evaluate(() => window.__inbetween.goto('scene-graph', 7));
     await expect(frame.locator('.ib-steps-caption annotation').last()).toHaveText(/L_\{\\text\{hammer\}\}\\,L_\{\\text\{upper\}\}/);
     await page.evaluate(() => window.__inbetween.goto('scene-graph', 5));
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=scene-graph');
     await page.goto(`${link}&test=1`);

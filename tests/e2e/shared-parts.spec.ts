@@ -47,7 +47,7 @@ test.describe('point lists', () => {
 
     // The button inserts after the focused point, halfway to the next, and focuses the new one.
     await page.locator('[data-handle="P0"]').focus();
-    await frame.getByRole('button', { name: /add a control point/i }).click();
+    await frame.getByRole('button', { name: /add point/i }).click();
     let s = await widgetState<PartsState>(page, 'fixture-parts');
     expect(s.points).toEqual([[-3, 0], [-1.5, 1], [0, 2], [3, 0]]);
     expect(await labels(page)).toEqual(['P0', 'P1', 'P2', 'P3']);
@@ -68,8 +68,8 @@ test.describe('point lists', () => {
     expect(await focused(page)).toBe('P3');
 
     // Adding stops at the maximum of 6, with a message.
-    await frame.getByRole('button', { name: /add a control point/i }).click();
-    await expect(frame.getByRole('button', { name: /add a control point/i })).toBeDisabled();
+    await frame.getByRole('button', { name: /add point/i }).click();
+    await expect(frame.getByRole('button', { name: /add point/i })).toBeDisabled();
     expect((await widgetState<PartsState>(page, 'fixture-parts')).points).toHaveLength(6);
     // Six handles draw six discs in as many draw calls as three did (one instanced disc and ring per view).
     await page.locator('[data-handle="P0"]').focus();

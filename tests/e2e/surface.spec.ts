@@ -132,7 +132,7 @@ test.describe('surface widget (embed mode)', () => {
     for (let j = 0; j < 4; j++) near(s1.net[8 + j].map((x, c) => x + s1.net2[j][c]), s1.net[12 + j].map((x) => 2 * x), 6);
     expect((await probe(page)).seam!.derivative).toBeLessThan(1e-6);
 
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=surface');
     await page.goto(`${link}&test=1`);

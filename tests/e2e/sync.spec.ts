@@ -102,7 +102,7 @@ test('arm in two windows: a step follows and lands on the same pose; Copy link k
   for (let r = 0; r < 3; r++) for (let col = 0; col < 3; col++) expect(pb.forearm[r][col]).toBeCloseTo(pa.forearm[r][col], 9);
   expect((await stats(b, 'arm'))!.sent).toBe(0);
 
-  await frameB.getByRole('button', { name: /copy a link/i }).click();
+  await frameB.getByRole('button', { name: /^copy( embed)? link$/i }).click();
   const link = new URL(await frameB.locator('.ib-link-out').inputValue());
   expect(link.searchParams.get('sync')).toBe('lecture');
   expect(link.searchParams.get('step')).toBe('2');

@@ -70,7 +70,7 @@ test.describe('transforms widget (embed mode)', () => {
 
     // The preset builds the robot hammer from seven primitives; in T·R·S its hammer head sits on the hammer.
     await frame.getByRole('radio', { name: /T\s*R\s*S/ }).first().check();
-    await frame.getByRole('button', { name: 'Build the robot hammer from seven primitives' }).click();
+    await frame.getByTitle('Build the robot hammer from seven primitives').click();
     p = await probe(page);
     expect(p.objects.map((o) => o.kind)).toEqual(['cylinder', 'sphere', 'box', 'sphere', 'box', 'cylinder', 'box']);
     // By hand: the hammer's joint is 2.2 along the upper arm (−1 rad), its head 1.2 further along −1.9 rad.
@@ -134,7 +134,7 @@ test.describe('transforms widget (embed mode)', () => {
     expect((await probe(page)).visibleMeshes).toBe(3);
 
     await frame.getByRole('radio', { name: /R\s*T\s*S/ }).check();
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy( embed)? link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     expect(link).toContain('embed=transforms');
     const saved = await state(page);

@@ -135,7 +135,7 @@ export default defineWidget({
     const virtualDiscs = [0, 1].map(() => new Disc(view, theme.symbol.ghost, theme.handleRadius * 0.75, { hollow: true }));
     const virtualLegs = [0, 1].map(() => new ThickLine(view, 2, { color: theme.symbol.ghost, width: 1.5, opacity: 0.7 }));
     // The virtual end points (reflect): P₋₁, and Pₙ whose label is made once per n (n changes rarely).
-    const virtualLabel = (tex: string) => new Label(view, tex, { color: theme.symbol.ghost, offset: [10, 14] });
+    const virtualLabel = (tex: string) => new Label(view, tex, { color: theme.muted, offset: [10, 14] });
     const firstVirtualLabel = virtualLabel('P_{-1}');
     const lastVirtualLabels = new Map<number, Label>();
     const crossingDiscs = Array.from({ length: MAX_CROSSINGS }, () => new Disc(view, theme.cursor, theme.handleRadius * 1.5, { hollow: true }));

@@ -56,7 +56,7 @@ export default defineWidget({
       v0: new Label(view, '\\tfrac{1}{3}\\mathbf{v}_0', { color: theme.symbol.v0, offset: [12, -14] }),
       v1: new Label(view, '\\tfrac{1}{3}\\mathbf{v}_1', { color: theme.symbol.v1, offset: [12, -14] }),
       q: new Label(view, '\\mathbf{Q}(t)', { color: theme.symbol.q, offset: [12, 16] }),
-      p2: new Label(view, 'P_2', { color: theme.symbol.ghost, offset: [10, -12] }),
+      p2: new Label(view, 'P_2', { color: theme.muted, offset: [10, -12] }),
     };
 
     let spline: Spline = hermiteSpline([store.state.p0, store.state.p1], [store.state.v0, store.state.v1]);

@@ -136,7 +136,7 @@ export default defineWidget({
     const arcBuf = new Float32Array(3 * ARC_N);
     const labels = {
       Ti: new Label(view, '\\hat{\\mathbf{T}}_i', { color: theme.symbol.T, offset: [6, -10] }),
-      Tj: new Label(view, '\\hat{\\mathbf{T}}_{i+1}', { color: theme.symbol.ghost, offset: [6, -10] }),
+      Tj: new Label(view, '\\hat{\\mathbf{T}}_{i+1}', { color: theme.muted, offset: [6, -10] }),
       B: new Label(view, '\\hat{\\mathbf{B}}', { color: theme.symbol.B, offset: [6, -10] }),
       theta: new Label(view, '\\theta', { color: theme.symbol.q, offset: [6, 6] }),
       Vi: new Label(view, '\\vec{\\mathbf{V}}_i', { color: theme.symbol.V, offset: [6, -10] }),

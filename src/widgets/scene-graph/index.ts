@@ -122,7 +122,7 @@ export default defineWidget({
     viewTitle(areas.formula, s.stackTitle);
     const stackHost = scope.element(areas.formula, 'div', 'ib-sg-stack');
     stackHost.setAttribute('aria-label', s.stackLabel);
-    stackHost.setAttribute('role', 'list');
+    stackHost.setAttribute('role', 'group'); // one formula, not a list of items
     const stackFormula = new FormulaSlot(scope, stackHost, { label: s.stackLabel, widest: '−0.00' });
     /** TeX of the product a frame holds: L_base L_lower … (or reversed in the slide's order). */
     const productOf = (names: readonly string[], order: ComposeOrder) => (order === 'parent-local' ? names : [...names].reverse()).map(sub).join('\\,');

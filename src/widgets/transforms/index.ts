@@ -225,9 +225,9 @@ export default defineWidget({
         row.type = 'button';
         row.dataset.object = String(i);
         row.style.setProperty('--ib-tf-color', colorOf(i));
-        row.setAttribute('aria-label', fill(s.rowLabel, { i: i + 1, kind: kindName(k) }));
         scoped.listen(row, 'click', () => store.set({ sel: i }));
-        const formula = new Formula(scoped, row, `\\text{${kindName(k)}}\\ M_{${i + 1}} = ${texAffine(`o${i}`, 4)}`, affineCells(`o${i}`, 4), { widest: '−00.00' });
+        // Named by its content (WCAG 2.5.3), whose formula says which object it is.
+        const formula = new Formula(scoped, row, `\\text{${kindName(k)}}\\ M_{${i + 1}} = ${texAffine(`o${i}`, 4)}`, affineCells(`o${i}`, 4), { widest: '−00.00', label: fill(s.rowLabel, { i: i + 1, kind: kindName(k) }) });
         return { row, formula };
       });
       st.kinds.forEach((k, i) => centres[i].setLabel(fill(s.center, { kind: kindName(k), i: i + 1 })));

@@ -1,0 +1,104 @@
+import { createRequire } from 'node:module';
+import { expect, test, type Page } from '@playwright/test';
+import { openWidget, settle, waitForWidget } from './helpers';
+
+/**
+ * Issue 28: no axe-core violation of the WCAG 2.0/2.1/2.2 A and AA rules on every widget alone, in English
+ * and Polish, in the light, projector and dark themes; on the lecture page, in present mode and in the
+ * print handout. One page load per widget and language: the themes are switched in the page (H toggles the
+ * projector theme, the header's Dark button the scheme; both remount the widget as a visitor's click does).
+ * A failure names the rule and the elements (axe's CSS selectors) with axe's summary.
+ *
+ * (The @axe-core/playwright builder opens its own pages, which the suite's reuseContext does not allow:
+ * axe.min.js is injected into the page instead.)
+ */
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22a', 'wcag22aa'];
+const WIDGETS = ['transforms', 'robot-hammer', 'arm', 'scene-graph', 'keyframes', 'linear', 'parametric', 'cubic', 'natural-cubic', 'continuity', 'hermite', 'bezier', 'bspline', 'catmull-rom', 'cubic-compare', 'motion', 'surface', 'frenet', 'parallel-transport', 'ribbon'];
+
+interface Found {
+  readonly rule: string;
+  readonly target: string;
+  readonly summary: string;
+}
+
+/**
+ * axe over the whole document; every violating node as "rule: target — summary".
+ *
+ * One exception, measured rather than assumed: `target-size` on a handle whose centre is within 24 px of
+ * another shown handle's (both ways, the larger of |dx| and |dy|). That happens only in a 3D view seen
+ * along the line through two control points (frenet's, parallel-transport's and ribbon's curves at their
+ * opening camera); no hit-area layout can give both 24 px there. The handle underneath leaves the pointer
+ * to the one on top (src/ui/handles.ts, spaceHandles) and keeps its keys; orbiting parts them.
+ */
+async function axe(page: Page): Promise<string[]> {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
+  const found = await page.evaluate(async (tags) => {
+    const w = window as unknown as { axe: { run(ctx: Document, o: object): Promise<{ violations: Array<{ id: string; nodes: Array<{ target: unknown[]; failureSummary?: string }> }> }> } };
+    const result = await w.axe.run(document, { runOnly: { type: 'tag', values: tags } });
+    const centres = [...document.querySelectorAll<HTMLElement>('.ib-handle:not([hidden])')].map((h) => {
+      const r = h.getBoundingClientRect();
+      return { h, x: r.x + r.width / 2, y: r.y + r.height / 2 };
+    });
+    const crowded = (selector: string) => {
+      const el = document.querySelector(selector);
+      const me = centres.find((c) => c.h === el);
+      return !!me && centres.some((c) => c !== me && Math.max(Math.abs(c.x - me.x), Math.abs(c.y - me.y)) < 24);
+    };
+    const out: Found[] = [];
+    for (const v of result.violations)
+      for (const n of v.nodes) {
+        const target = n.target.map(String).join(' ');
+        if (v.id === 'target-size' && crowded(target)) continue;
+        out.push({ rule: v.id, target, summary: (n.failureSummary ?? '').split('\n').slice(1).join(' ').trim().slice(0, 200) });
+      }
+    return out;
+  }, TAGS);
+  return found.map((f) => `${f.rule}: ${f.target} — ${f.summary}`);
+}
+
+/** The three themes, one after another in the page: light (as loaded), projector (H), dark (the Dark button). */
+async function eachTheme(page: Page, id: string, check: (theme: string) => Promise<void>): Promise<void> {
+  await check('light');
+  await page.keyboard.press('h');
+  await expect(page.locator('html')).toHaveAttribute('data-theme', 'projector');
+  await waitForWidget(page, id);
+  await check('projector');
+  await page.keyboard.press('h');
+  await page.evaluate(() => document.getElementById('scheme-button')!.click());
+  await expect(page.locator('html')).toHaveAttribute('data-scheme', 'dark');
+  await waitForWidget(page, id);
+  await check('dark');
+}
+
+for (const id of WIDGETS) {
+  test(`axe: ${id} alone, English and Polish, light, projector and dark: no violation`, async ({ page }) => {
+    const failures: string[] = [];
+    for (const lang of ['en', 'pl']) {
+      await openWidget(page, id, { lang, scheme: 'light' });
+      await eachTheme(page, id, async (theme) => failures.push(...(await axe(page)).map((f) => `${lang}/${theme} ${f}`)));
+    }
+    expect(failures, failures.join('\n')).toEqual([]);
+  });
+}
+
+test('axe: the lecture page (top and end), present mode and the print handout: no violation', async ({ page }) => {
+  test.setTimeout(120_000);
+  const failures: string[] = [];
+  const check = async (where: string) => failures.push(...(await axe(page)).map((f) => `${where} ${f}`));
+  await page.goto('./?test=1&lang=en&scheme=light');
+  await waitForWidget(page, 'transforms');
+  await check('lecture/top');
+  // The end of the page: a deep link mounts that widget and scrolls there (the ones near it mount as well).
+  await page.evaluate(() => (window.location.hash = 'ribbon'));
+  await waitForWidget(page, 'ribbon');
+  await check('lecture/end');
+  await page.goto('./?test=1&present&lang=pl&scheme=dark');
+  await waitForWidget(page, 'transforms');
+  await check('present/pl/dark');
+  await page.goto('./?test=1&print&lang=en');
+  await waitForWidget(page, 'transforms');
+  await settle(page);
+  await check('print');
+  expect(failures, failures.join('\n')).toEqual([]);
+});
