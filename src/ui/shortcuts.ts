@@ -42,11 +42,16 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: ['y', 'Y'], display: 'Ctrl + Y', action: 'redo', chord: { shift: false }, description: { en: 'Redo (as Ctrl/⌘ + Shift + Z)', pl: 'Ponów (jak Ctrl/⌘ + Shift + Z)' } },
   { keys: ['h', 'H'], display: 'H', action: 'projector', description: { en: 'Toggle the high-contrast projector theme', pl: 'Włącz lub wyłącz kontrastowy motyw projektora' } },
   { keys: [], display: 'Tab / Shift+Tab', action: null, description: { en: 'Move between draggable points and controls', pl: 'Przechodź między punktami i kontrolkami' } },
-  { keys: [], display: '← → ↑ ↓', action: null, description: { en: 'Move the focused point (Shift: further, Alt: finer)', pl: 'Przesuń zaznaczony punkt (Shift: dalej, Alt: dokładniej)' } },
+  { keys: [], display: '← → ↑ ↓', action: null, description: { en: 'Move the focused point by a step (a point on a curve slides along it)', pl: 'Przesuń zaznaczony punkt o krok (punkt na krzywej przesuwa się po niej)' } },
+  { keys: [], display: 'Shift + ← → ↑ ↓', action: null, description: { en: 'Move the focused point further (a coarse step)', pl: 'Przesuń zaznaczony punkt dalej (duży krok)' } },
+  { keys: [], display: 'Alt + ← → ↑ ↓', action: null, description: { en: 'Move the focused point finer (a fine step)', pl: 'Przesuń zaznaczony punkt dokładniej (mały krok)' } },
   { keys: [], display: 'Ctrl/⌘ + ↑ ↓', action: null, description: { en: 'Move the focused point in depth (z) in a 3D view', pl: 'Przesuń zaznaczony punkt w głąb (z) w widoku 3D' } },
   { keys: [], display: 'Delete', action: null, description: { en: 'Remove the focused point of a point list (Add point adds one; so does a double-click on empty space)', pl: 'Usuń zaznaczony punkt listy (Dodaj punkt dodaje nowy; podobnie dwuklik w pustym miejscu)' } },
+  { keys: [], display: '← → ↑ ↓ (graph)', action: null, description: { en: 'On a key of the graph editor (keyframes): ← → one frame (Shift: 10), ↑ ↓ its value (Shift: further, Alt: finer); Delete removes the key', pl: 'Na kluczu edytora wykresów (klatki kluczowe): ← → o klatkę (Shift: o 10), ↑ ↓ jego wartość (Shift: dalej, Alt: dokładniej); Delete usuwa klucz' } },
+  { keys: [], display: '← → Home End', action: null, description: { en: 'On a slider (t, a step, a frame): change it; Home and End go to its ends', pl: 'Na suwaku (t, krok, klatka): zmień wartość; Home i End przechodzą na jego końce' } },
   { keys: [], display: 'Drag', action: null, description: { en: 'Move a point; drag empty space to pan (2D) or orbit (3D); Ctrl + wheel zooms; double-click resets', pl: 'Przesuń punkt; przeciągnij puste miejsce, by przesunąć (2D) lub obrócić (3D) widok; Ctrl + kółko powiększa; dwuklik przywraca' } },
   { keys: [], display: 'Ctrl/⌘ + P', action: null, description: { en: 'Print the lecture page as a handout: every widget as a still picture of its current state', pl: 'Wydrukuj stronę wykładu jako materiały: każdy widżet jako nieruchomy obraz jego bieżącego stanu' } },
+  { keys: [], display: 'Esc', action: null, description: { en: 'Close this help', pl: 'Zamknij tę pomoc' } },
   { keys: [], display: 'PageDown / PageUp', action: null, description: { en: 'In a slide: the deck’s next / previous slide (passed on to the deck); in present mode: next / previous screen', pl: 'Na slajdzie: następny / poprzedni slajd (przekazane do prezentacji); w trybie prezentacji: następny / poprzedni ekran' } },
 ];
 
