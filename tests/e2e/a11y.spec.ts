@@ -35,7 +35,7 @@ async function axe(page: Page): Promise<string[]> {
   if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
   const found = await page.evaluate(async (tags) => {
     const w = window as unknown as { axe: { run(ctx: Document, o: object): Promise<{ violations: Array<{ id: string; nodes: Array<{ target: unknown[]; failureSummary?: string }> }> }> } };
-    const result = await w.axe.run(document, { runOnly: { type: 'tag', values: tags } });
+    const result = await w.axe.run(document, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'] });
     const centres = [...document.querySelectorAll<HTMLElement>('.ib-handle:not([hidden])')].map((h) => {
       const r = h.getBoundingClientRect();
       return { h, x: r.x + r.width / 2, y: r.y + r.height / 2 };
