@@ -238,7 +238,8 @@ export class Handle {
   setHitRadius(r: number): void {
     if (r === this.hitRadius) return;
     this.hitRadius = r;
-    this.proxy.style.setProperty('--ib-hit', r >= HIT_RADIUS_PX ? HIT_CSS : `min(${HIT_CSS}, ${r}px)`);
+    // Never below 12 px on screen (a 24 px box), also in a slide the deck scales down.
+    this.proxy.style.setProperty('--ib-hit', r >= HIT_RADIUS_PX ? HIT_CSS : `max(calc(${MIN_HIT_RADIUS_PX}px * var(--ib-hit-scale, 1)), min(${HIT_CSS}, ${r}px))`);
   }
 
   /** The accessible name (a point list renumbers its points). */
@@ -433,8 +434,8 @@ let HANDLE_IDS = 0;
 
 /** A handle's hit radius in CSS: HIT_RADIUS_PX on screen, also in a slide the deck scales down. */
 const HIT_CSS = `calc(${HIT_RADIUS_PX}px * var(--ib-hit-scale, 1))`;
-/** No hit area gets smaller than a 24 px square (WCAG 2.5.8), even where two handles sit closer than that. */
-const MIN_HIT_RADIUS_PX = 12;
+/** No hit area gets smaller than a 24 px square (WCAG 2.5.8; 25 px, a margin for a scaled slide's rounding), even where two handles sit closer. */
+const MIN_HIT_RADIUS_PX = 12.5;
 
 /**
  * Hit areas that do not overlap (WCAG 2.5.8, target size: a handle half covered by its neighbour is a
@@ -464,12 +465,12 @@ export function spaceHandles(handles: readonly Handle[]): void {
   for (const a of handles) {
     a.applyYield();
     const ax = a.placedLeft;
-    if (a.yielded || !Number.isFinite(ax)) continue;
+    if (!Number.isFinite(ax)) continue;
     const ay = a.placedTop;
     let r = HIT_RADIUS_PX;
     for (const b of handles) {
       const bx = b.placedLeft;
-      if (b === a || b.yielded || !Number.isFinite(bx)) continue;
+      if (b === a || !Number.isFinite(bx)) continue;
       const half = Math.max(Math.abs(ax - bx), Math.abs(ay - b.placedTop)) / 2;
       if (half < r) r = half;
     }

@@ -76,7 +76,9 @@ for (const id of WIDGETS) {
     const failures: string[] = [];
     for (const lang of ['en', 'pl']) {
       await openWidget(page, id, { lang, scheme: 'light' });
-      await eachTheme(page, id, async (theme) => failures.push(...(await axe(page)).map((f) => `${lang}/${theme} ${f}`)));
+      await eachTheme(page, id, async (theme) => {
+        failures.push(...(await axe(page)).map((f) => `${lang}/${theme} ${f}`));
+      });
     }
     expect(failures, failures.join('\n')).toEqual([]);
   });
@@ -85,7 +87,9 @@ for (const id of WIDGETS) {
 test('axe: the lecture page (top and end), present mode and the print handout: no violation', async ({ page }) => {
   test.setTimeout(120_000);
   const failures: string[] = [];
-  const check = async (where: string) => failures.push(...(await axe(page)).map((f) => `${where} ${f}`));
+  const check = async (where: string) => {
+    failures.push(...(await axe(page)).map((f) => `${where} ${f}`));
+  };
   await page.goto('./?test=1&lang=en&scheme=light');
   await waitForWidget(page, 'transforms');
   await check('lecture/top');

@@ -83,10 +83,11 @@ test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer,
   expect(slidesScale).toBeLessThan(0.7);
   expect(await page.evaluate(() => (window as unknown as DeckWindow).deck.getScale())).toBeCloseTo(slidesScale, 6);
 
-  // Every shown handle keeps its hit radius HIT_RADIUS_PX on screen (so its hit box is ≥ 2·24 px, well
-  // above 24 px); the plugin's scale message arrives after the widget's ready, hence the poll.
-  const minHitBox = async () => Math.min(...(await onScreen(page, '[data-handle]')).boxes.flatMap((b) => [b.width, b.height]));
-  await expect.poll(minHitBox).toBeGreaterThanOrEqual(2 * HIT_RADIUS_PX - 0.5);
+  // A handle with no other near it keeps its hit radius HIT_RADIUS_PX on screen (a hit box of 2·24 px; two
+  // near each other share the space between them, src/ui/handles.ts spaceHandles, each box still ≥ 24 px,
+  // below); the plugin's scale message arrives after the widget's ready, hence the poll.
+  const p0HitBox = async () => Math.min(...(await onScreen(page, '[data-handle="p0"]')).boxes.flatMap((b) => [b.width, b.height]));
+  await expect.poll(p0HitBox).toBeGreaterThanOrEqual(2 * HIT_RADIUS_PX - 0.5);
   const { scale, boxes } = await onScreen(page, '[data-handle]');
   expect(scale).toBeCloseTo(slidesScale, 3);
   expect(boxes.map((b) => b.name)).toEqual(expect.arrayContaining(['p0', 'v0', 'p1', 'v1']));
@@ -156,6 +157,6 @@ test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer,
     const { scale: s2, boxes: b2 } = await onScreen(page, '[data-handle="p0"]');
     return Math.round((b2[0].width / s2) * 10) / 10; // the hit box in the iframe's own px: 2·24 / scale
   }).toBeCloseTo((2 * HIT_RADIUS_PX) / (await page.evaluate(() => (window as unknown as DeckWindow).deck.getScale())), 0);
-  expect(await minHitBox()).toBeGreaterThanOrEqual(2 * HIT_RADIUS_PX - 0.5);
+  expect(await p0HitBox()).toBeGreaterThanOrEqual(2 * HIT_RADIUS_PX - 0.5);
   expect(problems).toEqual([]);
 });
