@@ -104,7 +104,7 @@ test.describe('announcements and figure descriptions', () => {
     const problems = watchConsole(page);
     const frame = await openWidget(page, 'arm', { lang: 'pl' });
     await recordLive(page);
-    await frame.getByRole('button', { name: 'Następny krok (N)' }).click();
+    await frame.getByRole('button', { name: 'Dalej', exact: true }).click();
     await expect(frame.locator('.ib-live')).toHaveText('Krok 2 z 7: Przesuwamy o −a, przenosząc a do początku układu.');
     // Only the step's own region speaks: the caption is not a second live region.
     expect(await frame.locator('.ib-steps-caption').getAttribute('aria-live')).toBeNull();
