@@ -1,10 +1,11 @@
 import type { Scope } from '../render/scope';
 import { appendRichText } from './controls';
+import { keyboardScroll } from './scroll-focus';
 import { defineStrings, langOf, pick, type Lang, type StringTable } from './i18n';
 
 const LAYOUT_STRINGS = defineStrings({
-  en: { controls: 'Controls', scrolls: 'Formula (scrolls sideways)', scrollsPanel: 'Panel (scrolls sideways)' },
-  pl: { controls: 'Sterowanie', scrolls: 'Wzór (przewija się w bok)', scrollsPanel: 'Panel (przewija się w bok)' },
+  en: { controls: 'Controls' },
+  pl: { controls: 'Sterowanie' },
 });
 
 let toggles = 0;
@@ -114,13 +115,12 @@ export const FORMULA_MIN_SCALE = 0.72;
 /**
  * No formula is cut off: a typeset formula (`.ib-formula`) wider than its box on a small screen is scaled down
  * to at least FORMULA_MIN_SCALE (`--ib-fit`), and what is still too wide scrolls sideways inside its own box
- * (`ib-scrolls`: a shadow at the edge that hides more, keyboard-reachable with tabindex 0 and a label); so does an
+ * (`ib-scrolls`: a shadow at the edge that hides more; keyboard-reachable and named by src/ui/scroll-focus.ts); so does an
  * area (or an area's child) that scrolls sideways, a wide table on a phone in landscape. Checked
  * when the layout's size changes (a rotation), when fonts arrive and when a formula is typeset again; never
  * on a drag (a number written into a cell adds no typeset element).
  */
 function fitFormulas(scope: Scope, root: HTMLElement): void {
-  const s = pick(langOf(root.parentElement ?? root), LAYOUT_STRINGS);
   let pending = 0;
   const check = () => {
     pending = 0;
@@ -128,18 +128,19 @@ function fitFormulas(scope: Scope, root: HTMLElement): void {
     // Typeset formulas are scaled; they and the areas (a wide table, a row of matrices) may scroll sideways.
     const boxes = root.querySelectorAll<HTMLElement>('.ib-formula, .ib-area, .ib-area > *');
     // All reads first, then all writes.
-    const fits: { el: HTMLElement; clips: boolean; scale: number }[] = [];
+    const fits: { el: HTMLElement; clips: boolean; clipsY: boolean; scale: number }[] = [];
     for (const el of boxes) {
-      const x = getComputedStyle(el).overflowX;
-      const clips = x === 'auto' || x === 'scroll';
+      const style = getComputedStyle(el);
+      const clips = style.overflowX === 'auto' || style.overflowX === 'scroll';
+      const clipsY = style.overflowY === 'auto' || style.overflowY === 'scroll';
       const formula = el.classList.contains('ib-formula');
       if (!clips || !formula) {
-        fits.push({ el, clips, scale: 1 });
+        fits.push({ el, clips, clipsY, scale: 1 });
         continue;
       }
       const natural = el.scrollWidth / Number(el.dataset.fit ?? 1);
       const room = el.clientWidth;
-      fits.push({ el, clips, scale: room > 0 && natural > room + 1 ? Math.max(FORMULA_MIN_SCALE, Math.floor((room / natural) * 50) / 50) : 1 });
+      fits.push({ el, clips, clipsY, scale: room > 0 && natural > room + 1 ? Math.max(FORMULA_MIN_SCALE, Math.floor((room / natural) * 50) / 50) : 1 });
     }
     for (const f of fits) {
       if (String(f.scale) === (f.el.dataset.fit ?? '1')) continue;
@@ -151,30 +152,12 @@ function fitFormulas(scope: Scope, root: HTMLElement): void {
         f.el.style.setProperty('--ib-fit', String(f.scale));
       }
     }
-    const scrolling = fits.map((f) => f.clips && f.el.scrollWidth > f.el.clientWidth + 1);
+    // Vertical scrolling (a side column on a phone in landscape) needs the keyboard too, but no sideways shadow.
+    const scrolling = fits.map(({ el, clips, clipsY }) => [clips && el.scrollWidth > el.clientWidth + 1, clipsY && el.scrollHeight > el.clientHeight + 1]);
     fits.forEach(({ el }, i) => {
-      const scrolls = scrolling[i];
-      if (scrolls === el.classList.contains('ib-scrolls')) return;
-      el.classList.toggle('ib-scrolls', scrolls);
-      if (scrolls) {
-        if (!el.hasAttribute('tabindex')) {
-          el.tabIndex = 0;
-          el.dataset.fitTab = '';
-        }
-        if (!el.hasAttribute('aria-label') && !el.hasAttribute('aria-labelledby')) {
-          el.setAttribute('aria-label', el.classList.contains('ib-formula') ? s.scrolls : s.scrollsPanel);
-          el.dataset.fitLabel = '';
-        }
-      } else {
-        if (el.dataset.fitTab !== undefined) {
-          el.removeAttribute('tabindex');
-          delete el.dataset.fitTab;
-        }
-        if (el.dataset.fitLabel !== undefined) {
-          el.removeAttribute('aria-label');
-          delete el.dataset.fitLabel;
-        }
-      }
+      const [sideways, down] = scrolling[i];
+      if (sideways !== el.classList.contains('ib-scrolls')) el.classList.toggle('ib-scrolls', sideways);
+      keyboardScroll(el, sideways || down);
     });
   };
   const schedule = () => {

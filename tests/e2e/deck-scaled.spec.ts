@@ -83,11 +83,12 @@ test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer,
   expect(slidesScale).toBeLessThan(0.7);
   expect(await page.evaluate(() => (window as unknown as DeckWindow).deck.getScale())).toBeCloseTo(slidesScale, 6);
 
-  // A handle with no other near it keeps its hit radius HIT_RADIUS_PX on screen (a hit box of 2·24 px; two
-  // near each other share the space between them, src/ui/handles.ts spaceHandles, each box still ≥ 24 px,
-  // below); the plugin's scale message arrives after the widget's ready, hence the poll.
-  const p0HitBox = async () => Math.min(...(await onScreen(page, '[data-handle="p0"]')).boxes.flatMap((b) => [b.width, b.height]));
-  await expect.poll(p0HitBox).toBeGreaterThanOrEqual(2 * HIT_RADIUS_PX - 0.5);
+  // A handle with no other near it keeps its hit radius HIT_RADIUS_PX on screen (a hit box of 2·24 px): p1,
+  // 68 px from v1 on screen. Two near each other share the space between them (src/ui/handles.ts
+  // spaceHandles), each box still ≥ 24 px (below): p0 and Q(t), at t = 0 on the same spot. The plugin's scale
+  // message arrives after the widget's ready, hence the poll.
+  const isolatedHitBox = async () => Math.min(...(await onScreen(page, '[data-handle="p1"]')).boxes.flatMap((b) => [b.width, b.height]));
+  await expect.poll(isolatedHitBox).toBeGreaterThanOrEqual(2 * HIT_RADIUS_PX - 0.5);
   const { scale, boxes } = await onScreen(page, '[data-handle]');
   expect(scale).toBeCloseTo(slidesScale, 3);
   expect(boxes.map((b) => b.name)).toEqual(expect.arrayContaining(['p0', 'v0', 'p1', 'v1']));
@@ -154,9 +155,9 @@ test('a reveal.js deck scaled to ~0.6: a dragged handle lands under the pointer,
   await page.setViewportSize({ width: 1000, height: 620 });
   await expect.poll(() => page.evaluate(() => (window as unknown as DeckWindow).deck.getScale())).toBeGreaterThan(slidesScale + 0.1);
   await expect.poll(async () => {
-    const { scale: s2, boxes: b2 } = await onScreen(page, '[data-handle="p0"]');
+    const { scale: s2, boxes: b2 } = await onScreen(page, '[data-handle="p1"]');
     return Math.round((b2[0].width / s2) * 10) / 10; // the hit box in the iframe's own px: 2·24 / scale
   }).toBeCloseTo((2 * HIT_RADIUS_PX) / (await page.evaluate(() => (window as unknown as DeckWindow).deck.getScale())), 0);
-  expect(await p0HitBox()).toBeGreaterThanOrEqual(2 * HIT_RADIUS_PX - 0.5);
+  expect(await isolatedHitBox()).toBeGreaterThanOrEqual(2 * HIT_RADIUS_PX - 0.5);
   expect(problems).toEqual([]);
 });

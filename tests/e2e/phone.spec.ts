@@ -225,22 +225,29 @@ test.describe('on a tablet (820 × 1180, touch)', () => {
     test(`${id}: the figure first, nothing cut off or wider than the screen, every handle reachable`, async ({ page }) => {
       const frame = await openWidget(page, id);
       expectFigureFirst(await measure(page, TABLET.width), TABLET, 'tablet');
-      // Every visible handle is the element at its own centre (none lies under a panel).
-      const covered = await frame.evaluate((f) =>
-        [...f.querySelectorAll<HTMLElement>('[data-handle]')]
-          .filter((h) => !h.hidden && h.offsetParent !== null)
-          .filter((h) => {
-            const r = h.getBoundingClientRect();
-            const x = r.left + r.width / 2;
-            const y = r.top + r.height / 2;
-            const view = (h.closest('.ib-view-host, svg') ?? h.parentElement!).getBoundingClientRect();
-            // Off its view (not shown) or below the first screen: not asked here.
-            if (x < view.left || x > view.right || y < view.top || y > view.bottom || y < 0 || y > innerHeight) return false;
-            const at = document.elementFromPoint(x, y);
-            return !(at && (at === h || h.contains(at) || at.closest('[data-handle]')));
-          })
-          .map((h) => h.dataset.handle),
-      );
+      // Every visible handle is grabbed by a finger pressed at its own centre: nothing lies over its view there
+      // (a panel), and the view's nearest-target picking gives the press to it (src/ui/handles.ts, ViewTargets).
+      const covered = await frame.evaluate(async (f) => {
+        const hook = window.__inbetween as unknown as { handleAt(x: number, y: number, t: string): Promise<string | null | undefined> };
+        const out: string[] = [];
+        for (const h of f.querySelectorAll<HTMLElement>('[data-handle]')) {
+          if (h.hidden || h.offsetParent === null) continue;
+          const r = h.getBoundingClientRect();
+          const x = r.left + r.width / 2;
+          const y = r.top + r.height / 2;
+          const view = (h.closest('.ib-view-host, svg') ?? h.parentElement!).getBoundingClientRect();
+          // Off its view (not shown) or below the first screen: not asked here.
+          if (x < view.left || x > view.right || y < view.top || y > view.bottom || y < 0 || y > innerHeight) continue;
+          const at = document.elementFromPoint(x, y);
+          const own = h.closest('.ib-view');
+          const grabbed = own ? (at?.closest('.ib-view') === own ? await hook.handleAt(x, y, 'touch') : undefined) : at === h || (at !== null && h.contains(at)) ? h.dataset.handle : undefined;
+          // Two handles on one spot (continuity's joint P3 = P4) share it: the press goes to one of them.
+          const other = grabbed ? f.querySelector<HTMLElement>(`[data-handle="${grabbed}"]`)?.getBoundingClientRect() : undefined;
+          const sameSpot = other !== undefined && Math.hypot(other.left + other.width / 2 - x, other.top + other.height / 2 - y) < 1;
+          if (grabbed !== h.dataset.handle && !sameSpot) out.push(`${h.dataset.handle} (${grabbed === undefined ? 'covered' : `gives ${grabbed}`})`);
+        }
+        return out;
+      });
       expect(covered).toEqual([]);
     });
   }
