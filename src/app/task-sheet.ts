@@ -118,6 +118,16 @@ export async function startTaskSheet(root: HTMLElement, toc: HTMLElement | null,
   tools.append(dl, ' ', back);
   root.append(h, intro, tools);
   const rows: Row[] = [];
+  // The chapters' task lists load one after another; a press before the last has arrived waits for it (the file
+  // lists every task), and is heard however early it comes.
+  let allListed = () => {};
+  const listed = new Promise<void>((resolve) => (allListed = resolve));
+  dl.addEventListener('click', () => {
+    void listed.then(() => {
+      const file = resultsFile(rows.map((r) => ({ widget: r.entry.id, task: r.id, title: r.title })), readScores(), lang);
+      download('inbetween-results.json', new Blob([JSON.stringify(file, null, 2)], { type: 'application/json' }));
+    });
+  });
   const all = widgets(false).filter((w) => w.tasks);
   for (const chapter of CHAPTERS) {
     const inChapter = all.filter((w) => w.chapter === chapter.id);
@@ -143,10 +153,7 @@ export async function startTaskSheet(root: HTMLElement, toc: HTMLElement | null,
     }
   }
   followScores(rows, lang);
-  dl.addEventListener('click', () => {
-    const file = resultsFile(rows.map((r) => ({ widget: r.entry.id, task: r.id, title: r.title })), readScores(), lang);
-    download('inbetween-results.json', new Blob([JSON.stringify(file, null, 2)], { type: 'application/json' }));
-  });
+  allListed();
   root.dataset.ready = '';
 }
 

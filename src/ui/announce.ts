@@ -91,6 +91,39 @@ export function regionOf(node: Element): LiveRegion | null {
   return root ? (regions.get(root) ?? null) : null;
 }
 
+/**
+ * The text a screen reader reads in `el`: its text nodes outside aria-hidden parts, and of a typeset formula
+ * its MathML without the TeX annotation (KaTeX draws each formula twice: once for the eye, aria-hidden).
+ */
+export function spokenTextOf(el: Element): string {
+  let text = '';
+  const walker = document.createTreeWalker(el, NodeFilter.SHOW_TEXT);
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    const parent = n.parentElement;
+    if (parent && parent !== el && parent.closest('[aria-hidden="true"], annotation') !== null) continue;
+    text += n.nodeValue;
+  }
+  return text.replace(/\s+/g, ' ').trim();
+}
+
+/**
+ * A readout on the page whose changes are said through its widget's one live region (not a live region of its
+ * own): each change of `el`'s text, once the burst of changes is over (a drag says where it ended). What it
+ * shows when the widget opens is not said. Returns the stop.
+ */
+export function sayChanges(el: HTMLElement, channel: string): () => void {
+  if (typeof MutationObserver === 'undefined') return () => {};
+  let opened = false;
+  const observer = new MutationObserver(() => {
+    if (!opened || !el.isConnected) return;
+    announceFrom(el, spokenTextOf(el), channel);
+  });
+  observer.observe(el, { childList: true, characterData: true, subtree: true });
+  // The first text is written while the widget mounts (its first drawing); changes after that are news.
+  requestAnimationFrame(() => (opened = true));
+  return () => observer.disconnect();
+}
+
 /** Announce `text` in the live region of the widget `node` belongs to (nothing outside a widget). */
 export function announceFrom(node: Element, text: string, channel?: string): void {
   regionOf(node)?.announce(text, channel);

@@ -1,4 +1,5 @@
 import type { Scope } from '../render/scope';
+import { sayChanges } from './announce';
 import { appendRichText } from './controls';
 import { keyboardScroll } from './scroll-focus';
 import { defineStrings, langOf, pick, type Lang, type StringTable } from './i18n';
@@ -75,20 +76,26 @@ export function viewHost(area: HTMLElement, title: string): HTMLElement {
   return v;
 }
 
-/** A paragraph that says what changed (role status: read out when its text changes), with its class. */
+let readouts = 0;
+
+/**
+ * A paragraph that says what changed: text on the page, and each change said through the widget's one live
+ * region (src/ui/announce.ts, sayChanges) once it settles, so a drag is not read out frame by frame.
+ */
 export function statusLine(scope: Scope, host: HTMLElement, className: string): HTMLElement {
   const p = scope.element(host, 'p', className);
-  p.setAttribute('role', 'status');
+  scope.onDispose(sayChanges(p, `readout ${++readouts}`));
   return p;
 }
 
-/** A caption paragraph in the caption area (rich text), with a live status span for warnings. */
+/** A caption paragraph in the caption area (rich text), with a span for warnings (said when they change). */
 export function caption(area: HTMLElement, text: string): { paragraph: HTMLElement; warning: HTMLElement } {
   const paragraph = document.createElement('p');
   appendRichText(paragraph, text);
   const warning = document.createElement('span');
   warning.className = 'ib-warning';
-  warning.setAttribute('role', 'status');
+  // The widget's scope is not at hand here: the observer ends with the span (it is the only thing observed).
+  sayChanges(warning, `warning ${++readouts}`);
   paragraph.append(' ', warning);
   area.appendChild(paragraph);
   return { paragraph, warning };

@@ -1,3 +1,4 @@
+import { sayChanges } from './announce';
 import { Vector3 } from 'three';
 import type { View } from '../render/view';
 import type { Constraint } from './constraints';
@@ -75,7 +76,8 @@ export class PointList {
       b.addEventListener('click', () => this.add());
       const status = document.createElement('span');
       status.className = 'ib-warning ib-points-status';
-      status.setAttribute('role', 'status');
+      // Said through the widget's one live region when it changes (not a live region of its own).
+      view.scope.onDispose(sayChanges(status, 'points'));
       options.buttonHost.append(b, status);
       view.scope.node(b);
       view.scope.node(status);

@@ -5,7 +5,7 @@ import { openWidget, settle, waitForWidget } from './helpers';
 /**
  * Issue 28: no axe-core violation of the WCAG 2.0/2.1/2.2 A and AA rules on every widget alone, in English
  * and Polish, in the light, projector and dark themes; on the lecture page, in present mode and in the
- * print handout. One page load per widget and language: the themes are switched in the page (H toggles the
+ * print handout. Two page loads per widget: the themes are switched in the page (H toggles the
  * projector theme, the header's Dark button the scheme; both remount the widget as a visitor's click does).
  * A failure names the rule and the elements (axe's CSS selectors) with axe's summary.
  *
@@ -71,15 +71,17 @@ async function eachTheme(page: Page, id: string, check: (theme: string) => Promi
   await check('dark');
 }
 
+// English in the three themes (colours are the same in either language), Polish in the dark scheme (names and
+// descriptions are the same in every theme): each language and each theme checked, in four mounts, not six.
 for (const id of WIDGETS) {
-  test(`axe: ${id} alone, English and Polish, light, projector and dark: no violation`, async ({ page }) => {
+  test(`axe: ${id} alone, English in light, projector and dark, Polish in dark: no violation`, async ({ page }) => {
     const failures: string[] = [];
-    for (const lang of ['en', 'pl']) {
-      await openWidget(page, id, { lang, scheme: 'light' });
-      await eachTheme(page, id, async (theme) => {
-        failures.push(...(await axe(page)).map((f) => `${lang}/${theme} ${f}`));
-      });
-    }
+    await openWidget(page, id, { lang: 'en', scheme: 'light' });
+    await eachTheme(page, id, async (theme) => {
+      failures.push(...(await axe(page)).map((f) => `en/${theme} ${f}`));
+    });
+    await openWidget(page, id, { lang: 'pl', scheme: 'dark' });
+    failures.push(...(await axe(page)).map((f) => `pl/dark ${f}`));
     expect(failures, failures.join('\n')).toEqual([]);
   });
 }

@@ -142,4 +142,21 @@ test.describe('announcements and figure descriptions', () => {
     expect(await said(page)).toHaveLength(2);
     expect(problems).toEqual([]);
   });
+  test("catmull-rom: a readout's change (the caption's warning) is said through the widget's one live region, once", async ({ page }) => {
+    const problems = watchConsole(page);
+    const frame = await openWidget(page, 'catmull-rom', { lang: 'en' });
+    // Readouts and warnings are text on the page, not live regions of their own (the host's notice of a bad
+    // link or an error is the one other, src/app/widget-host.ts).
+    expect(await frame.locator('[aria-live], [role="status"]').evaluateAll((els) => els.map((e) => e.className))).toEqual(['ib-notice', 'ib-visually-hidden ib-live']);
+    await recordLive(page);
+    await frame.getByTitle(/uniform catmull-rom loops/i).click();
+    const warning = frame.locator('.ib-area-caption .ib-warning');
+    await expect(warning).toContainText('crosses itself within segment 1');
+    await expect(frame.locator('.ib-live')).toHaveText(await warning.innerText());
+    await frame.getByRole('radio', { name: /centripetal/ }).check();
+    await expect(warning).toHaveText('');
+    await page.waitForTimeout(600); // longer than ANNOUNCE_QUIET_MS: an emptied warning says nothing more
+    expect(await said(page)).toHaveLength(1);
+    expect(problems).toEqual([]);
+  });
 });

@@ -4,7 +4,7 @@ import { settle, waitForWidget, watchConsole, widgetSchemas } from './helpers';
 
 /**
  * Reliability over every registered widget (the list comes from the registry, so a new widget is covered
- * by being registered): a hostile link, junk deck messages, 50 mount/dispose cycles, every handle dragged
+ * by being registered): a hostile link, junk deck messages, 12 mount/dispose cycles (SOAK_CYCLES=50 for the soak), every handle dragged
  * onto one point and degenerate settings through the deck protocol — in one page load per widget.
  * The page-wide checks (no WebGL2, lost context, one widget failing, the soak, the CSP) are in
  * robustness-page.spec.ts.
@@ -99,6 +99,12 @@ interface HeapFigure {
   withoutCode: number;
 }
 
+/**
+ * Mount/dispose cycles per widget: 12 in the suite (a mount kept alive by each cycle shows as +130 % of the
+ * heap per cycle, far past the 10 % allowed); SOAK_CYCLES=50 for the soak that also catches slow growth.
+ */
+const CYCLES = Math.max(7, Number(process.env.SOAK_CYCLES ?? 12));
+
 type TraceEvent = { ph: string; pid: number; ts: number; args?: { dumps?: { allocators?: Record<string, { attrs: Record<string, { value: string }> }> } } };
 
 /**
@@ -169,7 +175,7 @@ async function heapFigures(page: Page, cdp: CDPSession): Promise<{ take(): Promi
 }
 
 for (const { id } of WIDGETS) {
-  test(`${id}: a hostile link, junk messages, 50 mount/dispose cycles, degenerate geometry`, async ({ page }) => {
+  test(`${id}: a hostile link, junk messages, ${CYCLES} mount/dispose cycles, degenerate geometry`, async ({ page }) => {
     test.setTimeout(180_000);
     // 1. A link with a hostile value in every parameter of the widget's schema.
     const schema = await schemaOf(page, id);
@@ -208,8 +214,8 @@ for (const { id } of WIDGETS) {
     expect(await page.evaluate((wid) => JSON.stringify(window.__inbetween.state(wid)), id)).toBe(before);
     expect((await pollutionAndInjection(page)).polluted).toBeUndefined();
 
-    // 3. Mount and dispose 50 times: the renderer's geometries and textures come back to their counts after
-    // every cycle, and the JS heap after cycle 50 is within 10 % of the heap after the first cycle, counted
+    // 3. Mount and dispose CYCLES times: the renderer's geometries and textures come back to their counts after
+    // every cycle, and the JS heap after the last cycle is within 10 % of the heap after the first cycle, counted
     // without V8's compiled code (heapFigures): V8 adds 0.8–1.3 MB of it over the 50 cycles (15–24 % of the
     // page's heap; heap snapshots: InstructionStream, TrustedByteArray, Code, deoptimisation data) as the
     // mount path grows hot. The rest moved −6 … +7 % in every widget (measured; it holds V8's share too:
@@ -244,18 +250,18 @@ for (const { id } of WIDGETS) {
     const domAfterFirst = await domCounts();
     // Mounted again, a widget reuses the shader programs it compiled (no compile per mount).
     await page.evaluate(() => window.__inbetween.newPrograms());
-    expect(await cycle(19)).toEqual(start);
-    expect(await page.evaluate(() => window.__inbetween.newPrograms()), 'shader programs compiled by 19 more mounts').toBe(0);
-    expect(await cycle(30)).toEqual(start);
+    expect(await cycle(5)).toEqual(start);
+    expect(await page.evaluate(() => window.__inbetween.newPrograms()), 'shader programs compiled by 5 more mounts').toBe(0);
+    expect(await cycle(CYCLES - 6)).toEqual(start);
     await heap.take();
     const domAfterAll = await domCounts();
     const [first, last] = await heap.end();
     const mb = (bytes: number) => (bytes / 2 ** 20).toFixed(2);
-    const report = `heap without V8's compiled code ${mb(first!.withoutCode)} → ${mb(last!.withoutCode)} MB from cycle 1 to 50 (in all ${mb(first!.used)} → ${mb(last!.used)} MB)`;
+    const report = `heap without V8's compiled code ${mb(first!.withoutCode)} → ${mb(last!.withoutCode)} MB from cycle 1 to ${CYCLES} (in all ${mb(first!.used)} → ${mb(last!.used)} MB)`;
     test.info().annotations.push({ type: 'heap', description: report });
     expect(last!.withoutCode, report).toBeLessThanOrEqual(first!.withoutCode * 1.1);
-    expect(domAfterAll.nodes, 'DOM nodes after 50 cycles').toBeLessThanOrEqual(domAfterFirst.nodes);
-    expect(domAfterAll.jsEventListeners, 'event listeners after 50 cycles').toBeLessThanOrEqual(domAfterFirst.jsEventListeners);
+    expect(domAfterAll.nodes, `DOM nodes after ${CYCLES} cycles`).toBeLessThanOrEqual(domAfterFirst.nodes);
+    expect(domAfterAll.jsEventListeners, `event listeners after ${CYCLES} cycles`).toBeLessThanOrEqual(domAfterFirst.jsEventListeners);
     await waitForWidget(page, id);
 
     // 4. Every handle dragged onto one point (the middle of the first view), with the mouse.

@@ -24,7 +24,7 @@ import { Label } from '../../ui/labels';
 import { curveParameterHandle } from '../../ui/curve-points';
 import { planeView } from '../../ui/figure-view';
 import { snapToGrid } from '../../ui/constraints';
-import { caption, statusLine, viewTitle, widgetFrame } from '../../ui/layout';
+import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { boundCheckbox, boundParameter, boundVisible } from '../../ui/bound-controls';
 import { Plot, type PlotOptions } from '../../ui/plot';
 import { Table } from '../../ui/table';
@@ -167,9 +167,9 @@ export default defineWidget({
       rows: ROWS.map((name) => ({ name, header: { c0: s.rowC0, g1: s.rowG1, c1: s.rowC1, c2: s.rowC2 }[name] })),
       columns: [{ name: 'jump', header: s.colJump }, { name: 'holds', header: s.colHolds }],
     });
-    const status = statusLine(scope, areas.formula, 'ib-ct-status');
-    // The verdict is text on the page; a change is said through the widget's one live region (ctx.announce).
-    status.removeAttribute('role');
+    // The verdict is text on the page; a change of class is said through the widget's one live region
+    // (ctx.announce, below), not every change of the angle in it.
+    const status = scope.element(areas.formula, 'p', 'ib-ct-status');
     let saidClass: ContinuityClass | null = null;
     caption(areas.caption, s.caption);
 
