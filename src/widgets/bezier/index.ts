@@ -2,6 +2,7 @@ import {
   BEZIER,
   bernstein,
   bezierDerivative,
+  bezierPoint,
   convexHull,
   deCasteljauInto,
   deCasteljauLevelStart,
@@ -28,7 +29,6 @@ import { Plot } from '../../ui/plot';
 import { StepPlayer } from '../../ui/step-player';
 import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
 import { defineWidget } from '../types';
-import { bezierPoint as describedBezier } from '../../core';
 import { say, spokenNumber, spokenPoint, spokenPoints } from '../../ui/spoken';
 import { MAX_POINTS, schema } from './schema';
 import { STRINGS } from './strings';
@@ -50,7 +50,7 @@ const CELLS_QX_QY = ['qx', 'qy'] as const;
 export default defineWidget({
   schema,
   describe(st, lang) {
-    const q = describedBezier(st.points, st.t);
+    const q = bezierPoint(st.points, st.t);
     return say(STRINGS, lang, 'state', { n: st.points.length - 1, points: spokenPoints(st.points, (i) => `P${i}`), t: spokenNumber(st.t), q: spokenPoint(q) });
   },
   // The step is a level of the construction (at most the degree); one shown to the end stays at the end when the degree changes.

@@ -1,4 +1,4 @@
-import { countFlips, finiteExtent, frenetFrame, frenetFramesInto, niceRange, osculatingCircleInto, vec, type FrenetFrame } from '../../core';
+import { countFlips, curvature, finiteExtent, frenetFrame, frenetFramesInto, niceRange, osculatingCircleInto, torsion, vec, type FrenetFrame } from '../../core';
 import { Disc } from '../../render/marks';
 import { ThickLine } from '../../render/thick-line';
 import { boundCheckbox, boundParameter } from '../../ui/bound-controls';
@@ -11,7 +11,6 @@ import { Label } from '../../ui/labels';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { texCell } from '../../ui/tex';
 import { defineWidget } from '../types';
-import { curvature as describedCurvature, torsion as describedTorsion } from '../../core';
 import { framingCurve } from '../../ui/curve-editor-3d';
 import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
 import { schema } from './schema';
@@ -38,8 +37,8 @@ export default defineWidget({
     const d1 = spline.derivative(u, 1, [0, 0, 0]);
     const d2 = spline.derivative(u, 2, [0, 0, 0]);
     const d3 = spline.derivative(u, 3, [0, 0, 0]);
-    const kappa = describedCurvature(d1, d2);
-    return say(STRINGS, lang, st.closed ? 'stateClosed' : 'state', { n: st.points.length, t: spokenNumber(st.t), q: spokenPoint(spline.point(u, [0, 0, 0])), kappa: spokenNumber(kappa, 3), tau: kappa > 1e-9 ? spokenNumber(describedTorsion(d1, d2, d3), 3) : '—' });
+    const kappa = curvature(d1, d2);
+    return say(STRINGS, lang, st.closed ? 'stateClosed' : 'state', { n: st.points.length, t: spokenNumber(st.t), q: spokenPoint(spline.point(u, [0, 0, 0])), kappa: spokenNumber(kappa, 3), tau: kappa > 1e-9 ? spokenNumber(torsion(d1, d2, d3), 3) : '—' });
   },
   normalize: keepMovingCurve,
   mount(host, ctx) {

@@ -11,7 +11,6 @@ import { planeView } from '../../ui/figure-view';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { texCell, texCellMatrix, texMatrix } from '../../ui/tex';
 import { defineWidget } from '../types';
-import { hermiteSpline as describedHermite } from '../../core';
 import { say, spokenNumber, spokenPoint } from '../../ui/spoken';
 import { schema } from './schema';
 import { STRINGS } from './strings';
@@ -30,7 +29,7 @@ const CELLS_DQX_DQY = ['dqx', 'dqy'] as const;
 export default defineWidget({
   schema,
   describe(st, lang) {
-    const q = describedHermite([st.p0, st.p1], [st.v0, st.v1]).point(st.t, [0, 0]);
+    const q = hermiteSpline([st.p0, st.p1], [st.v0, st.v1]).point(st.t, [0, 0]);
     return say(STRINGS, lang, 'state', { p0: spokenPoint(st.p0), p1: spokenPoint(st.p1), v0: spokenPoint(st.v0), v1: spokenPoint(st.v1), t: spokenNumber(st.t), q: spokenPoint(q) });
   },
   mount(host, ctx) {

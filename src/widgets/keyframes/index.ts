@@ -7,6 +7,7 @@ import {
   frameCount,
   identity,
   keyFrames,
+  sampleTrack,
   sampleTrackInto,
   trackEdit,
   trackPolylineInto,
@@ -26,7 +27,6 @@ import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { Timeline, timelineOnStore } from '../../ui/timeline';
 import type { StateOf } from '../schema';
 import { defineWidget } from '../types';
-import { sampleTrack as describedTrack } from '../../core';
 import { say, spokenNumber } from '../../ui/spoken';
 import { CHANNELS, MAX_FPS, MAX_KEYS, MAX_SECONDS, schema, type ChannelId } from './schema';
 import { STRINGS } from './strings';
@@ -57,7 +57,7 @@ const framesOf = (st: KeyframesState) => frameCount(st.seconds, st.fps);
 export default defineWidget({
   schema,
   describe(st, lang) {
-    const at = (t: Track<number>) => spokenNumber(describedTrack(t, st.frame), 2);
+    const at = (t: Track<number>) => spokenNumber(sampleTrack(t, st.frame), 2);
     return say(STRINGS, lang, 'state', { frame: st.frame, time: spokenNumber(st.frame / st.fps, 2), seconds: spokenNumber(st.seconds, 1), fps: st.fps, sx: at(st.sx), sy: at(st.sy), alpha: at(st.alpha), beta: at(st.beta), keys: st.sx.keys.length + st.sy.keys.length + st.alpha.keys.length + st.beta.keys.length });
   },
   // A link can name keys past the end or a frame outside the animation: the key frames win (the length grows

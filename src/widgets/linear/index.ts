@@ -11,7 +11,6 @@ import { caption, statusLine, viewTitle, widgetFrame } from '../../ui/layout';
 import { boundCheckbox, boundParameter, boundPointList, boundSlider, boundVisible, parameterPlot } from '../../ui/bound-controls';
 import { texCell } from '../../ui/tex';
 import { defineWidget } from '../types';
-import { linearSpline as describedLinear } from '../../core';
 import { say, spokenNumber, spokenPoint, spokenPoints } from '../../ui/spoken';
 import { MAX_FPS, MAX_KEYS, schema } from './schema';
 import { STRINGS } from './strings';
@@ -34,7 +33,7 @@ export default defineWidget({
   schema,
   describe(st, lang) {
     const time = Math.min(st.time, st.keys.length - 1);
-    return say(STRINGS, lang, 'state', { n: st.keys.length, keys: spokenPoints(st.keys, (i) => `p${i}`), time: spokenNumber(time), q: spokenPoint(describedLinear(st.keys).point(time, [0, 0])) });
+    return say(STRINGS, lang, 'state', { n: st.keys.length, keys: spokenPoints(st.keys, (i) => `p${i}`), time: spokenNumber(time), q: spokenPoint(linearSpline(st.keys).point(time, [0, 0])) });
   },
   // The time lies within the keys (n keys: 0 … n − 1 s).
   normalize: (st) => (st.time > st.keys.length - 1 ? { ...st, time: st.keys.length - 1 } : st),
