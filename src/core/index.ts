@@ -193,3 +193,4 @@ export { flattenInto, lerpNeighboursInto, sampleFlatBezierInto, splitFromLevelsI
 export { formatPins, parsePins, powerCubicInto, solvePins } from './cubic-pins';
 export type { Pin, PinLimits, PinSolution } from './cubic-pins';
 export { bandScore } from './score';
+export { CONTRAST_GRAPHIC, CONTRAST_LARGE_TEXT, CONTRAST_TEXT, contrastRatio, parseRgb, relativeLuminance } from './contrast';
