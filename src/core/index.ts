@@ -137,8 +137,10 @@ export {
   bezierHandlesInto,
 } from './keyframes';
 export type { BezierHandle, Interpolation, KeyValue, Keyframe, Track } from './keyframes';
-export { formatTrack, parseTrack } from './keyframes-text';
-export type { TrackTextLimits } from './keyframes-text';
+export { formatTrack, parseTrack, trackProblemText } from './keyframes-text';
+export type { TrackProblem, TrackTextLimits } from './keyframes-text';
+export { EASE_BEZIER, EASE_PRESETS, HANDLE_TYPES, autoSlope, derivedHandleInto, handleTypeOf, isDerivedHandle, snapAngleInto, snapToStep, tcbTangentsInto } from './key-handles';
+export type { EasePreset, HandleType } from './key-handles';
 export { linearSpline } from './linear-spline';
 export { MAX_SYSTEM_SIZE, factorLinearSystem, invertMatrix, residualInto, residualTolerance, solveInto, solveLinearSystem } from './linear-system';
 export type { LinearFactor, LinearSolution } from './linear-system';

@@ -4,12 +4,14 @@
  * edit is refused or changes nothing. Values are rounded to 1e-4 (what a link keeps); an angle track's
  * values are wrapped into (−period/2, period/2].
  */
-import { wrapAngle } from './angle';
-import { bezierHandlesInto, sampleTrack, segmentSlopesInto, type Interpolation, type Keyframe, type Track } from './keyframes';
+import { wrapAngle, wrapDelta } from './angle';
+import { EASE_BEZIER, handleTypeOf, isDerivedHandle, type EasePreset, type HandleType } from './key-handles';
+import { bezierHandlesInto, sampleTrack, segmentSlopesInto, type BezierHandle, type Interpolation, type Keyframe, type Track } from './keyframes';
 
 type NumberTrack = Track<number>;
 
-const round4 = (x: number) => Math.round(x * 1e4) / 1e4;
+/** Rounded to 1e-4 (what a link keeps), −0 as 0. */
+const round4 = (x: number) => Math.round(x * 1e4) / 1e4 + 0;
 
 /** The track with key i replaced. */
 export function withKey(track: NumberTrack, i: number, key: Keyframe<number>): NumberTrack {
@@ -36,6 +38,9 @@ export function moveKey(track: NumberTrack, i: number, frame: number, value: num
  * Key i's tangent handle on one side moved to the offset (df frames, dv value): a Bezier segment keeps it as a
  * handle, any other as a slope dv / df. Time runs forwards: an out handle points right, an in handle left, by
  * at least 1 % of the segment and at most all of it. Null for a side with no segment.
+ * A Bezier key's handle type decides the other handle (src/core/key-handles.ts): Free and Vector keys' handles
+ * move alone (a dragged Vector key becomes Free), Aligned keys' other handle turns to stay on the line through
+ * the key (keeping its length in frames), and a dragged Auto or Auto Clamped key becomes Aligned.
  */
 export function moveTangent(track: NumberTrack, i: number, side: 'in' | 'out', df: number, dv: number): NumberTrack | null {
   const keys = track.keys;
@@ -46,10 +51,192 @@ export function moveTangent(track: NumberTrack, i: number, side: 'in' | 'out', d
   const f = side === 'out' ? Math.min(Math.max(df, span * 0.01), span) : Math.max(Math.min(df, -span * 0.01), -span);
   const k = keys[i];
   if (keys[seg].interpolation === 'bezier') {
+    const type = handleTypeOf(k);
     const handle = { frames: round4(f), value: round4(dv) };
-    return withKey(track, i, side === 'out' ? { ...k, handleOut: handle } : { ...k, handleIn: handle });
+    const current = keyBezierHandles(track, i);
+    const aligned = type === 'aligned' || type === 'auto' || type === 'auto-clamped';
+    const other = side === 'out' ? current.handleIn : current.handleOut;
+    let otherHandle = other;
+    if (aligned && other) {
+      const sign = side === 'out' ? -1 : 1;
+      const len = Math.abs(other.frames) > 0 ? Math.abs(other.frames) : Math.abs(f);
+      otherHandle = { frames: round4(sign * len), value: round4((sign * len * dv) / f) };
+    }
+    const next: Keyframe<number> = { ...k, handleType: aligned ? 'aligned' : 'free' };
+    const handles = side === 'out' ? { handleOut: handle, handleIn: otherHandle } : { handleIn: handle, handleOut: otherHandle };
+    return withKey(track, i, withHandles(next, handles.handleIn, handles.handleOut));
   }
   return withKey(track, i, side === 'out' ? { ...k, tangentOut: round4(dv / f) } : { ...k, tangentIn: round4(dv / f) });
+}
+
+/** The key with these Bezier handles (an undefined one removed). */
+function withHandles(k: Keyframe<number>, handleIn: BezierHandle<number> | undefined, handleOut: BezierHandle<number> | undefined): Keyframe<number> {
+  const { handleIn: _i, handleOut: _o, ...rest } = k;
+  const out: Keyframe<number> = { ...rest };
+  return { ...out, ...(handleIn ? { handleIn } : {}), ...(handleOut ? { handleOut } : {}) };
+}
+
+const HANDLES = new Float64Array(4);
+
+/**
+ * Key i's Bezier handles as the curve uses them (derived ones computed, stored ones clamped into their
+ * segments), rounded like a link: the in handle when there is a key before, the out handle when one after.
+ */
+export function keyBezierHandles(track: NumberTrack, i: number): { handleIn?: BezierHandle<number>; handleOut?: BezierHandle<number> } {
+  const n = track.keys.length;
+  const out: { handleIn?: BezierHandle<number>; handleOut?: BezierHandle<number> } = {};
+  if (i + 1 < n) {
+    bezierHandlesInto(HANDLES, track, i);
+    out.handleOut = { frames: round4(HANDLES[0]), value: round4(HANDLES[1]) };
+  }
+  if (i > 0) {
+    bezierHandlesInto(HANDLES, track, i - 1);
+    out.handleIn = { frames: round4(HANDLES[2]), value: round4(HANDLES[3]) };
+  }
+  return out;
+}
+
+/**
+ * Key i with a new handle type, the handles recomputed at once: Vector, Auto and Auto Clamped drop the stored
+ * handles (they are derived), Free keeps the handles where they are drawn, Aligned turns the in handle onto the
+ * out handle's line. Handles are Bezier handles: a key that was not Bezier becomes one. Null when nothing changes.
+ */
+export function setHandleType(track: NumberTrack, i: number, type: HandleType): NumberTrack | null {
+  const k = track.keys[i];
+  if (!k) return null;
+  const base: Keyframe<number> = { frame: k.frame, value: k.value, interpolation: 'bezier', ...(k.handleType ? { handleType: k.handleType } : {}), ...(k.handleIn ? { handleIn: k.handleIn } : {}), ...(k.handleOut ? { handleOut: k.handleOut } : {}) };
+  let key: Keyframe<number>;
+  if (isDerivedHandle(type)) key = { frame: k.frame, value: k.value, interpolation: 'bezier', handleType: type };
+  else {
+    const h = keyBezierHandles(withKey(track, i, base), i);
+    let handleIn = h.handleIn;
+    const handleOut = h.handleOut;
+    if (type === 'aligned' && handleIn && handleOut && handleOut.frames > 0) {
+      const len = Math.abs(handleIn.frames) > 0 ? Math.abs(handleIn.frames) : handleOut.frames;
+      handleIn = { frames: round4(-len), value: round4((-len * handleOut.value) / handleOut.frames) };
+    }
+    key = withHandles({ frame: k.frame, value: k.value, interpolation: 'bezier', handleType: type }, handleIn, handleOut);
+  }
+  return sameKey(k, key) ? null : withKey(track, i, key);
+}
+
+function sameKey(a: Keyframe<number>, b: Keyframe<number>): boolean {
+  const ka = Object.keys(a).filter((x) => (a as unknown as Record<string, unknown>)[x] !== undefined);
+  const kb = Object.keys(b).filter((x) => (b as unknown as Record<string, unknown>)[x] !== undefined);
+  if (ka.length !== kb.length) return false;
+  return ka.every((x) => JSON.stringify((a as unknown as Record<string, unknown>)[x]) === JSON.stringify((b as unknown as Record<string, unknown>)[x]));
+}
+
+/**
+ * The keys at `indices` (ascending) moved together by df frames (rounded) and dv value units, from `track` (the
+ * track where the drag began, so that a move never accumulates rounding): the frames stay within 0 … frames − 1
+ * and no moved key reaches or passes a key that stays (the offset shrinks towards 0 until it fits); values are
+ * wrapped (angles) or clamped, rounded. Null when nothing moves.
+ */
+export function moveKeys(track: NumberTrack, indices: readonly number[], df: number, dv: number, frames: number, min: number, max: number): NumberTrack | null {
+  const keys = track.keys;
+  if (indices.length === 0) return null;
+  if (MOVED.length < keys.length) MOVED = new Uint8Array(2 * keys.length);
+  const moved = MOVED;
+  moved.fill(0, 0, keys.length);
+  for (const j of indices) if (j >= 0 && j < keys.length) moved[j] = 1;
+  const frameAt = (j: number, d: number) => keys[j].frame + (moved[j] ? d : 0);
+  const fits = (d: number) => {
+    for (let j = 0; j < keys.length; j++) {
+      const f = frameAt(j, d);
+      if (moved[j] && (f < 0 || f > frames - 1)) return false;
+      if (j > 0 && f <= frameAt(j - 1, d)) return false;
+    }
+    return true;
+  };
+  let d = Math.round(df);
+  if (!fits(d)) {
+    const sign = Math.sign(d);
+    let s = Math.abs(d) - 1;
+    while (s > 0 && !fits(sign * s)) s--;
+    d = sign * s;
+  }
+  let changed = false;
+  const next = keys.map((k, j) => {
+    if (!moved[j]) return k;
+    const v = round4(track.period ? wrapAngle(k.value + dv, track.period) : Math.min(Math.max(k.value + dv, min), max));
+    if (d === 0 && v === k.value) return k;
+    changed = true;
+    return { ...k, frame: k.frame + d, value: v };
+  });
+  return changed ? { ...track, keys: next } : null;
+}
+
+/** Which keys a moveKeys call moves (reused: a drag calls it on every move). */
+let MOVED = new Uint8Array(64);
+
+/** The track without the keys at `indices`; null when none is removed or none would be left (a track keeps one). */
+export function deleteKeys(track: NumberTrack, indices: readonly number[]): NumberTrack | null {
+  const drop = new Set(indices);
+  const keys = track.keys.filter((_, j) => !drop.has(j));
+  return keys.length === 0 || keys.length === track.keys.length ? null : { ...track, keys };
+}
+
+/** Keys copied for a paste: each frame relative to `base` (the earliest copied frame of every channel). */
+export function copyKeys(track: NumberTrack, indices: readonly number[], base: number): Keyframe<number>[] {
+  return indices.filter((j) => track.keys[j]).map((j) => ({ ...track.keys[j], frame: track.keys[j].frame - base }));
+}
+
+/**
+ * Copied keys pasted with their first frame on `at`: each replaces a key on its frame or goes between the keys;
+ * keys past the last frame are left out. Null when none fits or the track would hold more than maxKeys.
+ */
+export function pasteKeys(track: NumberTrack, clip: readonly Keyframe<number>[], at: number, frames: number, maxKeys: number): NumberTrack | null {
+  const byFrame = new Map<number, Keyframe<number>>();
+  for (const k of track.keys) byFrame.set(k.frame, k);
+  let placed = 0;
+  for (const c of clip) {
+    const frame = at + c.frame;
+    if (!Number.isInteger(frame) || frame < 0 || frame > frames - 1) continue;
+    const value = track.period ? wrapAngle(c.value, track.period) : c.value;
+    byFrame.set(frame, { ...c, frame, value });
+    placed++;
+  }
+  if (placed === 0 || byFrame.size > maxKeys) return null;
+  const keys = [...byFrame.values()].sort((a, b) => a.frame - b.frame);
+  return { ...track, keys };
+}
+
+/**
+ * An easing preset on the segment out of key i (src/core/key-handles.ts): 'linear' is the linear
+ * interpolation; the eases make the segment Bezier with CSS's control points scaled to the segment (frames,
+ * value change), both keys' handles Free (the other handles stay where they were). Null without a segment.
+ */
+export function applyEase(track: NumberTrack, i: number, preset: EasePreset): NumberTrack | null {
+  const keys = track.keys;
+  if (i < 0 || i + 1 >= keys.length) return null;
+  if (preset === 'linear') return setInterpolationAt(track, i, 'linear');
+  const [x1, y1, x2, y2] = EASE_BEZIER[preset];
+  const a = keys[i];
+  const b = keys[i + 1];
+  const span = b.frame - a.frame;
+  const dv = track.period ? wrapDelta(b.value - a.value, track.period) : b.value - a.value;
+  const ha = keyBezierHandles(track, i);
+  const hb = keyBezierHandles(track, i + 1);
+  const keyA = withHandles({ frame: a.frame, value: a.value, interpolation: 'bezier', handleType: 'free' }, ha.handleIn, { frames: round4(x1 * span), value: round4(y1 * dv) });
+  const keyB = withHandles({ ...b, handleType: 'free' }, { frames: round4((x2 - 1) * span), value: round4((y2 - 1) * dv) }, b.interpolation === 'bezier' ? hb.handleOut : b.handleOut);
+  const next = keys.slice();
+  next[i] = keyA;
+  next[i + 1] = keyB;
+  const t = { ...track, keys: next };
+  return sameKey(a, keyA) && sameKey(b, keyB) ? null : t;
+}
+
+/** Key i with a new interpolation (as setInterpolation, by index). */
+export function setInterpolationAt(track: NumberTrack, i: number, mode: Interpolation): NumberTrack | null {
+  const k = track.keys[i];
+  return k ? setInterpolation(track, k.frame, mode) : null;
+}
+
+/** The entry after (dir 1) or before (dir −1) `current` in a list, round the end. */
+export function cycle<T>(list: readonly T[], current: T, dir: 1 | -1): T {
+  const i = list.indexOf(current);
+  return list[(((i < 0 ? 0 : i + dir) % list.length) + list.length) % list.length];
 }
 
 /** The track without key i; null when it is the last key (a track keeps one). */
@@ -73,14 +260,17 @@ export function insertKey(track: NumberTrack, frame: number, maxKeys: number): N
 
 /**
  * The key at `frame` with a new interpolation; its own parameters are dropped (TCB starts from the key's
- * tension, continuity and bias, or 0). Null when the track has no key there.
+ * tension, continuity and bias, or 0), its in handle and handle type kept (they shape the segment before it;
+ * a Bezier key keeps its out handle too). Null when the track has no key there or nothing changes.
  */
 export function setInterpolation(track: NumberTrack, frame: number, mode: Interpolation): NumberTrack | null {
   const i = track.keys.findIndex((k) => k.frame === frame);
   if (i < 0) return null;
   const k = track.keys[i];
   const tcb = mode === 'tcb' ? { tension: k.tension ?? 0, continuity: k.continuity ?? 0, bias: k.bias ?? 0 } : {};
-  return withKey(track, i, { frame: k.frame, value: k.value, interpolation: mode, ...tcb });
+  const kept = { ...(k.handleType ? { handleType: k.handleType } : {}), ...(k.handleIn ? { handleIn: k.handleIn } : {}), ...(mode === 'bezier' && k.handleOut ? { handleOut: k.handleOut } : {}) };
+  const key: Keyframe<number> = { frame: k.frame, value: k.value, interpolation: mode, ...kept, ...tcb };
+  return sameKey(k, key) ? null : withKey(track, i, key);
 }
 
 /** A frame of an animation of `from` frames at its place in one of `to` frames (rounded, within it). */

@@ -1,5 +1,6 @@
 import { EPSILON } from './epsilon';
 import { wrapAngle, wrapDelta } from './angle';
+import { HANDLE_TYPES, derivedHandleInto, handleTypeOf, isDerivedHandle, tcbTangentsInto, type HandleType } from './key-handles';
 import type { ReadonlyVec, Vec } from './types';
 import { assertFinite, assertInteger, assertVector } from './validate';
 
@@ -22,7 +23,9 @@ import { assertFinite, assertInteger, assertVector } from './validate';
  *   'bezier'       time–value handles (offsets from their key, in frames and value units): the segment is
  *                  a cubic Bezier curve in the (frame, value) plane, solved for the parameter at each
  *                  frame so that it stays a function of time; the handles' frame offsets are clamped into
- *                  the segment (direction kept), which keeps time from running backwards
+ *                  the segment (direction kept), which keeps time from running backwards; a key's
+ *                  `handleType` (src/core/key-handles.ts: Free, Aligned, Vector, Auto, Auto Clamped) says
+ *                  whether its handles are its own (Free, Aligned) or derived from the neighbours
  *
  * Before the first key the first value holds, after the last key the last. A track with a `period`
  * (360 for degrees, 2π for radians) holds angles: consecutive keys are joined the short way round and the
@@ -56,6 +59,8 @@ export interface Keyframe<V extends KeyValue = KeyValue> {
   readonly handleIn?: BezierHandle<V>;
   /** Bezier: the handle after the key (frames ≥ 0). */
   readonly handleOut?: BezierHandle<V>;
+  /** Bezier: how the handles are made (default: Free when the key has handles, else Auto). */
+  readonly handleType?: HandleType;
   /** Kochanek–Bartels parameters of this key, each in [−1, 1] (default 0). */
   readonly tension?: number;
   readonly continuity?: number;
@@ -176,6 +181,7 @@ export function checkTrack(track: Track, name = 'track'): number {
       assertFinite(`${kn}.${side}.frames`, h.frames);
       checkValue(`${kn}.${side}.value`, h.value, dim);
     }
+    if (k.handleType !== undefined && !HANDLE_TYPES.includes(k.handleType)) throw new RangeError(`${kn}.handleType must be one of ${HANDLE_TYPES.join(', ')}, got ${String(k.handleType)}`);
     checkUnit(`${kn}.tension`, k.tension);
     checkUnit(`${kn}.continuity`, k.continuity);
     checkUnit(`${kn}.bias`, k.bias);
@@ -221,15 +227,16 @@ function tcbSlope(keys: readonly Keyframe[], k: number, a: number, b: number, c:
   const dtNext = k + 1 < n ? keys[k + 1].frame - keys[k].frame : keys[k].frame - keys[k - 1].frame;
   const dPrev = k > 0 ? b - a : 0;
   const dNext = k + 1 < n ? c - b : 0;
-  // Kochanek & Bartels (1984): the outgoing tangent weighs the previous chord by (1 + C), the incoming one
-  // by (1 − C), so C = −1 gives each segment its own chord at both ends ("box corners"). (The weights had
-  // C's signs swapped, unseen while every test used C = 0: issue 27.)
-  const wPrev = side === 'out' ? ((1 - T) * (1 + B) * (1 + C)) / 2 : ((1 - T) * (1 + B) * (1 - C)) / 2;
-  const wNext = side === 'out' ? ((1 - T) * (1 - B) * (1 - C)) / 2 : ((1 - T) * (1 - B) * (1 + C)) / 2;
+  // Kochanek & Bartels (1984), src/core/key-handles.ts: the outgoing tangent weighs the previous chord by
+  // (1 + C), the incoming one by (1 − C), so C = −1 gives each segment its own chord at both ends ("box
+  // corners"). (The weights had C's signs swapped, unseen while every test used C = 0: issue 27.)
+  tcbTangentsInto(TCB, T, C, B, dPrev, dNext);
   // The tangent in uniform parameter units, rescaled for uneven spacing and divided by the segment's
   // frames: 2·TD/(Δt₋ + Δt₊) on either side.
-  return (2 * (wPrev * dPrev + wNext * dNext)) / (dtPrev + dtNext);
+  return (2 * (side === 'out' ? TCB[1] : TCB[0])) / (dtPrev + dtNext);
 }
+
+const TCB = new Float64Array(6);
 
 function crSlope(keys: readonly Keyframe[], k: number, a: number, b: number, c: number): number {
   return tcbSlope(keys, k, a, b, c, 'out', 0, 0, 0);
@@ -314,16 +321,12 @@ const H_IN = new Float64Array(2);
 function segmentHandles(keys: readonly Keyframe[], i: number, c: number, span: number): void {
   const a = keys[i];
   const b = keys[i + 1];
-  if (a.handleOut) clampHandle(a.handleOut.frames, comp(a.handleOut.value, c), span, 1, H_OUT);
-  else {
-    H_OUT[0] = span / 3;
-    H_OUT[1] = (crSlope(keys, i, U[0], U[1], U[2]) * span) / 3;
-  }
-  if (b.handleIn) clampHandle(b.handleIn.frames, comp(b.handleIn.value, c), span, -1, H_IN);
-  else {
-    H_IN[0] = -span / 3;
-    H_IN[1] = (-crSlope(keys, i + 1, U[1], U[2], U[3]) * span) / 3;
-  }
+  const ta = handleTypeOf(a);
+  const tb = handleTypeOf(b);
+  if (a.handleOut && !isDerivedHandle(ta)) clampHandle(a.handleOut.frames, comp(a.handleOut.value, c), span, 1, H_OUT);
+  else derivedHandleInto(H_OUT, ta, 'out', U[0], U[1], U[2], i > 0 ? a.frame - keys[i - 1].frame : span, span);
+  if (b.handleIn && !isDerivedHandle(tb)) clampHandle(b.handleIn.frames, comp(b.handleIn.value, c), span, -1, H_IN);
+  else derivedHandleInto(H_IN, tb, 'in', U[1], U[2], U[3], span, i + 2 < keys.length ? keys[i + 2].frame - b.frame : span);
 }
 
 /** Component c of segment i at frame f (t_i ≤ f ≤ t_{i+1}), angles not yet wrapped. */

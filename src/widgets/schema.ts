@@ -37,11 +37,11 @@ export type Field =
 export interface CodedField<T> {
   readonly kind: 'coded';
   readonly default: T;
-  /** The value from its text, or a short reason why the text is refused. */
-  parse(raw: string): { readonly value: T } | { readonly problem: string };
+  /** The value from its text, or a short reason why the text is refused (in `lang`, the page's language). */
+  parse(raw: string, lang?: Lang): { readonly value: T } | { readonly problem: string };
   format(value: T): string;
-  /** What the notice says is used instead, e.g. "the default animation". */
-  readonly fallback: string;
+  /** What the notice says is used instead, e.g. "the default animation" (one text, or one per language). */
+  readonly fallback: string | Readonly<Record<Lang, string>>;
 }
 
 export type Schema = Readonly<Record<string, Field>>;
@@ -188,7 +188,7 @@ function rangeText(t: Notices, f: { min?: number; max?: number }): string {
 type FieldParse = { readonly ok: true; readonly value: unknown } | { readonly ok: false; readonly problem: string };
 
 /** One field from its raw text: the value, or a sentence saying what was wrong and what is used instead. */
-function parseField(key: string, f: Field, raw: string, t: Notices): FieldParse {
+function parseField(key: string, f: Field, raw: string, t: Notices, lang: Lang = 'en'): FieldParse {
   const shown = raw.length > 24 ? `${raw.slice(0, 24)}…` : raw;
   const param = `${key}=${shown}`;
   const bad = (template: string, values: Readonly<Record<string, string | number>>): FieldParse => ({ ok: false, problem: fill(template, { param, ...values }) });
@@ -230,12 +230,12 @@ function parseField(key: string, f: Field, raw: string, t: Notices): FieldParse 
     case 'coded': {
       let r: { readonly value: unknown } | { readonly problem: string };
       try {
-        r = f.parse(raw);
+        r = f.parse(raw, lang);
       } catch (e) {
         r = { problem: e instanceof Error ? e.message : String(e) };
       }
       if ('value' in r) return { ok: true, value: r.value };
-      return bad(t.coded, { problem: r.problem, def: f.fallback });
+      return bad(t.coded, { problem: r.problem, def: typeof f.fallback === 'string' ? f.fallback : f.fallback[lang] });
     }
     case 'text':
       if (raw.length > f.maxLength) return bad(t.tooLong, { maxLength: f.maxLength, def: f.default });
@@ -255,7 +255,7 @@ export function parseState<S extends Schema>(schema: S, get: (key: string) => st
   for (const [key, f] of Object.entries(schema)) {
     const raw = get(key);
     if (raw === null) continue;
-    const r = parseField(key, f, raw, t);
+    const r = parseField(key, f, raw, t, lang);
     if (r.ok) state[key] = r.value;
     else problems.push(r.problem);
   }
@@ -276,7 +276,7 @@ export function parsePatch<S extends Schema>(schema: S, raw: ReadonlyMap<string,
       problems.push(fill(t.unknown, { key: key.slice(0, 24) }));
       continue;
     }
-    const r = parseField(key, f, text, t);
+    const r = parseField(key, f, text, t, lang);
     if (r.ok) patch[key] = r.value;
     else problems.push(r.problem);
   }

@@ -5,6 +5,9 @@ interface Key {
   frame: number;
   value: number;
   interpolation: string;
+  handleType?: string;
+  handleIn?: { frames: number; value: number };
+  handleOut?: { frames: number; value: number };
 }
 interface Track {
   keys: Key[];
@@ -32,6 +35,10 @@ interface KeyframesProbe {
   path: number[];
   dots: number;
   graphKey: number[] | null;
+  graphHandles: (number[] | null)[];
+  valueRanges: number[][];
+  timeRange: number[];
+  selection: { channel: number; key: number }[];
   counter: string;
   summary: string;
 }
@@ -84,12 +91,12 @@ test.describe('keyframes widget (embed mode)', () => {
     // Drag the α key at frame 360 up: its value grows, the frame stays, and the arm at frame 360 follows.
     // The whole drag is one undo step.
     const depthBefore = (await undoDepth(page))!;
-    await dragHandle(page, 'alpha-key1', 0, -30, 6);
+    await dragHandle(page, 'alpha-key1', 0, -12, 6);
     expect(await undoDepth(page)).toBe(depthBefore + 1);
     const s1 = await state(page);
     const moved = s1.alpha.keys[1];
     expect(moved.frame).toBe(360);
-    expect(moved.value).toBeGreaterThan(125);
+    expect(moved.value).toBeGreaterThan(120);
     const after = await probe(page);
     expect(after.pose.alpha).toBeCloseTo(moved.value, 9);
     expect(Math.hypot(after.hand[0] - before.hand[0], after.hand[1] - before.hand[1])).toBeGreaterThan(0.3);
@@ -148,8 +155,10 @@ test.describe('keyframes widget (embed mode)', () => {
     // A change of every kind, then the link.
     await page.locator('[data-handle="beta-key3"]').focus();
     await frame.locator('.ib-kf-mode select').selectOption('tcb', { force: true });
-    await frame.locator('.ib-kf-tcb input').first().fill('0.5');
-    await frame.locator('.ib-kf-tcb input').first().press('Enter');
+    // The tension slider by keyboard: ten steps of 0.05.
+    const tension = frame.getByRole('slider', { name: 'Tension' });
+    await tension.focus();
+    for (let k = 0; k < 10; k++) await page.keyboard.press('ArrowRight');
     await dragHandle(page, 'beta-key2', 0, 20, 4);
     await frame.getByRole('checkbox', { name: /onion skin/i }).check();
     const s = await state(page);
@@ -175,6 +184,191 @@ test.describe('keyframes widget (embed mode)', () => {
     expect(fallback.keyFrames).toEqual([0, 360, 720, 1080, 1440, 1799]);
     expect((await state(page)).frame).toBe(437);
     expect(problems).toEqual([]);
+  });
+
+  test('the graph editor as animators know it: a box selection dragged, handle types by keyboard, snapping, copy and paste, frame all, all of it in the link', async ({ page, context }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    const problems = watchConsole(page);
+    const frame = await openWidget(page, 'keyframes');
+    const center = async (name: string) => {
+      const b = (await page.locator(`[data-handle="${name}"]`).boundingBox())!;
+      return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+    };
+    const lane = async (i: number) => (await frame.locator('.ib-graph-svg').nth(i).boundingBox())!;
+
+    // A box from above the S_x lane (between frames 0 and 360) down into the S_y lane past frame 720:
+    // the keys at 360 and 720 of both lanes, none of alpha's or beta's.
+    const sx = await lane(0);
+    const sy = await lane(1);
+    const k1 = await center('sx-key1');
+    const k2 = await center('sx-key2');
+    await page.mouse.move(k1.x - 40, sx.y + 3);
+    await page.mouse.down();
+    await page.mouse.move(k2.x + 20, sy.y + sy.height - 3, { steps: 6 });
+    await page.mouse.up();
+    expect((await probe(page)).selection).toEqual([
+      { channel: 0, key: 1 },
+      { channel: 0, key: 2 },
+      { channel: 1, key: 1 },
+      { channel: 1, key: 2 },
+    ]);
+    await expect(frame.locator('.ib-graph-selected')).toHaveCount(4);
+
+    // Dragging one of them moves all four by the same whole frames, as one undo step.
+    const s0 = await state(page);
+    const depth = (await undoDepth(page))!;
+    await dragHandle(page, 'sx-key1', 25, 0, 5);
+    const s1 = await state(page);
+    const d = s1.sx.keys[1].frame - 360;
+    expect(d).toBeGreaterThan(20);
+    expect([s1.sx.keys[2].frame, s1.sy.keys[1].frame, s1.sy.keys[2].frame]).toEqual([720 + d, 360 + d, 720 + d]);
+    expect(s1.sx.keys.map((k) => k.value)).toEqual(s0.sx.keys.map((k) => k.value));
+    expect(s1.alpha).toEqual(s0.alpha);
+    expect(await undoDepth(page)).toBe(depth + 1);
+    await page.evaluate(() => window.__inbetween.action('keyframes', 'undo'));
+    expect((await state(page)).sx).toEqual(s0.sx);
+    await page.evaluate(() => window.__inbetween.action('keyframes', 'redo'));
+
+    // The handle type by keyboard on the focused α key at 720 (Bezier, Auto): V → Auto Clamped, V → Free, Shift+V back.
+    await page.locator('[data-handle="alpha-key2"]').focus();
+    await page.keyboard.press('Escape'); // the selection is cleared: V acts on this key alone
+    await page.keyboard.press('v');
+    expect((await state(page)).alpha.keys[2].handleType).toBe('auto-clamped');
+    await expect(frame.locator('.ib-kf-handles select')).toHaveValue('auto-clamped');
+    await page.keyboard.press('v');
+    await page.keyboard.press('v');
+    const free = (await state(page)).alpha.keys[2];
+    expect(free.handleType).toBe('aligned');
+    await page.keyboard.press('Shift+V');
+    expect((await state(page)).alpha.keys[2].handleType).toBe('free');
+
+    // Snapping: a handle lands on whole frames; with Alt it moves freely; with Ctrl its angle is a multiple of 15°.
+    await dragHandle(page, 'alpha-out2', 13, -9, 4);
+    const snapped = (await state(page)).alpha.keys[2].handleOut!;
+    expect(Number.isInteger(snapped.frames)).toBe(true);
+    await page.keyboard.down('Alt');
+    await dragHandle(page, 'alpha-out2', 7, 5, 4);
+    await page.keyboard.up('Alt');
+    const freeMove = (await state(page)).alpha.keys[2].handleOut!;
+    expect(Number.isInteger(freeMove.frames)).toBe(false);
+    await page.keyboard.down('Control');
+    await dragHandle(page, 'alpha-out2', 9, -14, 4);
+    await page.keyboard.up('Control');
+    const p = await probe(page);
+    const [kx, ky] = p.graphKey!;
+    const [hx, hy] = p.graphHandles[1]!;
+    const angle = (Math.atan2(ky - hy, hx - kx) * 180) / Math.PI;
+    expect(Math.abs(angle / 15 - Math.round(angle / 15))).toBeLessThan(0.05);
+    // A key's value on the channel's step with Ctrl (α: 1°), off the step without.
+    await page.keyboard.down('Control');
+    await dragHandle(page, 'beta-key1', 0, -7, 4);
+    await page.keyboard.up('Control');
+    expect(Number.isInteger((await state(page)).beta.keys[1].value)).toBe(true);
+    await dragHandle(page, 'beta-key1', 0, 5, 4);
+    expect(Number.isInteger((await state(page)).beta.keys[1].value)).toBe(false);
+
+    // Copy a key and paste it at the current frame.
+    await goto(page, 1600);
+    await page.locator('[data-handle="sy-key3"]').click();
+    await page.keyboard.press('Control+c');
+    await page.keyboard.press('Control+v');
+    const pasted = (await state(page)).sy.keys.find((k) => k.frame === 1600)!;
+    expect(pasted.value).toBe((await state(page)).sy.keys[3].value);
+
+    // Zoom time with Ctrl + wheel, a lane's values with Ctrl + Shift + wheel; Home frames all again.
+    const a = await lane(2);
+    await page.mouse.move(a.x + a.width / 2, a.y + a.height / 2);
+    await page.keyboard.down('Control');
+    await page.mouse.wheel(0, -400);
+    await page.keyboard.down('Shift');
+    await page.mouse.wheel(0, -300);
+    await page.keyboard.up('Shift');
+    await page.keyboard.up('Control');
+    await settle(page);
+    const zoomed = await probe(page);
+    expect(zoomed.timeRange[1] - zoomed.timeRange[0]).toBeLessThan(1000);
+    const before = await state(page);
+    expect(zoomed.valueRanges[2][1] - zoomed.valueRanges[2][0]).toBeLessThan(150);
+    await page.locator('[data-handle="alpha-key1"]').focus();
+    await page.keyboard.press('Home');
+    const all = await probe(page);
+    expect(all.timeRange).toEqual([0, 1799]);
+    expect(all.valueRanges[2][1] - all.valueRanges[2][0]).toBeGreaterThan(150);
+    // By keyboard: + zooms time about the focused key (frame 360), ] pans a quarter on, Shift+Home frames the key.
+    await page.keyboard.press('+');
+    const z = (await probe(page)).timeRange;
+    expect(z[1] - z[0]).toBeCloseTo(1799 / 1.5, 6);
+    expect(z[0]).toBeCloseTo(360 - (360 / 1799) * (1799 / 1.5), 6);
+    await page.keyboard.press(']');
+    const zp = (await probe(page)).timeRange;
+    expect(zp[0]).toBeCloseTo(z[0] + (z[1] - z[0]) / 4, 6);
+    // The pasted key is the selection: Shift+Home frames it; with none (Escape), the focused key.
+    await page.keyboard.press('Shift+Home');
+    expect((await probe(page)).timeRange).toEqual([1590, 1610]);
+    await page.keyboard.press('Escape');
+    await page.keyboard.press('Shift+Home');
+    expect((await probe(page)).timeRange).toEqual([350, 370]);
+    await page.keyboard.press('Home');
+    expect((await probe(page)).timeRange).toEqual([0, 1799]);
+    const after = await state(page);
+    for (const c of ['sx', 'sy', 'alpha', 'beta'] as const) expect(after[c]).toEqual(before[c]); // the view is not the animation
+
+    // The link keeps it all: handle types, handles, moved and pasted keys.
+    const s = await state(page);
+    await frame.getByRole('button', { name: /copy a link/i }).click();
+    const link = await frame.locator('.ib-link-out').inputValue();
+    await page.goto(link.includes('test=1') ? link : `${link}&test=1`);
+    await waitForWidget(page, 'keyframes');
+    expect(await state(page)).toEqual(s);
+    expect(problems).toEqual([]);
+  });
+
+  test('the key editor shows the TCB sliders and tangents of a Kochanek–Bartels key and eases a segment; a refused track is explained in Polish', async ({ page }) => {
+    const problems = watchConsole(page);
+    const frame = await openWidget(page, 'keyframes');
+    // A finger 19 px right and below β's first key (outside the mouse's 14 px reach, inside the 44 × 44 px square
+    // of a coarse pointer) grabs it; a mouse pressed there grabs nothing.
+    const key0 = (await page.locator('[data-handle="beta-key0"]').boundingBox())!;
+    const [x, y] = [key0.x + key0.width / 2 + 19, key0.y + key0.height / 2 + 19];
+    const b0 = (await state(page)).beta.keys[0].value;
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x, y - 20, { steps: 3 });
+    await page.mouse.up();
+    expect((await state(page)).beta.keys[0].value).toBe(b0);
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+    for (let i = 1; i <= 4; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y - i * 6 }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await cdp.detach();
+    await settle(page);
+    expect((await state(page)).beta.keys[0].value).toBeGreaterThan(b0 + 5);
+    await page.evaluate(() => window.__inbetween.action('keyframes', 'undo'));
+    // β's key at 1440 is Kochanek–Bartels (T = 0.5): its sliders and the tangents with their numbers.
+    await page.locator('[data-handle="beta-key4"]').focus();
+    await expect(frame.locator('.ib-kf-tcb')).toBeVisible();
+    await expect(frame.getByRole('slider', { name: 'Tension' })).toHaveValue('0.5');
+    // Leaving: (1 − T)(1 + B)(1 + C)/2 = 0.25 of (35 − (−50)) = 85, plus 0.25 of (0 − 35): 12.5.
+    await expect(frame.locator('.ib-kf-tcb-formula p').first()).toHaveText('leaving, d⁺: 0.250 · (85.0) + 0.250 · (−35.0) = 12.5, slope 0.0348 per frame');
+    // Ease in-out on the α segment out of frame 0 (Shift+click is the selection), as Bezier handles.
+    await page.locator('[data-handle="alpha-key0"]').click();
+    await frame.getByRole('button', { name: /Ease in-out/ }).click();
+    const st = await state(page);
+    expect(st.alpha.keys[0]).toMatchObject({ interpolation: 'bezier', handleType: 'free', handleOut: { frames: 151.2, value: 0 } });
+    expect(st.alpha.keys[1]).toMatchObject({ handleType: 'free', handleIn: { frames: -151.2, value: 0 } });
+    await page.evaluate(() => window.__inbetween.goto('keyframes', 180));
+    expect((await probe(page)).pose.alpha).toBeCloseTo(75, 6); // the middle of an ease in-out is half way: (40 + 110)/2
+    // The picture: the eased segment, the selected key's ring, the TCB sliders and formula of β's key.
+    await page.locator('[data-handle="beta-key4"]').focus();
+    await settle(page);
+    await expect(page).toHaveScreenshot('keyframes-graph-editor.png');
+    expect(problems).toEqual([]);
+
+    const pl = await openWidget(page, 'keyframes', { lang: 'pl', alpha: '0,10,l;30,20,l;30,5,c', beta: '0,10,b,Hq' });
+    const notice = pl.locator('.ib-notice');
+    await expect(notice).toContainText('dwa klucze w klatce 30');
+    await expect(notice).toContainText('nie jest typem uchwytów');
+    await expect(notice).toContainText('domyślna animacja');
   });
 
   test('unmounting frees every geometry it created, and a remount uses as many', async ({ page }) => {

@@ -239,7 +239,7 @@ describe('task properties', () => {
 // ---- A task file loads without its widget's mount code: its imports reach no widget index, no render, no DOM part ----
 describe('task files load without mount code', () => {
   const src = resolve(__dirname, '../../src');
-  /** The parts of src/ui a task chunk may load: the string tables, the curve presets, the timeline's speeds (all DOM-free). */
+  /** The parts of src/ui a task chunk may load: the string tables, the curve presets, the timeline's speeds (all DOM-free); a widget's own strings table may be read by its schema (refusal messages). */
   const ALLOWED_UI = new Set(['ui/i18n.ts', 'ui/curve-presets.ts', 'ui/timeline-speeds.ts']);
   const resolveSpec = (from: string, spec: string) => {
     const base = resolve(dirname(from), spec);
@@ -266,7 +266,7 @@ describe('task files load without mount code', () => {
     it(`${relative(src, file)} reaches only core, widget schemas and DOM-free tables`, () => {
       for (const f of reach(file)) {
         const rel = relative(src, f).split(sep).join('/');
-        const ok = rel.startsWith('core/') || ALLOWED_UI.has(rel) || /^widgets\/([^/]+\/)?(schema|tasks|task-kit)\.ts$/.test(rel);
+        const ok = rel.startsWith('core/') || ALLOWED_UI.has(rel) || /^widgets\/([^/]+\/)?(schema|tasks|task-kit|strings)\.ts$/.test(rel);
         expect(ok, `${relative(src, file)} loads ${rel}`).toBe(true);
       }
     });

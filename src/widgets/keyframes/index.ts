@@ -1,25 +1,35 @@
 import {
   ARM_DEFAULTS,
+  EASE_PRESETS,
+  HANDLE_TYPES,
   INTERPOLATIONS,
+  handleTypeOf,
+  tcbTangentsInto,
+  wrapDelta,
   applyToPointInto,
   armPathInto,
   armPoseAtInto,
   frameCount,
+  formatNumber,
   identity,
   keyFrames,
   sampleTrackInto,
   trackEdit,
   trackPolylineInto,
+  type EasePreset,
+  type HandleType,
   type Interpolation,
   type Keyframe,
   type Track,
 } from '../../core';
 import { Dots } from '../../render/dots';
 import { ArmFigure } from '../../render/arm-figure';
-import { button, checkbox, numberField, setHidden, setRichText, type NumberField } from '../../ui/controls';
+import { button, checkbox, setHidden, setRichText } from '../../ui/controls';
 import { GestureThrottle } from '../../ui/gesture-throttle';
-import { GraphEditor, type GraphChannel } from '../../ui/graph-editor';
+import { GraphEditor, type GraphChannel, type GraphCommand, type KeyRef } from '../../ui/graph-editor';
+import { editAs, endEdit } from '../../ui/history';
 import { fill } from '../../ui/i18n';
+import { renderTex } from '../../ui/tex';
 import { planeView } from '../../ui/figure-view';
 import { boundCheckbox } from '../../ui/bound-controls';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
@@ -125,20 +135,164 @@ export default defineWidget({
       ctx.notify(track ? [] : [fill(s.lastKey, { channel: CHANNEL_SPECS[ci].label })]);
       if (track) edit(c, track, Math.min(ki, track.keys.length - 1));
     };
+    const LIMITS: readonly (readonly [number, number])[] = [
+      [-20, 20],
+      [-20, 20],
+      [-180, 180],
+      [-180, 180],
+    ];
+    /** The key indices of each channel among `keys`. */
+    const byChannel = (keys: readonly KeyRef[]): number[][] => {
+      const out: number[][] = CHANNELS.map(() => []);
+      for (const r of keys) out[r.channel].push(r.key);
+      return out;
+    };
+    // A drag of a selection: the tracks where it began, and each channel's keys.
+    let moveBase: Record<ChannelId, Track<number>> | null = null;
+    let moveKeys: number[][] = [];
+    let clip: Keyframe<number>[][] | null = null;
+    let easeIndex = -1;
+    /** The view's frames (the curves are sampled there). */
+    let viewFrom = 0;
+    let viewTo = -1;
     const graph = new GraphEditor(scope, areas.side, {
       lang: ctx.lang,
       label: s.graphLabel,
       channels: CHANNEL_SPECS,
       frames,
       // S within ±20, angles wrapped (their limits ±180 unused).
-      onKeyMove: (ci, ki, f, v) => edit(CHANNELS[ci], trackEdit.moveKey(store.state[CHANNELS[ci]], ki, f, v, frames, ci < 2 ? -20 : -180, ci < 2 ? 20 : 180), ki),
+      onKeyMove: (ci, ki, f, v) => edit(CHANNELS[ci], trackEdit.moveKey(store.state[CHANNELS[ci]], ki, f, v, frames, LIMITS[ci][0], LIMITS[ci][1]), ki),
       onHandleMove: (ci, ki, side, df, dv) => edit(CHANNELS[ci], trackEdit.moveTangent(store.state[CHANNELS[ci]], ki, side, df, dv), ki),
       onKeyDelete: removeKey,
       onKeyFocus: (ci, ki) => store.set({ ch: CHANNELS[ci], key: ki }),
       onScrub: (f) => timeline.setFrame(f),
+      onSelectionMove: (keys, df, values, phase) => {
+        const st = store.state;
+        if (phase === 'start') {
+          moveBase = { sx: st.sx, sy: st.sy, alpha: st.alpha, beta: st.beta };
+          moveKeys = byChannel(keys);
+          return;
+        }
+        if (!moveBase) return;
+        const patch: Partial<KeyframesState> = {};
+        for (let ci = 0; ci < CHANNELS.length; ci++) {
+          const c = CHANNELS[ci];
+          if (moveKeys[ci].length === 0) continue;
+          const [min, max] = LIMITS[ci];
+          patch[c] = trackEdit.moveKeys(moveBase[c], moveKeys[ci], df, values[ci], frames, min, max) ?? moveBase[c];
+        }
+        store.set(patch);
+      },
+      onCommand: (command, keys, dir) => runCommand(command, keys, dir),
+      onView: (from, to) => {
+        viewFrom = from;
+        viewTo = to;
+        const st = store.state;
+        CHANNELS.forEach((c, ci) => drawChannel(st, c, ci));
+      },
     });
 
-    // ---- The key editor: interpolation menu, TCB, add/delete, onion -------------------------------
+    /** The keys a menu or button acts on: the graph's selection, else the selected key; with "all channels", every channel's key on their frames. */
+    function targets(): KeyRef[] {
+      const st = store.state;
+      let refs = graph.selection;
+      if (refs.length === 0) {
+        const k = st[chOf(st)].keys[st.key];
+        if (!k) return [];
+        refs = [{ channel: CHANNELS.indexOf(chOf(st)), key: st.key }];
+      }
+      if (!wholePose.input.checked) return refs;
+      const frameSet = new Set(refs.map((r) => st[CHANNELS[r.channel]].keys[r.key]?.frame));
+      const out: KeyRef[] = [];
+      CHANNELS.forEach((c, channel) => st[c].keys.forEach((k, key) => frameSet.has(k.frame) && out.push({ channel, key })));
+      return out;
+    }
+
+    /** One edit of every target key (one store change: one undo step). */
+    function editEach(keys: readonly KeyRef[], fn: (t: Track<number>, i: number) => Track<number> | null): void {
+      const st = store.state;
+      const patch: Partial<KeyframesState> = {};
+      for (const r of keys) {
+        const c = CHANNELS[r.channel];
+        patch[c] = fn(patch[c] ?? st[c], r.key) ?? patch[c] ?? st[c];
+      }
+      store.set(patch);
+    }
+
+    function applyHandleType(keys: readonly KeyRef[], type: HandleType): void {
+      editEach(keys, (t, i) => trackEdit.setHandleType(t, i, type));
+    }
+
+    function applyMode(keys: readonly KeyRef[], mode: Interpolation): void {
+      editEach(keys, (t, i) => trackEdit.setInterpolationAt(t, i, mode));
+    }
+
+    function applyEase(keys: readonly KeyRef[], preset: EasePreset): void {
+      const st = store.state;
+      const usable = keys.filter((r) => r.key + 1 < st[CHANNELS[r.channel]].keys.length);
+      ctx.notify(usable.length ? [] : [s.noSegment]);
+      editEach(usable, (t, i) => trackEdit.applyEase(t, i, preset));
+    }
+
+    function runCommand(command: GraphCommand, keys: readonly KeyRef[], dir: 1 | -1): void {
+      const st = store.state;
+      const first = keys[0] && st[CHANNELS[keys[0].channel]].keys[keys[0].key];
+      if (command === 'handleType' && first) applyHandleType(keys, trackEdit.cycle(HANDLE_TYPES, handleTypeOf(first), dir));
+      else if (command === 'interpolation' && first) applyMode(keys, trackEdit.cycle(INTERPOLATIONS, first.interpolation, dir));
+      else if (command === 'ease' && first) {
+        easeIndex = (((easeIndex + dir) % EASE_PRESETS.length) + EASE_PRESETS.length) % EASE_PRESETS.length;
+        applyEase(keys, EASE_PRESETS[easeIndex]);
+      } else if (command === 'delete') {
+        const groups = byChannel(keys);
+        const patch: Partial<KeyframesState> = {};
+        const kept: string[] = [];
+        CHANNELS.forEach((c, ci) => {
+          if (groups[ci].length === 0) return;
+          const t = trackEdit.deleteKeys(st[c], groups[ci]);
+          if (t) patch[c] = t;
+          else kept.push(fill(s.lastKey, { channel: CHANNEL_SPECS[ci].label }));
+        });
+        ctx.notify(kept);
+        const ch = chOf(st);
+        const t = patch[ch];
+        store.set(t ? { ...patch, key: Math.min(st.key, t.keys.length - 1) } : patch);
+      } else if (command === 'copy') {
+        const groups = byChannel(keys);
+        const base = Math.min(...keys.map((r) => st[CHANNELS[r.channel]].keys[r.key].frame));
+        clip = CHANNELS.map((c, ci) => trackEdit.copyKeys(st[c], groups[ci], base));
+      } else if (command === 'paste') {
+        if (!clip) {
+          ctx.notify([s.pasted]);
+          return;
+        }
+        const patch: Partial<KeyframesState> = {};
+        let refused = false;
+        CHANNELS.forEach((c, ci) => {
+          if (clip![ci].length === 0) return;
+          const t = trackEdit.pasteKeys(st[c], clip![ci], st.frame, frames, MAX_KEYS);
+          if (t) patch[c] = t;
+          else refused = true;
+        });
+        if (refused || Object.keys(patch).length === 0) {
+          ctx.notify([fill(s.pasteRoom, { frame: st.frame, max: MAX_KEYS })]);
+          return;
+        }
+        ctx.notify([]);
+        store.set(patch);
+        // The pasted keys are the selection now.
+        const next = store.state;
+        const pasted: KeyRef[] = [];
+        CHANNELS.forEach((c, channel) => {
+          for (const k of clip![channel]) {
+            const key = next[c].keys.findIndex((x) => x.frame === st.frame + k.frame);
+            if (key >= 0) pasted.push({ channel, key });
+          }
+        });
+        graph.select(pasted);
+      }
+    }
+
+    // ---- The key editor: interpolation menu, handle type, easing, TCB, add/delete, onion ----------------
     const editor = scope.element(areas.controls, 'div', 'ib-kf-editor');
     const selectedText = scope.element(editor, 'span', 'ib-kf-selected');
     const modeLabel = scope.element(editor, 'label', 'ib-kf-mode');
@@ -146,32 +300,78 @@ export default defineWidget({
     modeSelect.setAttribute('aria-label', s.interpolationLabel);
     for (const m of INTERPOLATIONS) modeSelect.appendChild(new Option(s[`mode.${m}`], m));
     modeLabel.append(s.interpolation, modeSelect);
+    const typeLabel = scope.element(editor, 'label', 'ib-kf-handles');
+    const typeSelect = document.createElement('select');
+    typeSelect.setAttribute('aria-label', s.handlesLabel);
+    for (const t of HANDLE_TYPES) typeSelect.appendChild(new Option(s[`handle.${t}`], t));
+    typeLabel.append(s.handles, typeSelect);
     const wholePose = checkbox(scope, editor, s.wholePose, true, () => undefined);
-    modeSelect.addEventListener('change', () => {
-      // The mode of the selected key, or of every channel's key on its frame (the whole pose).
-      const st = store.state;
-      const frame = st[chOf(st)].keys[st.key]?.frame;
-      const patch: Partial<KeyframesState> = {};
-      for (const c of wholePose.input.checked ? CHANNELS : [chOf(st)]) patch[c] = trackEdit.setInterpolation(st[c], frame, modeSelect.value as Interpolation) ?? st[c];
-      if (frame !== undefined) store.set(patch);
-    });
-    const tcbBox = scope.element(editor, 'span', 'ib-kf-tcb');
-    const tcbField = (name: 'tension' | 'continuity' | 'bias', tex: string): NumberField =>
-      numberField(scope, tcbBox, {
-        tex,
-        label: s[name],
-        min: -1,
-        max: 1,
-        step: 0.1,
-        digits: 2,
-        value: 0,
-        onChange: (v) => {
-          const st = store.state;
-          const k = st[chOf(st)].keys[st.key];
-          if (k?.interpolation === 'tcb') edit(chOf(st), trackEdit.withKey(st[chOf(st)], st.key, { ...k, [name]: v }));
-        },
+    modeSelect.addEventListener('change', () => applyMode(targets(), modeSelect.value as Interpolation));
+    typeSelect.addEventListener('change', () => applyHandleType(targets(), typeSelect.value as HandleType));
+    const easeBox = scope.element(editor, 'span', 'ib-kf-ease');
+    easeBox.append(s.ease);
+    for (const preset of EASE_PRESETS) button(scope, easeBox, s[`ease.${preset}`], () => applyEase(targets(), preset), fill(s.easeLabel, { preset: s[`ease.${preset}`] }));
+    button(scope, editor, s.frameAll, () => graph.frameAll(), s.frameAllLabel);
+    button(scope, editor, s.frameSelected, () => graph.frameSelected(), s.frameSelectedLabel);
+
+    // Kochanek–Bartels: three sliders for the selected key and the tangents' formula with its numbers.
+    const tcbBox = scope.element(editor, 'div', 'ib-kf-tcb');
+    const tcbSlider = (name: 'tension' | 'continuity' | 'bias', letter: string) => {
+      const label = scope.element(tcbBox, 'label', 'ib-kf-slider');
+      const tex = document.createElement('span');
+      renderTex(tex, letter);
+      const input = document.createElement('input');
+      input.type = 'range';
+      input.min = '-1';
+      input.max = '1';
+      input.step = '0.05';
+      input.setAttribute('aria-label', s[name]);
+      const out = document.createElement('output');
+      label.append(tex, input, out);
+      input.addEventListener('input', () => {
+        const st = store.state;
+        const k = st[chOf(st)].keys[st.key];
+        // One slider drag is one undo step.
+        if (k?.interpolation === 'tcb') editAs(`kf:tcb:${name}`, () => edit(chOf(st), trackEdit.withKey(st[chOf(st)], st.key, { ...k, [name]: Number(input.value) })));
       });
-    const tcbFields = { tension: tcbField('tension', 'T'), continuity: tcbField('continuity', 'C'), bias: tcbField('bias', 'B') };
+      input.addEventListener('change', () => endEdit());
+      return { input, out };
+    };
+    const tcbFields = { tension: tcbSlider('tension', 'T'), continuity: tcbSlider('continuity', 'C'), bias: tcbSlider('bias', 'B') };
+    const tcbFormula = scope.element(tcbBox, 'div', 'ib-kf-tcb-formula');
+    tcbFormula.setAttribute('aria-label', s.tcbTitle);
+    const tcbTex = document.createElement('div');
+    renderTex(
+      tcbTex,
+      s.tcbTex,
+      true,
+    );
+    const tcbNumbers = document.createElement('div');
+    tcbNumbers.className = 'ib-kf-tcb-numbers';
+    const tcbOutLine = document.createElement('p');
+    const tcbInLine = document.createElement('p');
+    tcbNumbers.append(tcbOutLine, tcbInLine);
+    tcbFormula.append(tcbTex, tcbNumbers);
+    const TCB = new Float64Array(6);
+    /** The numbers of the formula for key i of a TCB track (text written only when it changes). */
+    function showTcbNumbers(t: Track<number>, i: number, digits: number): void {
+      const keys = t.keys;
+      const k = keys[i];
+      const n = keys.length;
+      const d = (a: number, b: number) => (t.period ? wrapDelta(b - a, t.period) : b - a);
+      const dPrev = i > 0 ? d(keys[i - 1].value, k.value) : 0;
+      const dNext = i + 1 < n ? d(k.value, keys[i + 1].value) : 0;
+      tcbTangentsInto(TCB, k.tension ?? 0, k.continuity ?? 0, k.bias ?? 0, dPrev, dNext);
+      const dtPrev = i > 0 ? k.frame - keys[i - 1].frame : n > 1 ? keys[1].frame - keys[0].frame : 1;
+      const dtNext = i + 1 < n ? keys[i + 1].frame - k.frame : dtPrev;
+      const f = (x: number, g = digits) => formatNumber(x, g, '');
+      const line = (side: string, a: number, b: number, value: number) =>
+        fill(s.tcbNumbers, { side, a: f(a, 3), b: f(b, 3), dPrev: f(dPrev), dNext: f(dNext), d: f(value), slope: f((2 * value) / (dtPrev + dtNext), 4) });
+      const outText = line(s.tcbOut, TCB[2], TCB[3], TCB[1]);
+      const inText = line(s.tcbIn, TCB[4], TCB[5], TCB[0]);
+      if (tcbOutLine.textContent !== outText) tcbOutLine.textContent = outText;
+      if (tcbInLine.textContent !== inText) tcbInLine.textContent = inText;
+    }
     button(scope, editor, s.addKey, addKey, s.addKeyLabel);
     const deleteButton = button(scope, editor, s.deleteKey, () => removeKey(CHANNELS.indexOf(chOf(store.state)), store.state.key), s.deleteKeyLabel);
     boundCheckbox(ctx, editor, 'onion', s.onion);
@@ -232,11 +432,17 @@ export default defineWidget({
       }
       graph.setFrames(frames);
     });
+    /** Channel c's lane: its keys with their handles and its curve over the frames shown. */
+    function drawChannel(st: KeyframesState, c: ChannelId, ci: number): void {
+      const to = viewTo > viewFrom ? Math.min(viewTo, Math.max(frames - 1, 1)) : Math.max(frames - 1, 1);
+      const from = viewTo > viewFrom ? Math.min(viewFrom, to - 1) : 0;
+      const n = trackPolylineInto(poly, st[c], 0, from, to, POLY_POINTS);
+      graph.setChannel(ci, trackEdit.keyHandles(st[c]), poly, n);
+    }
     CHANNELS.forEach((c, ci) =>
       store.watch([c, 'seconds', 'fps'], (st) => {
         sampleTrackInto(samples[c], st[c], frames);
-        const n = trackPolylineInto(poly, st[c], 0, 0, Math.max(frames - 1, 1), POLY_POINTS);
-        graph.setChannel(ci, trackEdit.keyHandles(st[c]), poly, n);
+        drawChannel(st, c, ci);
       }),
     );
     const TRACKS = [...CHANNELS, 'seconds', 'fps'] as const;
@@ -266,17 +472,29 @@ export default defineWidget({
       const k: Keyframe<number> | undefined = st[chOf(st)].keys[st.key];
       setRichText(selectedText, k ? fill(s.selected, { channel: `$${CHANNEL_SPECS[CHANNELS.indexOf(chOf(st))].tex}$`, frame: k.frame }) : s.noSelection);
       if (k && modeSelect.value !== k.interpolation) modeSelect.value = k.interpolation;
+      if (k && typeSelect.value !== handleTypeOf(k)) typeSelect.value = handleTypeOf(k);
       setHidden(tcbBox, k?.interpolation !== 'tcb');
       if (k?.interpolation === 'tcb') {
-        tcbFields.tension.set(k.tension ?? 0);
-        tcbFields.continuity.set(k.continuity ?? 0);
-        tcbFields.bias.set(k.bias ?? 0);
+        for (const name of ['tension', 'continuity', 'bias'] as const) {
+          const v = String(k[name] ?? 0);
+          const field = tcbFields[name];
+          if (field.input.value !== v && document.activeElement !== field.input) field.input.value = v;
+          const shown = formatNumber(k[name] ?? 0, 2, '');
+          if (field.out.textContent !== shown) field.out.textContent = shown;
+        }
+        showTcbNumbers(st[chOf(st)], st.key, CHANNEL_SPECS[CHANNELS.indexOf(chOf(st))].digits);
       }
       deleteButton.disabled = !k;
     });
 
     return {
-      actions: { ...timeline.actions, resetView: () => view.resetView() },
+      actions: {
+        ...timeline.actions,
+        resetView: () => {
+          view.resetView();
+          graph.frameAll();
+        },
+      },
       probe: () => {
         const st = store.state;
         const f = st.frame;
@@ -292,6 +510,10 @@ export default defineWidget({
           dots: pathDots.drawn,
           graphKey: graph.keyPosition(CHANNELS.indexOf(chOf(st)), st.key),
           valueRange: graph.valueRange(CHANNELS.indexOf(chOf(st))),
+          valueRanges: CHANNELS.map((_, ci) => graph.valueRange(ci)),
+          timeRange: graph.timeRange(),
+          selection: graph.selection,
+          graphHandles: [graph.handlePosition(CHANNELS.indexOf(chOf(st)), st.key, 'in'), graph.handlePosition(CHANNELS.indexOf(chOf(st)), st.key, 'out')],
           counter: timeline.element.querySelector('.ib-timeline-counter')?.textContent ?? '',
           summary: timeline.element.querySelector('.ib-timeline-summary')?.textContent ?? '',
         };

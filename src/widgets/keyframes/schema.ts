@@ -1,9 +1,11 @@
 /**
  * The widget's state fields (its URL), apart from its mount code so that its tasks (tasks.ts) load without it.
  */
-import { formatTrack, parseTrack, type Interpolation, type Keyframe, type Track } from '../../core';
+import { formatTrack, parseTrack, type Interpolation, type Keyframe, type Track, type TrackProblem } from '../../core';
+import { fill, pick, type Lang } from '../../ui/i18n';
 import { TIMELINE_SPEEDS } from '../../ui/timeline-speeds';
 import { bool, choice, coded, int, num } from '../schema';
+import { STRINGS } from './strings';
 
 export const MAX_SECONDS = 120;
 export const MAX_FPS = 60;
@@ -34,13 +36,22 @@ export function trackField(id: ChannelId) {
   const angle = id === 'alpha' || id === 'beta';
   const limits = angle ? { period: 360, maxKeys: MAX_KEYS, maxFrame: MAX_FRAMES - 1, min: -180, max: 180 } : { maxKeys: MAX_KEYS, maxFrame: MAX_FRAMES - 1, min: -20, max: 20 };
   return coded<Track<number>>(defaultTrack(id), {
-    parse: (raw) => {
+    parse: (raw, lang) => {
       const r = parseTrack(raw, limits);
-      return 'track' in r ? { value: r.track } : { problem: r.problem };
+      return 'track' in r ? { value: r.track } : { problem: r.why ? problemText(r.why, lang ?? 'en') : r.problem };
     },
     format: (t) => formatTrack(t),
-    fallback: 'the default animation',
+    fallback: { en: STRINGS.en.fallback, pl: STRINGS.pl.fallback },
   });
+}
+
+/** A refused track in the page's language. */
+function problemText(why: TrackProblem, lang: Lang): string {
+  const s = pick(lang, STRINGS);
+  const values: Record<string, string | number> = {};
+  for (const [k, v] of Object.entries(why)) if (k !== 'reason') values[k] = v as number;
+  if (why.reason === 'same') values.before = why.key - 1;
+  return fill(s[`problem.${why.reason}`], values);
 }
 
 export const schema = {
