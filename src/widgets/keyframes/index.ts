@@ -4,13 +4,10 @@ import {
   HANDLE_TYPES,
   INTERPOLATIONS,
   handleTypeOf,
-  tcbTangentsInto,
-  wrapDelta,
   applyToPointInto,
   armPathInto,
   armPoseAtInto,
   frameCount,
-  formatNumber,
   identity,
   keyFrames,
   sampleTrackInto,
@@ -24,14 +21,13 @@ import {
 } from '../../core';
 import { Dots } from '../../render/dots';
 import { ArmFigure } from '../../render/arm-figure';
-import { button, checkbox, setHidden, setRichText } from '../../ui/controls';
+import { button, checkbox, setRichText } from '../../ui/controls';
 import { GestureThrottle } from '../../ui/gesture-throttle';
 import { GraphEditor, type GraphChannel, type GraphCommand, type KeyRef } from '../../ui/graph-editor';
-import { editAs, endEdit } from '../../ui/history';
 import { fill } from '../../ui/i18n';
-import { renderTex } from '../../ui/tex';
 import { planeView } from '../../ui/figure-view';
-import { boundCheckbox } from '../../ui/bound-controls';
+import { LazyPart } from '../../ui/lazy-part';
+import type { KeyPanel } from './key-panel';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { Timeline, timelineOnStore } from '../../ui/timeline';
 import type { StateOf } from '../schema';
@@ -300,82 +296,45 @@ export default defineWidget({
     modeSelect.setAttribute('aria-label', s.interpolationLabel);
     for (const m of INTERPOLATIONS) modeSelect.appendChild(new Option(s[`mode.${m}`], m));
     modeLabel.append(s.interpolation, modeSelect);
-    const typeLabel = scope.element(editor, 'label', 'ib-kf-handles');
-    const typeSelect = document.createElement('select');
-    typeSelect.setAttribute('aria-label', s.handlesLabel);
-    for (const t of HANDLE_TYPES) typeSelect.appendChild(new Option(s[`handle.${t}`], t));
-    typeLabel.append(s.handles, typeSelect);
     const wholePose = checkbox(scope, editor, s.wholePose, true, () => undefined);
     modeSelect.addEventListener('change', () => applyMode(targets(), modeSelect.value as Interpolation));
-    typeSelect.addEventListener('change', () => applyHandleType(targets(), typeSelect.value as HandleType));
-    const easeBox = scope.element(editor, 'span', 'ib-kf-ease');
-    easeBox.append(s.ease);
-    for (const preset of EASE_PRESETS) button(scope, easeBox, s[`ease.${preset}`], () => applyEase(targets(), preset), fill(s.easeLabel, { preset: s[`ease.${preset}`] }));
     button(scope, editor, s.frameAll, () => graph.frameAll(), s.frameAllLabel);
     button(scope, editor, s.frameSelected, () => graph.frameSelected(), s.frameSelectedLabel);
 
-    // Kochanek–Bartels: three sliders for the selected key and the tangents' formula with its numbers.
-    const tcbBox = scope.element(editor, 'div', 'ib-kf-tcb');
-    const tcbSlider = (name: 'tension' | 'continuity' | 'bias', letter: string) => {
-      const label = scope.element(tcbBox, 'label', 'ib-kf-slider');
-      const tex = document.createElement('span');
-      renderTex(tex, letter);
-      const input = document.createElement('input');
-      input.type = 'range';
-      input.min = '-1';
-      input.max = '1';
-      input.step = '0.05';
-      input.setAttribute('aria-label', s[name]);
-      const out = document.createElement('output');
-      label.append(tex, input, out);
-      input.addEventListener('input', () => {
-        const st = store.state;
-        const k = st[chOf(st)].keys[st.key];
-        // One slider drag is one undo step.
-        if (k?.interpolation === 'tcb') editAs(`kf:tcb:${name}`, () => edit(chOf(st), trackEdit.withKey(st[chOf(st)], st.key, { ...k, [name]: Number(input.value) })));
-      });
-      input.addEventListener('change', () => endEdit());
-      return { input, out };
-    };
-    const tcbFields = { tension: tcbSlider('tension', 'T'), continuity: tcbSlider('continuity', 'C'), bias: tcbSlider('bias', 'B') };
-    const tcbFormula = scope.element(tcbBox, 'div', 'ib-kf-tcb-formula');
-    tcbFormula.setAttribute('aria-label', s.tcbTitle);
-    const tcbTex = document.createElement('div');
-    renderTex(
-      tcbTex,
-      s.tcbTex,
-      true,
-    );
-    const tcbNumbers = document.createElement('div');
-    tcbNumbers.className = 'ib-kf-tcb-numbers';
-    const tcbOutLine = document.createElement('p');
-    const tcbInLine = document.createElement('p');
-    tcbNumbers.append(tcbOutLine, tcbInLine);
-    tcbFormula.append(tcbTex, tcbNumbers);
-    const TCB = new Float64Array(6);
-    /** The numbers of the formula for key i of a TCB track (text written only when it changes). */
-    function showTcbNumbers(t: Track<number>, i: number, digits: number): void {
-      const keys = t.keys;
-      const k = keys[i];
-      const n = keys.length;
-      const d = (a: number, b: number) => (t.period ? wrapDelta(b - a, t.period) : b - a);
-      const dPrev = i > 0 ? d(keys[i - 1].value, k.value) : 0;
-      const dNext = i + 1 < n ? d(k.value, keys[i + 1].value) : 0;
-      tcbTangentsInto(TCB, k.tension ?? 0, k.continuity ?? 0, k.bias ?? 0, dPrev, dNext);
-      const dtPrev = i > 0 ? k.frame - keys[i - 1].frame : n > 1 ? keys[1].frame - keys[0].frame : 1;
-      const dtNext = i + 1 < n ? keys[i + 1].frame - k.frame : dtPrev;
-      const f = (x: number, g = digits) => formatNumber(x, g, '');
-      const line = (side: string, a: number, b: number, value: number) =>
-        fill(s.tcbNumbers, { side, a: f(a, 3), b: f(b, 3), dPrev: f(dPrev), dNext: f(dNext), d: f(value), slope: f((2 * value) / (dtPrev + dtNext), 4) });
-      const outText = line(s.tcbOut, TCB[2], TCB[3], TCB[1]);
-      const inText = line(s.tcbIn, TCB[4], TCB[5], TCB[0]);
-      if (tcbOutLine.textContent !== outText) tcbOutLine.textContent = outText;
-      if (tcbInLine.textContent !== inText) tcbInLine.textContent = inText;
-    }
     button(scope, editor, s.addKey, addKey, s.addKeyLabel);
     const deleteButton = button(scope, editor, s.deleteKey, () => removeKey(CHANNELS.indexOf(chOf(store.state)), store.state.key), s.deleteKeyLabel);
-    boundCheckbox(ctx, editor, 'onion', s.onion);
+    // A checkbox on the onion field (not bound-controls' boundCheckbox: that module brings the plot and the point list).
+    const onionBox = checkbox(scope, editor, s.onion, store.state.onion, (onion) => store.set({ onion }));
+    store.watch(['onion'], (st) => onionBox.set(st.onion));
     button(scope, editor, s.reset, ctx.reset, s.resetLabel);
+    // The key panel (key-panel.ts): the handle type and the easing presets at the end of the row (nothing
+    // before them moves when they arrive), the Kochanek–Bartels sliders and formula on a row of their own.
+    const panelHost = scope.element(editor, 'span', 'ib-kf-panel');
+    const tcbHost = scope.element(editor, 'div', 'ib-kf-tcb-row');
+    // The key panel loads on first use: a key selected by the user, the key editor touched or focused, or a
+    // link that selects a Kochanek–Bartels key (its sliders are the visit's business).
+    let panel: KeyPanel | null = null;
+    const panelPart = new LazyPart(scope, () => import('./key-panel'), (m) => {
+      panel = new m.KeyPanel({
+        scope,
+        lang: ctx.lang,
+        host: panelHost,
+        tcbHost,
+        applyHandleType: (type) => applyHandleType(targets(), type),
+        applyEase: (preset) => applyEase(targets(), preset),
+        selected: () => {
+          const st = store.state;
+          const c = chOf(st);
+          if (!st[c].keys[st.key]) return null;
+          return { track: st[c], key: st.key, digits: CHANNEL_SPECS[CHANNELS.indexOf(c)].digits, set: (t) => edit(c, t) };
+        },
+      });
+    });
+    const wantPanel = () => void panelPart.request();
+    for (const el of [editor, areas.side]) {
+      el.addEventListener('pointerdown', wantPanel);
+      el.addEventListener('focusin', wantPanel);
+    }
 
     /** A key on the current frame in every channel that has none there (and room for one). */
     function addKey(): void {
@@ -472,18 +431,8 @@ export default defineWidget({
       const k: Keyframe<number> | undefined = st[chOf(st)].keys[st.key];
       setRichText(selectedText, k ? fill(s.selected, { channel: `$${CHANNEL_SPECS[CHANNELS.indexOf(chOf(st))].tex}$`, frame: k.frame }) : s.noSelection);
       if (k && modeSelect.value !== k.interpolation) modeSelect.value = k.interpolation;
-      if (k && typeSelect.value !== handleTypeOf(k)) typeSelect.value = handleTypeOf(k);
-      setHidden(tcbBox, k?.interpolation !== 'tcb');
-      if (k?.interpolation === 'tcb') {
-        for (const name of ['tension', 'continuity', 'bias'] as const) {
-          const v = String(k[name] ?? 0);
-          const field = tcbFields[name];
-          if (field.input.value !== v && document.activeElement !== field.input) field.input.value = v;
-          const shown = formatNumber(k[name] ?? 0, 2, '');
-          if (field.out.textContent !== shown) field.out.textContent = shown;
-        }
-        showTcbNumbers(st[chOf(st)], st.key, CHANNEL_SPECS[CHANNELS.indexOf(chOf(st))].digits);
-      }
+      if (k?.interpolation === 'tcb') panelPart.request();
+      panel?.sync();
       deleteButton.disabled = !k;
     });
 
