@@ -1,6 +1,7 @@
 import { formatNumber, formatTick, niceRange, niceStep } from '../core/format';
 import { snapAngleInto, snapToStep } from '../core/key-handles';
 import type { Scope } from '../render/scope';
+import { announceFrom } from './announce';
 import { handleRole, keyStepOf, type KeyStep } from './handles';
 import { defineStrings, fill, pick, type Lang } from './i18n';
 import { editAs, endEdit } from './history';
@@ -47,6 +48,7 @@ const STRINGS = defineStrings({
     handleHelp: 'Arrow keys turn and stretch the tangent.',
     frame: 'frame',
     selected: 'selected',
+    movedSelection: 'The {count} selected keys moved; {key}',
   },
   pl: {
     key: '{channel}: klucz w klatce {frame}, {value}',
@@ -56,6 +58,7 @@ const STRINGS = defineStrings({
     handleHelp: 'Strzałki obracają i wydłużają styczną.',
     frame: 'klatka',
     selected: 'zaznaczony',
+    movedSelection: 'Przesunięto zaznaczone klucze ({count}); {key}',
   },
 });
 
@@ -297,6 +300,8 @@ export class GraphEditor {
   private helpId: string;
   private readonly coarse: boolean;
   private readonly snapScratch = new Float64Array(2);
+  /** Where the pressed key was at the press ("frame,value"): its release is said only when it moved. */
+  private pressedAt = '';
 
   constructor(
     scope: Scope,
@@ -722,6 +727,7 @@ export class GraphEditor {
     this.grabValue = k.value + (h ? h[1] : 0) - pv;
     this.dragging = target;
     this.press = { mode: 'point', target, group };
+    this.pressedAt = `${k.frame},${k.value}`;
     // The gesture first: the selection a focus makes belongs to the drag's undo step.
     gestureStarted();
     const point = target.kind === 'key' ? lane.points[target.key] : lane.handles.find((p) => p.target.key === target.key && p.target.kind === target.kind);
@@ -828,6 +834,8 @@ export class GraphEditor {
     gestureEnded();
     // The value range follows the data again now that nothing is held.
     this.redrawLane(lane, false);
+    const k = lane.keys[p.target.key];
+    if (p.target.kind === 'key' && k && `${k.frame},${k.value}` !== this.pressedAt) this.announceKey(p.target.lane, p.target.key, p.group ? this.groupKeys.length : 1);
   }
 
   private startBox(p: BoxPress): void {
@@ -1005,6 +1013,7 @@ export class GraphEditor {
         this.options.onSelectionMove!(keys, 0, this.groupValues, 'start');
         this.options.onSelectionMove!(keys, dx * frameStep, this.groupValues, 'move');
       });
+      this.announceKey(target.lane, target.key, keys.length);
       return;
     }
     const valueStep = lane.channel.steps[step];
@@ -1012,6 +1021,7 @@ export class GraphEditor {
     editAs(`graph:${lane.channel.id}-${target.kind}${target.key}`, () => {
       if (target.kind === 'key') {
         this.options.onKeyMove(target.lane, target.key, k.frame + dx * frameStep, k.value + dy * valueStep);
+        this.announceKey(target.lane, target.key, 1);
       } else {
         const h = (target.kind === 'in' ? k.handleIn : k.handleOut) ?? [0, 0];
         this.options.onHandleMove(target.lane, target.key, target.kind, h[0] + dx * frameStep, h[1] + dy * valueStep);
@@ -1144,7 +1154,7 @@ export class GraphEditor {
         const described = `${k.frame},${k.value}`;
         if (p.labelled !== described && (!this.dragging || p.labelled === '')) {
           p.labelled = described;
-          p.hit.setAttribute('aria-label', fill(this.options.keyText ?? this.strings.key, { channel: ch.label, frame: k.frame, value: `${formatNumber(k.value, ch.digits, '')}${ch.unit ?? ''}` }));
+          p.hit.setAttribute('aria-label', this.keyText(ch, k));
         }
       }
       for (const side of ['in', 'out'] as const) {
@@ -1169,6 +1179,24 @@ export class GraphEditor {
     lane.cursor.setAttribute('x2', px);
     lane.cursor.setAttribute('y1', '0');
     lane.cursor.setAttribute('y2', String(s.height));
+  }
+
+  /** A key as its label says it: "alpha key at frame 360, 110.0°" (the widget's `keyText` when given). */
+  private keyText(ch: GraphChannel, k: GraphKey): string {
+    return fill(this.options.keyText ?? this.strings.key, { channel: ch.label, frame: k.frame, value: `${formatNumber(k.value, ch.digits, '')}${ch.unit ?? ''}` });
+  }
+
+  /**
+   * The end of a key's move (a run of arrow keys, a drag's release): the widget's live region says where the key
+   * is now, politely and once a run is over (announceFrom debounces: a held arrow key is said once, at the end);
+   * `count` keys of a selection moved with it.
+   */
+  private announceKey(lane: number, key: number, count: number): void {
+    const l = this.lanes[lane];
+    const k = l?.keys[key];
+    if (!k) return;
+    const text = this.keyText(l.channel, k);
+    announceFrom(this.element, count > 1 ? fill(this.strings.movedSelection, { count, key: text }) : text, 'move');
   }
 
   dispose(): void {
