@@ -135,6 +135,7 @@ describe('string tables', () => {
     // Loaded with the ribbon's lazy parts, apart from its strings.ts (the embed's JavaScript budget).
     ['ribbon banking', async () => (await import('../../src/widgets/ribbon/lazy-strings')).BANKING_STRINGS],
     ['ribbon three.js option', async () => (await import('../../src/widgets/ribbon/lazy-strings')).THREE_STRINGS],
+    ['keyframes key panel', async () => (await import('../../src/widgets/keyframes/lazy-strings')).PANEL_STRINGS],
   ];
   it('covers the widgets that have strings', () => {
     expect(ids).toContain('hermite');

@@ -1,9 +1,6 @@
 import {
   ARM_DEFAULTS,
-  EASE_PRESETS,
-  HANDLE_TYPES,
   INTERPOLATIONS,
-  handleTypeOf,
   applyToPointInto,
   armPathInto,
   armPoseAtInto,
@@ -13,8 +10,6 @@ import {
   sampleTrackInto,
   trackEdit,
   trackPolylineInto,
-  type EasePreset,
-  type HandleType,
   type Interpolation,
   type Keyframe,
   type Track,
@@ -27,7 +22,7 @@ import { GraphEditor, type GraphChannel, type GraphCommand, type KeyRef } from '
 import { fill } from '../../ui/i18n';
 import { planeView } from '../../ui/figure-view';
 import { LazyPart } from '../../ui/lazy-part';
-import type { KeyPanel } from './key-panel';
+import type { KeyCommands, KeyPanel } from './key-panel';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { Timeline, timelineOnStore } from '../../ui/timeline';
 import type { StateOf } from '../schema';
@@ -146,8 +141,6 @@ export default defineWidget({
     // A drag of a selection: the tracks where it began, and each channel's keys.
     let moveBase: Record<ChannelId, Track<number>> | null = null;
     let moveKeys: number[][] = [];
-    let clip: Keyframe<number>[][] | null = null;
-    let easeIndex = -1;
     /** The view's frames (the curves are sampled there). */
     let viewFrom = 0;
     let viewTo = -1;
@@ -215,76 +208,20 @@ export default defineWidget({
       store.set(patch);
     }
 
-    function applyHandleType(keys: readonly KeyRef[], type: HandleType): void {
-      editEach(keys, (t, i) => trackEdit.setHandleType(t, i, type));
-    }
-
     function applyMode(keys: readonly KeyRef[], mode: Interpolation): void {
       editEach(keys, (t, i) => trackEdit.setInterpolationAt(t, i, mode));
     }
 
-    function applyEase(keys: readonly KeyRef[], preset: EasePreset): void {
-      const st = store.state;
-      const usable = keys.filter((r) => r.key + 1 < st[CHANNELS[r.channel]].keys.length);
-      ctx.notify(usable.length ? [] : [s.noSegment]);
-      editEach(usable, (t, i) => trackEdit.applyEase(t, i, preset));
-    }
-
+    // The commands of the selection (handle type, interpolation, easing, delete, copy, paste: V, T, E, Delete,
+    // Ctrl+C, Ctrl+V on a focused key) come with the key panel (key-panel.ts): a key has the focus before any of
+    // them, which has started the panel's loading; one given before it arrives waits for it.
+    let commands: KeyCommands | null = null;
+    const waiting: [GraphCommand, readonly KeyRef[], 1 | -1][] = [];
     function runCommand(command: GraphCommand, keys: readonly KeyRef[], dir: 1 | -1): void {
-      const st = store.state;
-      const first = keys[0] && st[CHANNELS[keys[0].channel]].keys[keys[0].key];
-      if (command === 'handleType' && first) applyHandleType(keys, trackEdit.cycle(HANDLE_TYPES, handleTypeOf(first), dir));
-      else if (command === 'interpolation' && first) applyMode(keys, trackEdit.cycle(INTERPOLATIONS, first.interpolation, dir));
-      else if (command === 'ease' && first) {
-        easeIndex = (((easeIndex + dir) % EASE_PRESETS.length) + EASE_PRESETS.length) % EASE_PRESETS.length;
-        applyEase(keys, EASE_PRESETS[easeIndex]);
-      } else if (command === 'delete') {
-        const groups = byChannel(keys);
-        const patch: Partial<KeyframesState> = {};
-        const kept: string[] = [];
-        CHANNELS.forEach((c, ci) => {
-          if (groups[ci].length === 0) return;
-          const t = trackEdit.deleteKeys(st[c], groups[ci]);
-          if (t) patch[c] = t;
-          else kept.push(fill(s.lastKey, { channel: CHANNEL_SPECS[ci].label }));
-        });
-        ctx.notify(kept);
-        const ch = chOf(st);
-        const t = patch[ch];
-        store.set(t ? { ...patch, key: Math.min(st.key, t.keys.length - 1) } : patch);
-      } else if (command === 'copy') {
-        const groups = byChannel(keys);
-        const base = Math.min(...keys.map((r) => st[CHANNELS[r.channel]].keys[r.key].frame));
-        clip = CHANNELS.map((c, ci) => trackEdit.copyKeys(st[c], groups[ci], base));
-      } else if (command === 'paste') {
-        if (!clip) {
-          ctx.notify([s.pasted]);
-          return;
-        }
-        const patch: Partial<KeyframesState> = {};
-        let refused = false;
-        CHANNELS.forEach((c, ci) => {
-          if (clip![ci].length === 0) return;
-          const t = trackEdit.pasteKeys(st[c], clip![ci], st.frame, frames, MAX_KEYS);
-          if (t) patch[c] = t;
-          else refused = true;
-        });
-        if (refused || Object.keys(patch).length === 0) {
-          ctx.notify([fill(s.pasteRoom, { frame: st.frame, max: MAX_KEYS })]);
-          return;
-        }
-        ctx.notify([]);
-        store.set(patch);
-        // The pasted keys are the selection now.
-        const next = store.state;
-        const pasted: KeyRef[] = [];
-        CHANNELS.forEach((c, channel) => {
-          for (const k of clip![channel]) {
-            const key = next[c].keys.findIndex((x) => x.frame === st.frame + k.frame);
-            if (key >= 0) pasted.push({ channel, key });
-          }
-        });
-        graph.select(pasted);
+      if (commands) commands.run(command, keys, dir);
+      else {
+        waiting.push([command, keys, dir]);
+        panelPart.request();
       }
     }
 
@@ -315,13 +252,24 @@ export default defineWidget({
     // link that selects a Kochanek–Bartels key (its sliders are the visit's business).
     let panel: KeyPanel | null = null;
     const panelPart = new LazyPart(scope, () => import('./key-panel'), (m) => {
+      const cmd = (commands = new m.KeyCommands({
+        lang: ctx.lang,
+        store,
+        notify: ctx.notify,
+        frames: () => frames,
+        select: (keys) => graph.select(keys),
+        channelLabel: (ci) => CHANNEL_SPECS[ci].label,
+        lastKey: s.lastKey,
+        editEach,
+        applyMode,
+      }));
       panel = new m.KeyPanel({
         scope,
         lang: ctx.lang,
         host: panelHost,
         tcbHost,
-        applyHandleType: (type) => applyHandleType(targets(), type),
-        applyEase: (preset) => applyEase(targets(), preset),
+        applyHandleType: (type) => cmd.applyHandleType(targets(), type),
+        applyEase: (preset) => cmd.applyEase(targets(), preset),
         selected: () => {
           const st = store.state;
           const c = chOf(st);
@@ -329,6 +277,7 @@ export default defineWidget({
           return { track: st[c], key: st.key, digits: CHANNEL_SPECS[CHANNELS.indexOf(c)].digits, set: (t) => edit(c, t) };
         },
       });
+      for (const w of waiting.splice(0)) cmd.run(...w);
     });
     const wantPanel = () => void panelPart.request();
     for (const el of [editor, areas.side]) {

@@ -1,9 +1,13 @@
-import { EASE_PRESETS, HANDLE_TYPES, formatNumber, handleTypeOf, tcbTangentsInto, trackEdit, wrapDelta, type EasePreset, type HandleType, type Keyframe, type Track } from '../../core';
+import { EASE_PRESETS, HANDLE_TYPES, INTERPOLATIONS, formatNumber, handleTypeOf, tcbTangentsInto, trackEdit, wrapDelta, type EasePreset, type HandleType, type Interpolation, type Keyframe, type Track } from '../../core';
 import type { Scope } from '../../render/scope';
 import { button, setHidden } from '../../ui/controls';
 import { editAs, endEdit } from '../../ui/history';
 import { fill, pick, type Lang } from '../../ui/i18n';
 import { renderTex } from '../../ui/tex';
+import type { GraphCommand, KeyRef } from '../../ui/graph-editor';
+import type { Store } from '../../ui/store';
+import type { StateOf } from '../schema';
+import { CHANNELS, MAX_KEYS, type schema } from './schema';
 import { PANEL_STRINGS } from './lazy-strings';
 
 /**
@@ -12,6 +16,8 @@ import { PANEL_STRINGS } from './lazy-strings';
  * three sliders with the tangents' formula and live numbers. The edits themselves are the widget's
  * (index.ts: every one is one store change, one undo step).
  */
+type KeyframesState = StateOf<typeof schema>;
+
 export interface KeyPanelOptions {
   readonly scope: Scope;
   readonly lang: Lang;
@@ -121,5 +127,110 @@ export class KeyPanel {
     const inText = line(s.tcbIn, TCB[4], TCB[5], TCB[0]);
     if (this.outLine.textContent !== outText) this.outLine.textContent = outText;
     if (this.inLine.textContent !== inText) this.inLine.textContent = inText;
+  }
+}
+
+export interface KeyCommandsOptions {
+  readonly lang: Lang;
+  readonly store: Store<KeyframesState>;
+  readonly notify: (messages: string[]) => void;
+  /** The animation's frames now. */
+  readonly frames: () => number;
+  /** Make these keys the graph editor's selection. */
+  readonly select: (keys: KeyRef[]) => void;
+  readonly channelLabel: (channel: number) => string;
+  /** The widget's "a channel keeps at least one key" template ({channel}). */
+  readonly lastKey: string;
+  /** One edit of every key given (one store change: one undo step). */
+  readonly editEach: (keys: readonly KeyRef[], fn: (t: Track<number>, i: number) => Track<number> | null) => void;
+  readonly applyMode: (keys: readonly KeyRef[], mode: Interpolation) => void;
+}
+
+/** The key indices of each channel among `keys`. */
+function byChannel(keys: readonly KeyRef[]): number[][] {
+  const out: number[][] = CHANNELS.map(() => []);
+  for (const r of keys) out[r.channel].push(r.key);
+  return out;
+}
+
+/** The graph editor's commands on the selection (or the focused key): V, T, E, Delete, Ctrl+C, Ctrl+V. */
+export class KeyCommands {
+  private clip: Keyframe<number>[][] | null = null;
+  private easeIndex = -1;
+  private readonly s;
+
+  constructor(private readonly o: KeyCommandsOptions) {
+    this.s = pick(o.lang, PANEL_STRINGS);
+  }
+
+  applyHandleType(keys: readonly KeyRef[], type: HandleType): void {
+    this.o.editEach(keys, (t, i) => trackEdit.setHandleType(t, i, type));
+  }
+
+  applyEase(keys: readonly KeyRef[], preset: EasePreset): void {
+    const st = this.o.store.state;
+    const usable = keys.filter((r) => r.key + 1 < st[CHANNELS[r.channel]].keys.length);
+    this.o.notify(usable.length ? [] : [this.s.noSegment]);
+    this.o.editEach(usable, (t, i) => trackEdit.applyEase(t, i, preset));
+  }
+
+  run(command: GraphCommand, keys: readonly KeyRef[], dir: 1 | -1): void {
+    const { store, notify } = this.o;
+    const s = this.s;
+    const st = store.state;
+    const first = keys[0] && st[CHANNELS[keys[0].channel]].keys[keys[0].key];
+    if (command === 'handleType' && first) this.applyHandleType(keys, trackEdit.cycle(HANDLE_TYPES, handleTypeOf(first), dir));
+    else if (command === 'interpolation' && first) this.o.applyMode(keys, trackEdit.cycle(INTERPOLATIONS, first.interpolation, dir));
+    else if (command === 'ease' && first) {
+      this.easeIndex = (((this.easeIndex + dir) % EASE_PRESETS.length) + EASE_PRESETS.length) % EASE_PRESETS.length;
+      this.applyEase(keys, EASE_PRESETS[this.easeIndex]);
+    } else if (command === 'delete') {
+      const groups = byChannel(keys);
+      const patch: Partial<KeyframesState> = {};
+      const kept: string[] = [];
+      CHANNELS.forEach((c, ci) => {
+        if (groups[ci].length === 0) return;
+        const t = trackEdit.deleteKeys(st[c], groups[ci]);
+        if (t) patch[c] = t;
+        else kept.push(fill(this.o.lastKey, { channel: this.o.channelLabel(ci) }));
+      });
+      notify(kept);
+      const t = patch[st.ch as (typeof CHANNELS)[number]];
+      store.set(t ? { ...patch, key: Math.min(st.key, t.keys.length - 1) } : patch);
+    } else if (command === 'copy') {
+      const groups = byChannel(keys);
+      const base = Math.min(...keys.map((r) => st[CHANNELS[r.channel]].keys[r.key].frame));
+      this.clip = CHANNELS.map((c, ci) => trackEdit.copyKeys(st[c], groups[ci], base));
+    } else if (command === 'paste') {
+      const clip = this.clip;
+      if (!clip) {
+        notify([s.pasted]);
+        return;
+      }
+      const patch: Partial<KeyframesState> = {};
+      let refused = false;
+      CHANNELS.forEach((c, ci) => {
+        if (clip[ci].length === 0) return;
+        const t = trackEdit.pasteKeys(st[c], clip[ci], st.frame, this.o.frames(), MAX_KEYS);
+        if (t) patch[c] = t;
+        else refused = true;
+      });
+      if (refused || Object.keys(patch).length === 0) {
+        notify([fill(s.pasteRoom, { frame: st.frame, max: MAX_KEYS })]);
+        return;
+      }
+      notify([]);
+      store.set(patch);
+      // The pasted keys are the selection now.
+      const next = store.state;
+      const pasted: KeyRef[] = [];
+      CHANNELS.forEach((c, channel) => {
+        for (const k of clip[channel]) {
+          const key = next[c].keys.findIndex((x) => x.frame === st.frame + k.frame);
+          if (key >= 0) pasted.push({ channel, key });
+        }
+      });
+      this.o.select(pasted);
+    }
   }
 }

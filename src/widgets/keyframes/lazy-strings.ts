@@ -2,7 +2,7 @@ import { defineStrings } from '../../ui/i18n';
 
 /**
  * The keyframes widget's strings for its key panel (key-panel.ts: handle types, easing presets, the
- * Kochanek–Bartels sliders and formula), apart from strings.ts so they load with it: an embed's JavaScript
+ * Kochanek–Bartels sliders and formula, the selection's commands), apart from strings.ts so they load with it: an embed's JavaScript
  * has a budget. Checked like every table (tests/unit/shared-parts.test.ts).
  */
 export const PANEL_STRINGS = defineStrings({
@@ -28,6 +28,9 @@ export const PANEL_STRINGS = defineStrings({
     tcbOut: 'leaving, d⁺',
     tcbIn: 'arriving, d⁻',
     tcbNumbers: '{side}: {a} · ({dPrev}) + {b} · ({dNext}) = {d}, slope {slope} per frame',
+    noSegment: 'The last key has no segment after it to ease.',
+    pasted: 'Nothing to paste: copy keys first (Ctrl+C on a selected key).',
+    pasteRoom: 'The keys do not fit at frame {frame} (past the end, or more than {max} keys in a channel).',
   },
   pl: {
     tension: 'Napięcie',
@@ -51,5 +54,8 @@ export const PANEL_STRINGS = defineStrings({
     tcbOut: 'wychodząca, d⁺',
     tcbIn: 'wchodząca, d⁻',
     tcbNumbers: '{side}: {a} · ({dPrev}) + {b} · ({dNext}) = {d}, nachylenie {slope} na klatkę',
+    noSegment: 'Po ostatnim kluczu nie ma odcinka do wygładzenia.',
+    pasted: 'Nie ma czego wkleić: najpierw skopiuj klucze (Ctrl+C na zaznaczonym kluczu).',
+    pasteRoom: 'Klucze nie mieszczą się w klatce {frame} (za końcem animacji albo ponad {max} kluczy w kanale).',
   },
 });
