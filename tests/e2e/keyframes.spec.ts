@@ -48,6 +48,29 @@ const probe = (page: Page) => widgetProbe<KeyframesProbe>(page, 'keyframes');
 const goto = (page: Page, frame: number) => page.evaluate((f) => window.__inbetween.goto('keyframes', f), frame);
 const undoDepth = (page: Page) => page.evaluate(() => window.__inbetween.undoDepth('keyframes'));
 
+/** Record every text the live region is given (a MutationObserver): what a screen reader would be told. */
+async function recordLive(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const live = document.querySelector('.ib-live')!;
+    const said: string[] = [];
+    (window as unknown as { __said: string[] }).__said = said;
+    new MutationObserver(() => {
+      if (live.textContent) said.push(live.textContent);
+    }).observe(live, { childList: true, characterData: true, subtree: true });
+  });
+}
+const said = (page: Page) => page.evaluate(() => [...(window as unknown as { __said: string[] }).__said]);
+/** Key presses on the focused element, all within one task (a held key's repeats, faster than any debounce). */
+async function pressHeld(page: Page, key: string, times: number): Promise<void> {
+  await page.evaluate(
+    ([k, n]) => {
+      const el = document.activeElement!;
+      for (let i = 0; i < n; i++) el.dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true, cancelable: true, repeat: i > 0 }));
+    },
+    [key, times] as const,
+  );
+}
+
 test.describe('keyframes widget (embed mode)', () => {
   // Generous: 1800 dots and four graph lanes on a software GL renderer, on a shared machine.
   test.describe.configure({ timeout: 180_000 });
@@ -369,6 +392,42 @@ test.describe('keyframes widget (embed mode)', () => {
     await expect(notice).toContainText('dwa klucze w klatce 30');
     await expect(notice).toContainText('nie jest typem uchwytów');
     await expect(notice).toContainText('domyślna animacja');
+  });
+
+  test('a key’s move is said once where it ends (a held arrow key, a selection, a drag), in English and Polish', async ({ page }) => {
+    test.setTimeout(90_000);
+    const problems = watchConsole(page);
+    const frame = await openWidget(page, 'keyframes', { lang: 'en' });
+    const live = frame.locator('.ib-live');
+    await recordLive(page);
+    // Five presses of a held → on the α key at frame 360 (110°): five frames later, said once, at the end.
+    await page.locator('[data-handle="alpha-key1"]').focus();
+    await pressHeld(page, 'ArrowRight', 5);
+    expect((await state(page)).alpha.keys[1]).toMatchObject({ frame: 365, value: 110 });
+    await expect(live).toHaveText('alpha key at frame 365, 110.0°');
+    await pressHeld(page, 'ArrowUp', 2);
+    await expect(live).toHaveText('alpha key at frame 365, 112.0°');
+    // Two selected keys moved by an arrow on one of them: how many, and where the focused one is.
+    await page.locator('[data-handle="alpha-key2"]').focus();
+    await page.keyboard.press('Enter');
+    await page.locator('[data-handle="alpha-key3"]').focus();
+    await page.keyboard.press('Shift+Enter');
+    await pressHeld(page, 'ArrowRight', 1);
+    expect((await state(page)).alpha.keys.map((k) => k.frame)).toEqual([0, 365, 721, 1081, 1440, 1799]);
+    await expect(live).toHaveText('The 2 selected keys moved; alpha key at frame 1081, 115.0°');
+    expect(await said(page)).toEqual(['alpha key at frame 365, 110.0°', 'alpha key at frame 365, 112.0°', 'The 2 selected keys moved; alpha key at frame 1081, 115.0°']);
+    expect(problems).toEqual([]);
+
+    // In Polish, a drag of β's key at frame 360 is said at its end (none per move), in the lane's words.
+    await openWidget(page, 'keyframes', { lang: 'pl' });
+    await recordLive(page);
+    await dragHandle(page, 'beta-key1', 0, -12, 6);
+    const k = (await state(page)).beta.keys[1];
+    expect(k.value).toBeGreaterThan(-45);
+    const value = `${k.value < 0 ? '\u2212' : ''}${Math.abs(k.value).toFixed(1)}°`;
+    await expect(frame.locator('.ib-live')).toHaveText(`beta: klucz w klatce ${k.frame}, ${value}`);
+    expect(await said(page)).toEqual([`beta: klucz w klatce ${k.frame}, ${value}`]);
+    expect(problems).toEqual([]);
   });
 
   test('unmounting frees every geometry it created, and a remount uses as many', async ({ page }) => {
