@@ -6,6 +6,7 @@ import { handleRole, keyStepOf, type KeyStep } from './handles';
 import { defineStrings, fill, pick, type Lang } from './i18n';
 import { editAs, endEdit } from './history';
 import { gestureEnded, gestureStarted } from './interaction';
+import { addHelpRows, type Shortcut } from './shortcuts';
 import { renderTex } from './tex';
 import './graph-editor.css';
 
@@ -61,6 +62,16 @@ const STRINGS = defineStrings({
     movedSelection: 'Przesunięto zaznaczone klucze ({count}); {key}',
   },
 });
+
+/** The editor's keys and modifiers in the `?` help (added when an editor is first built: src/ui/shortcuts.ts addHelpRows). */
+const HELP_ROWS: readonly Shortcut[] = [
+  { keys: [], display: 'Graph editor: click / Shift+click / drag', action: null, description: { en: 'Select a key / add or remove one / draw a box across the lanes; a drag of a selected key moves the selection; Enter, Shift+Enter and Escape on a focused key select, add, clear', pl: 'Zaznacz klucz / dodaj lub usuń jeden / narysuj ramkę przez pasy; przeciągnięcie zaznaczonego klucza przesuwa zaznaczenie; Enter, Shift+Enter i Escape na kluczu zaznaczają, dodają, czyszczą' } },
+  { keys: [], display: 'Graph editor: Alt / Ctrl/⌘ while dragging', action: null, description: { en: 'Keys and handles snap to whole frames; Alt moves a handle freely; Ctrl/⌘ puts a key’s value on the channel’s step and a handle’s angle on 15°', pl: 'Klucze i uchwyty przyciągają się do pełnych klatek; Alt przesuwa uchwyt swobodnie; Ctrl/⌘ ustawia wartość klucza na kroku kanału, a kąt uchwytu co 15°' } },
+  { keys: [], display: 'Graph editor: V / T / E (Shift: back)', action: null, description: { en: 'On a focused key: next handle type (Free, Aligned, Vector, Auto, Auto Clamped), next interpolation, next easing preset — for the selection when the key is in it', pl: 'Na kluczu: następny typ uchwytów (swobodne, wyrównane, wektorowe, automatyczne, automatyczne ograniczone), następna interpolacja, następne wygładzanie — dla zaznaczenia, gdy klucz do niego należy' } },
+  { keys: [], display: 'Graph editor: Ctrl/⌘ + C / V / A, Delete', action: null, description: { en: 'Copy the selected keys / paste them at the current frame / select all; Delete removes the selection', pl: 'Kopiuj zaznaczone klucze / wklej je w bieżącej klatce / zaznacz wszystko; Delete usuwa zaznaczenie' } },
+  { keys: [], display: 'Graph editor: Home / Shift+Home, + / −, [ / ]', action: null, description: { en: 'Frame all / frame the selection; zoom time in and out around the focused key, pan it back and forth (Alt: its lane’s values)', pl: 'Pokaż wszystko / pokaż zaznaczenie; powiększ lub pomniejsz czas wokół klucza, przesuń go wstecz i naprzód (Alt: wartości jego pasa)' } },
+  { keys: [], display: 'Graph editor: Ctrl/⌘ + wheel, pinch', action: null, description: { en: 'Zoom time (Ctrl/⌘ + Shift: the lane’s values); Shift + wheel pans time, Alt + wheel the lane’s values; two fingers pinch and pan; drag the frame numbers to scrub', pl: 'Powiększ czas (Ctrl/⌘ + Shift: wartości pasa); Shift + kółko przesuwa czas, Alt + kółko wartości pasa; dwa palce powiększają i przesuwają; przeciągnij numery klatek, by przewijać' } },
+];
 
 export interface GraphChannel {
   /** Stable id (in `data-handle` names: `<id>-key<k>`, `<id>-in<k>`, `<id>-out<k>`). */
@@ -309,6 +320,7 @@ export class GraphEditor {
     private readonly options: GraphEditorOptions,
   ) {
     this.strings = pick(options.lang, STRINGS);
+    addHelpRows(HELP_ROWS);
     this.frames = Math.max(options.frames, 2);
     this.coarse = typeof matchMedia === 'function' && matchMedia('(pointer: coarse)').matches;
     this.element = scope.element(host, 'div', 'ib-graph');

@@ -48,12 +48,6 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: [], display: 'Drag', action: null, description: { en: 'Move a point; drag empty space to pan (2D) or orbit (3D); Ctrl + wheel zooms; double-click resets', pl: 'Przesuń punkt; przeciągnij puste miejsce, by przesunąć (2D) lub obrócić (3D) widok; Ctrl + kółko powiększa; dwuklik przywraca' } },
   { keys: [], display: 'Click, click', action: null, description: { en: 'Without dragging: click (tap) a point to select it, then click (tap) where it should go; Escape or a click outside the view cancels', pl: 'Bez przeciągania: kliknij (stuknij) punkt, by go zaznaczyć, potem miejsce, w które ma trafić; Escape lub kliknięcie poza widokiem anuluje' } },
   { keys: [], display: 'Touch', action: null, description: { en: 'One finger drags a point, or pans (2D) and orbits (3D); two fingers pinch to zoom and move to pan; a double tap resets the view', pl: 'Jeden palec przeciąga punkt albo przesuwa (2D) i obraca (3D) widok; dwa palce: rozsuń lub zsuń, by powiększyć, przesuń, by przesunąć; podwójne stuknięcie przywraca widok' } },
-  { keys: [], display: 'Graph editor: click / Shift+click / drag', action: null, description: { en: 'Select a key / add or remove one / draw a box across the lanes; a drag of a selected key moves the selection; Enter, Shift+Enter and Escape on a focused key select, add, clear', pl: 'Zaznacz klucz / dodaj lub usuń jeden / narysuj ramkę przez pasy; przeciągnięcie zaznaczonego klucza przesuwa zaznaczenie; Enter, Shift+Enter i Escape na kluczu zaznaczają, dodają, czyszczą' } },
-  { keys: [], display: 'Graph editor: Alt / Ctrl/⌘ while dragging', action: null, description: { en: 'Keys and handles snap to whole frames; Alt moves a handle freely; Ctrl/⌘ puts a key’s value on the channel’s step and a handle’s angle on 15°', pl: 'Klucze i uchwyty przyciągają się do pełnych klatek; Alt przesuwa uchwyt swobodnie; Ctrl/⌘ ustawia wartość klucza na kroku kanału, a kąt uchwytu co 15°' } },
-  { keys: [], display: 'Graph editor: V / T / E (Shift: back)', action: null, description: { en: 'On a focused key: next handle type (Free, Aligned, Vector, Auto, Auto Clamped), next interpolation, next easing preset — for the selection when the key is in it', pl: 'Na kluczu: następny typ uchwytów (swobodne, wyrównane, wektorowe, automatyczne, automatyczne ograniczone), następna interpolacja, następne wygładzanie — dla zaznaczenia, gdy klucz do niego należy' } },
-  { keys: [], display: 'Graph editor: Ctrl/⌘ + C / V / A, Delete', action: null, description: { en: 'Copy the selected keys / paste them at the current frame / select all; Delete removes the selection', pl: 'Kopiuj zaznaczone klucze / wklej je w bieżącej klatce / zaznacz wszystko; Delete usuwa zaznaczenie' } },
-  { keys: [], display: 'Graph editor: Home / Shift+Home, + / −, [ / ]', action: null, description: { en: 'Frame all / frame the selection; zoom time in and out around the focused key, pan it back and forth (Alt: its lane’s values)', pl: 'Pokaż wszystko / pokaż zaznaczenie; powiększ lub pomniejsz czas wokół klucza, przesuń go wstecz i naprzód (Alt: wartości jego pasa)' } },
-  { keys: [], display: 'Graph editor: Ctrl/⌘ + wheel, pinch', action: null, description: { en: 'Zoom time (Ctrl/⌘ + Shift: the lane’s values); Shift + wheel pans time, Alt + wheel the lane’s values; two fingers pinch and pan; drag the frame numbers to scrub', pl: 'Powiększ czas (Ctrl/⌘ + Shift: wartości pasa); Shift + kółko przesuwa czas, Alt + kółko wartości pasa; dwa palce powiększają i przesuwają; przeciągnij numery klatek, by przewijać' } },
   { keys: [], display: 'Ctrl/⌘ + P', action: null, description: { en: 'Print the lecture page as a handout: every widget as a still picture of its current state', pl: 'Wydrukuj stronę wykładu jako materiały: każdy widżet jako nieruchomy obraz jego bieżącego stanu' } },
   { keys: [], display: 'PageDown / PageUp', action: null, description: { en: 'In a slide: the deck’s next / previous slide (passed on to the deck); in present mode: next / previous screen', pl: 'Na slajdzie: następny / poprzedni slajd (przekazane do prezentacji); w trybie prezentacji: następny / poprzedni ekran' } },
 ];
@@ -77,6 +71,16 @@ export function actionForKey(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey
   return null;
 }
 
+/**
+ * Rows a shared part with keys of its own (the graph editor, src/ui/graph-editor.ts) adds to the help when it
+ * is first built, after the table's: documented only (`keys: []`, the part handles them), and in the help only
+ * where the part is on the page — their text loads with the part, not with every page.
+ */
+const PART_ROWS: Shortcut[] = [];
+export function addHelpRows(rows: readonly Shortcut[]): void {
+  for (const r of rows) if (!PART_ROWS.includes(r)) PART_ROWS.push(r);
+}
+
 /** Builds the help overlay (a modal dialog) from the table. */
 const HELP = { en: { label: 'Keyboard shortcuts', title: 'Keyboard and mouse', close: 'Close' }, pl: { label: 'Skróty klawiszowe', title: 'Klawiatura i mysz', close: 'Zamknij' } } as const;
 
@@ -87,17 +91,21 @@ export function createHelpOverlay(doc: Document = document, lang: Lang = 'en'): 
   const h = doc.createElement('h2');
   h.textContent = HELP[lang].title;
   const table = doc.createElement('table');
-  for (const s of SHORTCUTS) {
-    const tr = doc.createElement('tr');
-    const k = doc.createElement('th');
-    const kbd = doc.createElement('kbd');
-    kbd.textContent = s.display;
-    k.appendChild(kbd);
-    const d = doc.createElement('td');
-    d.textContent = s.description[lang];
-    tr.append(k, d);
-    table.appendChild(tr);
-  }
+  let partRows = 0;
+  const rows = (list: readonly Shortcut[]) => {
+    for (const s of list) {
+      const tr = doc.createElement('tr');
+      const k = doc.createElement('th');
+      const kbd = doc.createElement('kbd');
+      kbd.textContent = s.display;
+      k.appendChild(kbd);
+      const d = doc.createElement('td');
+      d.textContent = s.description[lang];
+      tr.append(k, d);
+      table.appendChild(tr);
+    }
+  };
+  rows(SHORTCUTS);
   const close = doc.createElement('button');
   close.type = 'button';
   close.className = 'ib-button';
@@ -109,7 +117,11 @@ export function createHelpOverlay(doc: Document = document, lang: Lang = 'en'): 
     element: dialog,
     toggle() {
       if (dialog.open) dialog.close();
-      else dialog.showModal();
+      else {
+        rows(PART_ROWS.slice(partRows));
+        partRows = PART_ROWS.length;
+        dialog.showModal();
+      }
     },
   };
 }

@@ -116,6 +116,8 @@ test.describe('hermite widget (embed mode)', () => {
     expect((await widgetState<HermiteState>(page, 'hermite')).t).toBeCloseTo(t0 - 0.05, 9);
     await page.keyboard.press('?');
     await expect(page.getByRole('dialog', { name: 'Keyboard shortcuts' })).toBeVisible();
+    // A widget without a graph editor: the help has no rows for one.
+    await expect(page.getByRole('dialog', { name: 'Keyboard shortcuts' })).not.toContainText('Graph editor');
     expect(problems).toEqual([]);
   });
 

@@ -417,6 +417,12 @@ test.describe('keyframes widget (embed mode)', () => {
     await expect(live).toHaveText('The 2 selected keys moved; alpha key at frame 1081, 115.0°');
     expect(await said(page)).toEqual(['alpha key at frame 365, 110.0°', 'alpha key at frame 365, 112.0°', 'The 2 selected keys moved; alpha key at frame 1081, 115.0°']);
     expect(problems).toEqual([]);
+    // The `?` help lists the graph editor's keys where a graph editor is on the page (its rows come with it).
+    await page.keyboard.press('?');
+    const help = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+    await expect(help.getByRole('row', { name: /Graph editor: V \/ T \/ E/ })).toContainText('next handle type (Free, Aligned, Vector, Auto, Auto Clamped)');
+    await expect(help.getByRole('row', { name: /Graph editor: Alt \/ Ctrl/ })).toContainText('a handle’s angle on 15°');
+    await page.keyboard.press('Escape');
 
     // In Polish, a drag of β's key at frame 360 is said at its end (none per move), in the lane's words.
     await openWidget(page, 'keyframes', { lang: 'pl' });
