@@ -76,6 +76,16 @@ export function actionForKey(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey
   return null;
 }
 
+/**
+ * Rows a shared part with keys of its own (the graph editor, src/ui/graph-editor.ts) adds to the help when it
+ * is first built, after the table's: documented only (`keys: []`, the part handles them), and in the help only
+ * where the part is on the page — their text loads with the part, not with every page.
+ */
+const PART_ROWS: Shortcut[] = [];
+export function addHelpRows(rows: readonly Shortcut[]): void {
+  for (const r of rows) if (!PART_ROWS.includes(r)) PART_ROWS.push(r);
+}
+
 /** Builds the help overlay (a modal dialog) from the table. */
 const HELP = { en: { label: 'Keyboard shortcuts', title: 'Keyboard and mouse', close: 'Close' }, pl: { label: 'Skróty klawiszowe', title: 'Klawiatura i mysz', close: 'Zamknij' } } as const;
 
@@ -86,17 +96,21 @@ export function createHelpOverlay(doc: Document = document, lang: Lang = 'en'): 
   const h = doc.createElement('h2');
   h.textContent = HELP[lang].title;
   const table = doc.createElement('table');
-  for (const s of SHORTCUTS) {
-    const tr = doc.createElement('tr');
-    const k = doc.createElement('th');
-    const kbd = doc.createElement('kbd');
-    kbd.textContent = s.display;
-    k.appendChild(kbd);
-    const d = doc.createElement('td');
-    d.textContent = s.description[lang];
-    tr.append(k, d);
-    table.appendChild(tr);
-  }
+  let partRows = 0;
+  const rows = (list: readonly Shortcut[]) => {
+    for (const s of list) {
+      const tr = doc.createElement('tr');
+      const k = doc.createElement('th');
+      const kbd = doc.createElement('kbd');
+      kbd.textContent = s.display;
+      k.appendChild(kbd);
+      const d = doc.createElement('td');
+      d.textContent = s.description[lang];
+      tr.append(k, d);
+      table.appendChild(tr);
+    }
+  };
+  rows(SHORTCUTS);
   const close = doc.createElement('button');
   close.type = 'button';
   close.className = 'ib-button';
@@ -108,7 +122,11 @@ export function createHelpOverlay(doc: Document = document, lang: Lang = 'en'): 
     element: dialog,
     toggle() {
       if (dialog.open) dialog.close();
-      else dialog.showModal();
+      else {
+        rows(PART_ROWS.slice(partRows));
+        partRows = PART_ROWS.length;
+        dialog.showModal();
+      }
     },
   };
 }

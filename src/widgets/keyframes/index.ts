@@ -17,12 +17,13 @@ import {
 } from '../../core';
 import { Dots } from '../../render/dots';
 import { ArmFigure } from '../../render/arm-figure';
-import { button, checkbox, numberField, setHidden, setRichText, type NumberField } from '../../ui/controls';
+import { button, checkbox, setRichText } from '../../ui/controls';
 import { GestureThrottle } from '../../ui/gesture-throttle';
-import { GraphEditor, type GraphChannel } from '../../ui/graph-editor';
+import { GraphEditor, type GraphChannel, type GraphCommand, type KeyRef } from '../../ui/graph-editor';
 import { fill } from '../../ui/i18n';
 import { planeView } from '../../ui/figure-view';
-import { boundCheckbox } from '../../ui/bound-controls';
+import { LazyPart } from '../../ui/lazy-part';
+import type { KeyCommands, KeyPanel } from './key-panel';
 import { caption, viewTitle, widgetFrame } from '../../ui/layout';
 import { Timeline, timelineOnStore } from '../../ui/timeline';
 import type { StateOf } from '../schema';
@@ -125,20 +126,106 @@ export default defineWidget({
       ctx.notify(track ? [] : [fill(s.lastKey, { channel: CHANNEL_SPECS[ci].label })]);
       if (track) edit(c, track, Math.min(ki, track.keys.length - 1));
     };
+    const LIMITS: readonly (readonly [number, number])[] = [
+      [-20, 20],
+      [-20, 20],
+      [-180, 180],
+      [-180, 180],
+    ];
+    /** The key indices of each channel among `keys`. */
+    const byChannel = (keys: readonly KeyRef[]): number[][] => {
+      const out: number[][] = CHANNELS.map(() => []);
+      for (const r of keys) out[r.channel].push(r.key);
+      return out;
+    };
+    // A drag of a selection: the tracks where it began, and each channel's keys.
+    let moveBase: Record<ChannelId, Track<number>> | null = null;
+    let moveKeys: number[][] = [];
+    /** The view's frames (the curves are sampled there). */
+    let viewFrom = 0;
+    let viewTo = -1;
     const graph = new GraphEditor(scope, areas.side, {
       lang: ctx.lang,
       label: s.graphLabel,
       channels: CHANNEL_SPECS,
       frames,
       // S within ±20, angles wrapped (their limits ±180 unused).
-      onKeyMove: (ci, ki, f, v) => edit(CHANNELS[ci], trackEdit.moveKey(store.state[CHANNELS[ci]], ki, f, v, frames, ci < 2 ? -20 : -180, ci < 2 ? 20 : 180), ki),
+      onKeyMove: (ci, ki, f, v) => edit(CHANNELS[ci], trackEdit.moveKey(store.state[CHANNELS[ci]], ki, f, v, frames, LIMITS[ci][0], LIMITS[ci][1]), ki),
       onHandleMove: (ci, ki, side, df, dv) => edit(CHANNELS[ci], trackEdit.moveTangent(store.state[CHANNELS[ci]], ki, side, df, dv), ki),
       onKeyDelete: removeKey,
       onKeyFocus: (ci, ki) => store.set({ ch: CHANNELS[ci], key: ki }),
       onScrub: (f) => timeline.setFrame(f),
+      onSelectionMove: (keys, df, values, phase) => {
+        const st = store.state;
+        if (phase === 'start') {
+          moveBase = { sx: st.sx, sy: st.sy, alpha: st.alpha, beta: st.beta };
+          moveKeys = byChannel(keys);
+          return;
+        }
+        if (!moveBase) return;
+        const patch: Partial<KeyframesState> = {};
+        for (let ci = 0; ci < CHANNELS.length; ci++) {
+          const c = CHANNELS[ci];
+          if (moveKeys[ci].length === 0) continue;
+          const [min, max] = LIMITS[ci];
+          patch[c] = trackEdit.moveKeys(moveBase[c], moveKeys[ci], df, values[ci], frames, min, max) ?? moveBase[c];
+        }
+        store.set(patch);
+      },
+      onCommand: (command, keys, dir) => runCommand(command, keys, dir),
+      onView: (from, to) => {
+        viewFrom = from;
+        viewTo = to;
+        const st = store.state;
+        CHANNELS.forEach((c, ci) => drawChannel(st, c, ci));
+      },
     });
 
-    // ---- The key editor: interpolation menu, TCB, add/delete, onion -------------------------------
+    /** The keys a menu or button acts on: the graph's selection, else the selected key; with "all channels", every channel's key on their frames. */
+    function targets(): KeyRef[] {
+      const st = store.state;
+      let refs = graph.selection;
+      if (refs.length === 0) {
+        const k = st[chOf(st)].keys[st.key];
+        if (!k) return [];
+        refs = [{ channel: CHANNELS.indexOf(chOf(st)), key: st.key }];
+      }
+      if (!wholePose.input.checked) return refs;
+      const frameSet = new Set(refs.map((r) => st[CHANNELS[r.channel]].keys[r.key]?.frame));
+      const out: KeyRef[] = [];
+      CHANNELS.forEach((c, channel) => st[c].keys.forEach((k, key) => frameSet.has(k.frame) && out.push({ channel, key })));
+      return out;
+    }
+
+    /** One edit of every target key (one store change: one undo step). */
+    function editEach(keys: readonly KeyRef[], fn: (t: Track<number>, i: number) => Track<number> | null): void {
+      const st = store.state;
+      const patch: Partial<KeyframesState> = {};
+      for (const r of keys) {
+        const c = CHANNELS[r.channel];
+        patch[c] = fn(patch[c] ?? st[c], r.key) ?? patch[c] ?? st[c];
+      }
+      store.set(patch);
+    }
+
+    function applyMode(keys: readonly KeyRef[], mode: Interpolation): void {
+      editEach(keys, (t, i) => trackEdit.setInterpolationAt(t, i, mode));
+    }
+
+    // The commands of the selection (handle type, interpolation, easing, delete, copy, paste: V, T, E, Delete,
+    // Ctrl+C, Ctrl+V on a focused key) come with the key panel (key-panel.ts): a key has the focus before any of
+    // them, which has started the panel's loading; one given before it arrives waits for it.
+    let commands: KeyCommands | null = null;
+    const waiting: [GraphCommand, readonly KeyRef[], 1 | -1][] = [];
+    function runCommand(command: GraphCommand, keys: readonly KeyRef[], dir: 1 | -1): void {
+      if (commands) commands.run(command, keys, dir);
+      else {
+        waiting.push([command, keys, dir]);
+        panelPart.request();
+      }
+    }
+
+    // ---- The key editor: interpolation menu, handle type, easing, TCB, add/delete, onion ----------------
     const editor = scope.element(areas.controls, 'div', 'ib-kf-editor');
     const selectedText = scope.element(editor, 'span', 'ib-kf-selected');
     const modeLabel = scope.element(editor, 'label', 'ib-kf-mode');
@@ -147,35 +234,56 @@ export default defineWidget({
     for (const m of INTERPOLATIONS) modeSelect.appendChild(new Option(s[`mode.${m}`], m));
     modeLabel.append(s.interpolation, modeSelect);
     const wholePose = checkbox(scope, editor, s.wholePose, true, () => undefined);
-    modeSelect.addEventListener('change', () => {
-      // The mode of the selected key, or of every channel's key on its frame (the whole pose).
-      const st = store.state;
-      const frame = st[chOf(st)].keys[st.key]?.frame;
-      const patch: Partial<KeyframesState> = {};
-      for (const c of wholePose.input.checked ? CHANNELS : [chOf(st)]) patch[c] = trackEdit.setInterpolation(st[c], frame, modeSelect.value as Interpolation) ?? st[c];
-      if (frame !== undefined) store.set(patch);
-    });
-    const tcbBox = scope.element(editor, 'span', 'ib-kf-tcb');
-    const tcbField = (name: 'tension' | 'continuity' | 'bias', tex: string): NumberField =>
-      numberField(scope, tcbBox, {
-        tex,
-        label: s[name],
-        min: -1,
-        max: 1,
-        step: 0.1,
-        digits: 2,
-        value: 0,
-        onChange: (v) => {
-          const st = store.state;
-          const k = st[chOf(st)].keys[st.key];
-          if (k?.interpolation === 'tcb') edit(chOf(st), trackEdit.withKey(st[chOf(st)], st.key, { ...k, [name]: v }));
-        },
-      });
-    const tcbFields = { tension: tcbField('tension', 'T'), continuity: tcbField('continuity', 'C'), bias: tcbField('bias', 'B') };
+    modeSelect.addEventListener('change', () => applyMode(targets(), modeSelect.value as Interpolation));
+    button(scope, editor, s.frameAll, () => graph.frameAll(), s.frameAllLabel);
+    button(scope, editor, s.frameSelected, () => graph.frameSelected(), s.frameSelectedLabel);
+
     button(scope, editor, s.addKey, addKey, s.addKeyLabel);
     const deleteButton = button(scope, editor, s.deleteKey, () => removeKey(CHANNELS.indexOf(chOf(store.state)), store.state.key), s.deleteKeyLabel);
-    boundCheckbox(ctx, editor, 'onion', s.onion);
+    // A checkbox on the onion field (not bound-controls' boundCheckbox: that module brings the plot and the point list).
+    const onionBox = checkbox(scope, editor, s.onion, store.state.onion, (onion) => store.set({ onion }));
+    store.watch(['onion'], (st) => onionBox.set(st.onion));
     button(scope, editor, s.reset, ctx.reset, s.resetLabel);
+    // The key panel (key-panel.ts): the handle type and the easing presets at the end of the row (nothing
+    // before them moves when they arrive), the Kochanek–Bartels sliders and formula on a row of their own.
+    const panelHost = scope.element(editor, 'span', 'ib-kf-panel');
+    const tcbHost = scope.element(editor, 'div', 'ib-kf-tcb-row');
+    // The key panel loads on first use: a key selected by the user, the key editor touched or focused, or a
+    // link that selects a Kochanek–Bartels key (its sliders are the visit's business).
+    let panel: KeyPanel | null = null;
+    const panelPart = new LazyPart(scope, () => import('./key-panel'), (m) => {
+      const cmd = (commands = new m.KeyCommands({
+        lang: ctx.lang,
+        store,
+        notify: ctx.notify,
+        frames: () => frames,
+        select: (keys) => graph.select(keys),
+        channelLabel: (ci) => CHANNEL_SPECS[ci].label,
+        lastKey: s.lastKey,
+        editEach,
+        applyMode,
+      }));
+      panel = new m.KeyPanel({
+        scope,
+        lang: ctx.lang,
+        host: panelHost,
+        tcbHost,
+        applyHandleType: (type) => cmd.applyHandleType(targets(), type),
+        applyEase: (preset) => cmd.applyEase(targets(), preset),
+        selected: () => {
+          const st = store.state;
+          const c = chOf(st);
+          if (!st[c].keys[st.key]) return null;
+          return { track: st[c], key: st.key, digits: CHANNEL_SPECS[CHANNELS.indexOf(c)].digits, set: (t) => edit(c, t) };
+        },
+      });
+      for (const w of waiting.splice(0)) cmd.run(...w);
+    });
+    const wantPanel = () => void panelPart.request();
+    for (const el of [editor, areas.side]) {
+      el.addEventListener('pointerdown', wantPanel);
+      el.addEventListener('focusin', wantPanel);
+    }
 
     /** A key on the current frame in every channel that has none there (and room for one). */
     function addKey(): void {
@@ -232,11 +340,17 @@ export default defineWidget({
       }
       graph.setFrames(frames);
     });
+    /** Channel c's lane: its keys with their handles and its curve over the frames shown. */
+    function drawChannel(st: KeyframesState, c: ChannelId, ci: number): void {
+      const to = viewTo > viewFrom ? Math.min(viewTo, Math.max(frames - 1, 1)) : Math.max(frames - 1, 1);
+      const from = viewTo > viewFrom ? Math.min(viewFrom, to - 1) : 0;
+      const n = trackPolylineInto(poly, st[c], 0, from, to, POLY_POINTS);
+      graph.setChannel(ci, trackEdit.keyHandles(st[c]), poly, n);
+    }
     CHANNELS.forEach((c, ci) =>
       store.watch([c, 'seconds', 'fps'], (st) => {
         sampleTrackInto(samples[c], st[c], frames);
-        const n = trackPolylineInto(poly, st[c], 0, 0, Math.max(frames - 1, 1), POLY_POINTS);
-        graph.setChannel(ci, trackEdit.keyHandles(st[c]), poly, n);
+        drawChannel(st, c, ci);
       }),
     );
     const TRACKS = [...CHANNELS, 'seconds', 'fps'] as const;
@@ -266,17 +380,19 @@ export default defineWidget({
       const k: Keyframe<number> | undefined = st[chOf(st)].keys[st.key];
       setRichText(selectedText, k ? fill(s.selected, { channel: `$${CHANNEL_SPECS[CHANNELS.indexOf(chOf(st))].tex}$`, frame: k.frame }) : s.noSelection);
       if (k && modeSelect.value !== k.interpolation) modeSelect.value = k.interpolation;
-      setHidden(tcbBox, k?.interpolation !== 'tcb');
-      if (k?.interpolation === 'tcb') {
-        tcbFields.tension.set(k.tension ?? 0);
-        tcbFields.continuity.set(k.continuity ?? 0);
-        tcbFields.bias.set(k.bias ?? 0);
-      }
+      if (k?.interpolation === 'tcb') panelPart.request();
+      panel?.sync();
       deleteButton.disabled = !k;
     });
 
     return {
-      actions: { ...timeline.actions, resetView: () => view.resetView() },
+      actions: {
+        ...timeline.actions,
+        resetView: () => {
+          view.resetView();
+          graph.frameAll();
+        },
+      },
       probe: () => {
         const st = store.state;
         const f = st.frame;
@@ -292,6 +408,10 @@ export default defineWidget({
           dots: pathDots.drawn,
           graphKey: graph.keyPosition(CHANNELS.indexOf(chOf(st)), st.key),
           valueRange: graph.valueRange(CHANNELS.indexOf(chOf(st))),
+          valueRanges: CHANNELS.map((_, ci) => graph.valueRange(ci)),
+          timeRange: graph.timeRange(),
+          selection: graph.selection,
+          graphHandles: [graph.handlePosition(CHANNELS.indexOf(chOf(st)), st.key, 'in'), graph.handlePosition(CHANNELS.indexOf(chOf(st)), st.key, 'out')],
           counter: timeline.element.querySelector('.ib-timeline-counter')?.textContent ?? '',
           summary: timeline.element.querySelector('.ib-timeline-summary')?.textContent ?? '',
         };
