@@ -338,7 +338,7 @@ test.describe('keyframes widget (embed mode)', () => {
 
     // The link keeps it all: handle types, handles, moved and pasted keys.
     const s = await state(page);
-    await frame.getByRole('button', { name: /copy a link/i }).click();
+    await frame.getByRole('button', { name: /^copy link$/i }).click();
     const link = await frame.locator('.ib-link-out').inputValue();
     await page.goto(link.includes('test=1') ? link : `${link}&test=1`);
     await waitForWidget(page, 'keyframes');
