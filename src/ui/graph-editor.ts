@@ -636,14 +636,25 @@ export class GraphEditor {
     lane.points = [];
     lane.handles = [];
     const id = lane.channel.id;
+    // Drawn: tangent handles under the keys. Focused (the hit circles, in a layer of their own on top, picked by
+    // nearness not by the DOM): in reading order, left to right — key j's in-handle, key j, its out-handle.
+    const hits: SVGElement[] = [];
     lane.keys.forEach((k, j) => {
+      const key = this.makePoint(lane, laneIndex, { lane: laneIndex, key: j, kind: 'key' }, `${id}-key${j}`, false);
+      lane.points.push(key);
       for (const side of ['in', 'out'] as const) {
-        if (!(side === 'in' ? k.handleIn : k.handleOut)) continue;
+        if (!(side === 'in' ? k.handleIn : k.handleOut)) {
+          if (side === 'in') hits.push(key.hit);
+          continue;
+        }
         const p = this.makePoint(lane, laneIndex, { lane: laneIndex, key: j, kind: side }, `${id}-${side}${j}`, true);
         lane.handles.push(p);
+        if (side === 'in') hits.push(p.hit, key.hit);
+        else hits.push(p.hit);
       }
     });
-    lane.keys.forEach((_, j) => lane.points.push(this.makePoint(lane, laneIndex, { lane: laneIndex, key: j, kind: 'key' }, `${id}-key${j}`, false)));
+    lane.pointLayer.append(el('g', { class: 'ib-graph-hits' }));
+    lane.pointLayer.lastElementChild!.append(...hits);
     const n = lane.points.length + lane.handles.length;
     lane.pickX = new Float64Array(n);
     lane.pickY = new Float64Array(n);
@@ -663,7 +674,7 @@ export class GraphEditor {
     const hit = el('circle', { r: HIT, class: 'ib-graph-hit', tabindex: 0, role: 'button', 'data-handle': name, 'aria-describedby': this.helpId });
     hit.setAttribute('aria-roledescription', handleRole(this.options.lang));
     if (line) group.appendChild(line);
-    group.append(dot, hit);
+    group.append(dot); // the hit circle goes into the lane's hit layer (buildPoints)
     // Tangent handles below the keys (drawn under them).
     if (hollow) lane.pointLayer.insertBefore(group, lane.pointLayer.firstChild);
     else lane.pointLayer.appendChild(group);
@@ -671,12 +682,14 @@ export class GraphEditor {
     hit.addEventListener('focus', () => {
       this.focused = target;
       group.classList.add('ib-graph-focus');
+      hit.classList.add('ib-graph-focus');
       if (target.kind === 'key') this.options.onKeyFocus?.(laneIndex, target.key);
     });
     hit.addEventListener('blur', () => {
       endEdit(); // the next arrow-key run on this point is a new undo step
       if (this.focused === target) this.focused = null;
       group.classList.remove('ib-graph-focus');
+      hit.classList.remove('ib-graph-focus');
     });
     return { group, dot, hit, line, target, shown: '', labelled: '', px: NaN, py: NaN };
   }

@@ -218,6 +218,10 @@ test.describe('keyframes widget (embed mode)', () => {
       return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
     };
     const lane = async (i: number) => (await frame.locator('.ib-graph-svg').nth(i).boundingBox())!;
+    // Tab goes through a lane in reading order, left to right: a key's in-handle, the key, its out-handle.
+    expect(await frame.locator('.ib-graph-svg').first().locator('[data-handle][tabindex="0"]').evaluateAll((els) => els.map((e) => e.getAttribute('data-handle')))).toEqual(
+      ['sx-key0', 'sx-key1', 'sx-key2', 'sx-out2', 'sx-in3', 'sx-key3', 'sx-out3', 'sx-in4', 'sx-key4', 'sx-key5'],
+    );
 
     // A box from above the S_x lane (between frames 0 and 360) down into the S_y lane past frame 720:
     // the keys at 360 and 720 of both lanes, none of alpha's or beta's.
