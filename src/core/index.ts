@@ -59,6 +59,8 @@ export type { TraversalStep } from './scene-steps';
 export { awayFromZero, centreTranslationInto, consistentObjects, cornerScaleInto, jointTranslationInto, partsPose, partsPoseInto, placeInto, replaced, robotHammerObjects, roundTo } from './placing';
 export type { JointMove, PartsPose } from './placing';
 export { clampToRectInto } from './rect';
+export { boundingSphereInto, fitDistance } from './camera-fit';
+export type { Sphere } from './camera-fit';
 export {
   identity,
   identityInto,

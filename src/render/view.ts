@@ -9,6 +9,7 @@ import {
   Vector3,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { fitDistance, type Sphere } from '../core/camera-fit';
 import { isDoubleTap, pinchInto, tapSlop, type PanZoom, type PointerPair } from '../core/gestures';
 import { clampToRectInto } from '../core/rect';
 import { Scope } from './scope';
@@ -37,9 +38,13 @@ export interface View2DOptions {
 export interface View3DOptions {
   readonly kind: '3d';
   readonly target?: readonly [number, number, number];
+  /** Where the camera stands; with a framed figure (`View.frameFigure`) only its direction from `target` counts. */
   readonly position?: readonly [number, number, number];
   readonly fov?: number;
 }
+
+/** The border (CSS px) a framed 3D figure keeps clear of its view's edges: a handle's disc and its label. */
+export const FRAME_MARGIN_PX = 20;
 
 export type ViewOptions = (View2DOptions | View3DOptions) & {
   readonly label: string;
@@ -76,8 +81,14 @@ export class View {
   private center = new Vector2();
   /** World units per CSS px (2D); the zoom state. */
   private unitsPerPixel = 0;
-  /** Whether the user has panned or zoomed since the last reset (then resizes keep their view). */
+  /** Whether the user has panned or zoomed (2D), orbited, panned or zoomed (3D) since the last reset (then resizes keep their view). */
   private userMoved = false;
+  /** 3D: the figure to frame (frameFigure), the direction the camera looks at it from, the size it was fitted to. */
+  private figure: ((out: Sphere) => Sphere | null) | null = null;
+  private readonly homeDirection = new Vector3(0, 0, 1);
+  private readonly fittedSize = new Vector2(-1, -1);
+  /** Set while the view moves its own camera (a fit, a reset): the controls' change is not the user's. */
+  private fitting = false;
   private readonly layoutListeners = new Set<(view: View) => void>();
   private readonly renderListeners = new Set<(view: View) => void>();
   /** Run after every `onBeforeRender` listener: parts drawing points that others place in theirs. */
@@ -119,14 +130,18 @@ export class View {
       const cam = new PerspectiveCamera(options.fov ?? 40, 1, 0.05, 500);
       const pos = options.position ?? [6, 5, 8];
       cam.position.set(pos[0], pos[1], pos[2]);
+      const target = options.target ?? [0, 0, 0];
+      this.homeDirection.set(pos[0] - target[0], pos[1] - target[1], pos[2] - target[2]).normalize();
       this.camera = cam;
       if (stage.canvas) {
         const controls = new OrbitControls(cam, element);
-        const target = options.target ?? [0, 0, 0];
         controls.target.set(target[0], target[1], target[2]);
         controls.update();
         controls.saveState(); // the home the view resets to (double-click, double tap, '0')
-        controls.addEventListener('change', () => this.invalidate());
+        controls.addEventListener('change', () => {
+          if (!this.fitting) this.userMoved = true; // an orbit, a pan or a zoom: resizes keep it
+          this.invalidate();
+        });
         this.controls = controls;
         this.guardOrbit(controls, options.wheelZoom ?? false);
       }
@@ -344,9 +359,57 @@ export class View {
     const h = Math.round(rect.height);
     if (w === this.size.x && h === this.size.y) return;
     this.size.set(w, h);
-    // Until the user pans or zooms, the home bounds stay fitted to whatever size the view gets.
-    if (!this.userMoved) this.fitHome();
+    // Until the user pans or zooms, the home bounds (2D) or the figure (3D) stay fitted to whatever size the view gets.
+    if (!this.userMoved) {
+      this.fitHome();
+      this.fitFigure();
+    }
     this.cameraChanged(false);
+  }
+
+  /**
+   * 3D: frame a figure. The opening camera looks at the figure's bounding sphere (`sphere` writes it into its
+   * argument and returns it; null: nothing to frame now) along the direction it was given (position − target),
+   * from the distance at which the whole sphere fits the view's size and aspect with FRAME_MARGIN_PX to spare
+   * (core's fitDistance). Fitted again at every size change (a rotation, a panel opened) until the user
+   * orbits, pans or zooms; resetView goes back to the last fit (and fits again if the size changed since).
+   */
+  frameFigure(sphere: (out: Sphere) => Sphere | null): void {
+    this.figure = sphere;
+    this.fittedSize.set(-1, -1);
+    this.refitFigure();
+  }
+
+  /**
+   * Frame the figure again now (its extent changed: a second patch shown), unless the user has moved the
+   * camera; whether it did (false: the user's view stays, or there is no figure or size yet).
+   */
+  refitFigure(): boolean {
+    if (!this.figure || this.userMoved || this.size.x < 1 || this.size.y < 1) return false;
+    this.fitFigure();
+    this.cameraChanged(true);
+    return true;
+  }
+
+  private fitFigure(): void {
+    const cam = this.camera;
+    if (!this.figure || !(cam instanceof PerspectiveCamera) || this.size.x < 1 || this.size.y < 1) return;
+    const s = this.figure(FIGURE);
+    if (!s || !(s.radius > 0) || !s.center.every(Number.isFinite)) return;
+    const d = fitDistance(s.radius, cam.fov, this.size.x, this.size.y, FRAME_MARGIN_PX);
+    const [x, y, z] = s.center;
+    cam.position.set(x, y, z).addScaledVector(this.homeDirection, d);
+    this.fittedSize.copy(this.size);
+    const controls = this.controls;
+    if (!controls) {
+      cam.lookAt(x, y, z);
+      return;
+    }
+    this.fitting = true;
+    controls.target.set(x, y, z);
+    controls.update();
+    controls.saveState();
+    this.fitting = false;
   }
 
   beforeRender(): void {
@@ -359,7 +422,12 @@ export class View {
   /** Fit the home bounds into the view (2D), keeping unit aspect ratio, or put the orbit back home (3D); redraw. */
   resetView(): void {
     if (this.controls) {
-      if (this.controls.enabled) this.controls.reset();
+      if (!this.controls.enabled) return;
+      this.fitting = true;
+      this.controls.reset();
+      this.fitting = false;
+      this.userMoved = false;
+      if (this.figure && !this.fittedSize.equals(this.size)) this.refitFigure();
       return;
     }
     if (!this.homeBounds) return;
@@ -579,6 +647,7 @@ const NDC = new Vector2();
 const RAY = new Raycaster();
 const PLANE = new Plane();
 const ORIGIN = new Vector3();
+const FIGURE: Sphere = { center: [0, 0, 0], radius: 0 };
 const PAIR_BEFORE: PointerPair = { ax: 0, ay: 0, bx: 0, by: 0 };
 const PAIR_AFTER: PointerPair = { ax: 0, ay: 0, bx: 0, by: 0 };
 const PZ: PanZoom = { cx: 0, cy: 0, upp: 1 };

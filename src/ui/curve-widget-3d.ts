@@ -1,4 +1,4 @@
-import { vec, type ReadonlyVec } from '../core';
+import { boundingSphereInto, vec, type ReadonlyVec } from '../core';
 import { GroundGrid } from '../render/ground';
 import { ArrowSet } from '../render/marks';
 import type { Scope } from '../render/scope';
@@ -65,6 +65,8 @@ export function curveStage<S extends CurveState>(ctx: CurveWidgetContext<S>, mai
     background: theme.background,
   });
   new GroundGrid(view, theme, 12, 1);
+  // The opening camera frames the control points (the curve lies in their hull) at every size.
+  view.frameFigure((out) => boundingSphereInto(out, store.state.points));
   const handles = new HandleLayer(view, theme);
   // A refused curve from the URL falls back to the preset while mounting: no undo step.
   const editor = unrecorded(

@@ -22,34 +22,16 @@ interface Found {
   readonly summary: string;
 }
 
-/**
- * axe over the whole document; every violating node as "rule: target — summary".
- *
- * One exception, measured rather than assumed: `target-size` on a handle whose centre is within 24 px of
- * another shown handle's (both ways, the larger of |dx| and |dy|). That happens only in a 3D view seen
- * along the line through two control points (frenet's, parallel-transport's and ribbon's curves at their
- * opening camera); no hit-area layout can give both 24 px there. The handle underneath leaves the pointer
- * to the one on top (src/ui/handles.ts, spaceHandles) and keeps its keys; orbiting parts them.
- */
+/** axe over the whole document; every violating node as "rule: target — summary". */
 async function axe(page: Page): Promise<string[]> {
   if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
   const found = await page.evaluate(async (tags) => {
     const w = window as unknown as { axe: { run(ctx: Document, o: object): Promise<{ violations: Array<{ id: string; nodes: Array<{ target: unknown[]; failureSummary?: string }> }> }> } };
     const result = await w.axe.run(document, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'] });
-    const centres = [...document.querySelectorAll<HTMLElement>('.ib-handle:not([hidden])')].map((h) => {
-      const r = h.getBoundingClientRect();
-      return { h, x: r.x + r.width / 2, y: r.y + r.height / 2 };
-    });
-    const crowded = (selector: string) => {
-      const el = document.querySelector(selector);
-      const me = centres.find((c) => c.h === el);
-      return !!me && centres.some((c) => c !== me && Math.max(Math.abs(c.x - me.x), Math.abs(c.y - me.y)) < 24);
-    };
     const out: Found[] = [];
     for (const v of result.violations)
       for (const n of v.nodes) {
         const target = n.target.map(String).join(' ');
-        if (v.id === 'target-size' && crowded(target)) continue;
         out.push({ rule: v.id, target, summary: (n.failureSummary ?? '').split('\n').slice(1).join(' ').trim().slice(0, 200) });
       }
     return out;

@@ -47,7 +47,7 @@ export default defineWidget({
 
     const param = boundParameter(ctx, areas.controls, 't', { label: s.tLabel, playLabel: s.play, duration: 8 });
     boundCheckbox(ctx, areas.controls, 'circle', s.circle);
-    const stage = { title: s.viewTitle, label: s.viewLabel, position: [5.5, 6, 8.5], target: [0, 1.6, 0], fallback: 'helix' } as const;
+    const stage = { title: s.viewTitle, label: s.viewLabel, position: [4, 9.7, 6.3], target: [0, 1.6, 0], fallback: 'helix' } as const;
     const { view, editor } = curveStage(ctx, areas.main, areas.controls, stage);
     button(scope, areas.controls, s.reset, ctx.reset, s.resetLabel);
 

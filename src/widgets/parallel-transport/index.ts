@@ -69,7 +69,7 @@ export default defineWidget({
     const { s, areas } = widgetFrame(ctx, host, 'parallel-transport', STRINGS, ['controls', 'main', 'side', 'formula', 'caption']);
 
     // ---- Controls ------------------------------------------------------------------------------------
-    const stage = { title: s.viewTitle, label: s.viewLabel, position: [4.3, 5.6, 6.8], target: [0, 1.7, 0], fallback: 'helix' } as const;
+    const stage = { title: s.viewTitle, label: s.viewLabel, position: [3.4, 8.6, 5.3], target: [0, 1.7, 0], fallback: 'helix' } as const;
     const { view, handles, editor } = curveStage(ctx, areas.main, areas.controls, stage);
     boundInteger(ctx, areas.controls, 'n', { tex: 'N', label: s.samples, min: 2, max: MAX_N });
     boundSlider(ctx, areas.controls, 'phi', { tex: '\\varphi_0', label: s.phiLabel, min: -180, max: 180, step: 1, digits: 0 });

@@ -89,7 +89,7 @@ export default defineWidget({
     // ---- Controls and views --------------------------------------------------------------------------
     boundChoice(ctx, areas.controls, 'frame', { legend: s.frame, values: ['frenet', 'transport', 'rmf', 'three'], labels: s });
     boundChoice(ctx, areas.controls, 'shape', { legend: s.shape, values: ['ribbon', 'tube'], labels: s });
-    const stage = { title: s.viewTitle, label: s.viewLabel, position: [4.6, 6.2, 8], target: [0, 1.2, 0.4], fallback: 'trefoil' } as const;
+    const stage = { title: s.viewTitle, label: s.viewLabel, position: [3.1, 9, 6.2], target: [0, 1.2, 0.4], fallback: 'trefoil' } as const;
     const { view, editor } = curveStage(ctx, areas.main, areas.controls, stage);
     addStudioLights(view);
     const riderHost = viewHost(areas.side, s.riderTitle);

@@ -10,6 +10,7 @@ import {
   type RelativeTo,
   type RobotHammerPart,
 } from '../../core';
+import { shownSphereInto } from '../../render/figure-bounds';
 import { PartMeshes } from '../../render/parts';
 import { boundChoice } from '../../ui/bound-controls';
 import { button, choice, setRichText } from '../../ui/controls';
@@ -70,6 +71,7 @@ export default defineWidget({
     const view = studioView(ctx, areas.main, s.viewTitle, s.viewLabel, [3.2, 6.4, 13.5], [2.6, 2, 0], 20);
     const ghosts = new PartMeshes(view, graph, { colors: theme.hammerParts, ghost: true });
     const solids = new PartMeshes(view, graph, { colors: theme.hammerParts });
+    view.frameFigure((out) => shownSphereInto(out, [solids.root, ghosts.root])); // the opening camera frames the parts
     const handles = new HandleLayer(view, theme);
     const joint = [0, 0, 0];
     for (const p of PARTS) {

@@ -16,6 +16,7 @@ import {
   type SceneNode,
 } from '../../core';
 import { toThreeMatrix4 } from '../../render/matrix';
+import { shownSphereInto } from '../../render/figure-bounds';
 import { PartMeshes } from '../../render/parts';
 import { boundCheckbox, boundSlider } from '../../ui/bound-controls';
 import { CodeListing } from '../../ui/code-listing';
@@ -84,6 +85,7 @@ export default defineWidget({
     const view = studioView(ctx, areas.main, s.viewTitle, s.viewLabel, [6.5, 5.2, 8.6], [2, 2.3, 0], 14);
     const ghosts = new PartMeshes(view, root, { colors: theme.hammerParts, ghost: true });
     const solids = new PartMeshes(view, root, { colors: theme.hammerParts, highlight: theme.highlight });
+    view.frameFigure((out) => shownSphereInto(out, [solids.root, ghosts.root])); // the opening camera frames the parts
     const axes = view.scope.object(new AxesHelper(1.2));
     // The frame on top of the stack shows through the parts (it sits inside them).
     (axes.material as LineBasicMaterial).depthTest = false;

@@ -1,4 +1,4 @@
-import { BEZIER, B_SPLINE, c1SeamNets, gridIsoLinesInto, netPolylinesInto, patchDerivative, patchGridInto, patchIsoCurveInto, patchNormal, patchPoint, patchSeam, samePoints, vec, type Matrix4 } from '../../core';
+import { BEZIER, B_SPLINE, boundingSphereInto, c1SeamNets, gridIsoLinesInto, netPolylinesInto, patchDerivative, patchGridInto, patchIsoCurveInto, patchNormal, patchPoint, patchSeam, samePoints, vec, type Matrix4 } from '../../core';
 import type { Scope } from '../../render/scope';
 import { GroundGrid } from '../../render/ground';
 import { addStudioLights } from '../../render/parts';
@@ -73,6 +73,8 @@ export default defineWidget({
     });
     addStudioLights(view);
     new GroundGrid(view, theme, 20, 1);
+    // The opening camera frames the nets shown (the patches lie in their hulls) at every size.
+    view.frameFigure((out) => boundingSphereInto(out, store.state.second ? [...store.state.net, ...store.state.net2] : store.state.net));
 
     /**
      * One patch: its shaded mesh, and where its polylines sit in the shared line buffers. The iso-lines along u
@@ -245,8 +247,8 @@ export default defineWidget({
     store.watch(['basis'], (st) => buildFormula(st.basis));
     store.watch(['second'], (st, prev) => {
       const orbit = view.orbit;
-      if (st !== prev && orbit) {
-        // Pan (and step back) to frame what is shown, keeping the orbit angle.
+      // Framed again for what is shown while the camera is the opening one; else pan and step back, keeping the orbit angle.
+      if (st !== prev && orbit && !view.refitFigure()) {
         const cam = view.camera.position;
         const k = st.second ? FRAME_ZOOM : 1 / FRAME_ZOOM;
         const dx = st.second ? FRAME_SHIFT : -FRAME_SHIFT;

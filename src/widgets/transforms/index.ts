@@ -13,6 +13,7 @@ import {
   translationInto,
   type TransformOrder,
 } from '../../core';
+import { shownSphereInto } from '../../render/figure-bounds';
 import { PartMeshes } from '../../render/parts';
 import type { Scope } from '../../render/scope';
 import { boundChoice } from '../../ui/bound-controls';
@@ -78,6 +79,7 @@ export default defineWidget({
     const colors = Object.fromEntries(Array.from({ length: MAX_OBJECTS }, (_, i) => KINDS.map((k) => [slotName(i, k), colorOf(i)])).flat());
     const ghosts = new PartMeshes(view, graph, { colors, ghost: true });
     const solids = new PartMeshes(view, graph, { colors });
+    view.frameFigure((out) => shownSphereInto(out, [solids.root, ghosts.root])); // the opening camera frames the parts
 
     const handles = new HandleLayer(view, theme);
     const centres = Array.from({ length: MAX_OBJECTS }, (_, i) => {
