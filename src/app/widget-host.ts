@@ -326,7 +326,11 @@ export class WidgetHost implements SyncTarget {
         // Parts that scroll (a wide formula, a code listing) take the focus while their content overflows.
         scope.onDispose(keyboardScrollers(this.body));
         // Views follow the theme's background (the dark scheme), also where a widget left the default white.
-        for (const view of this.options.stage.viewsWithin(this.body)) view.background.set(this.options.theme.background);
+        // … and a 3D view that framed its figure at a layout before the watchers placed its parts (a paced mount) frames it again.
+        for (const view of this.options.stage.viewsWithin(this.body)) {
+          view.background.set(this.options.theme.background);
+          view.refitFigure();
+        }
         figureView(this.options.stage, this.body)?.element.setAttribute('aria-describedby', this.descriptionEl.id);
         this.writeDescription();
         this.options.stage.requestRender();

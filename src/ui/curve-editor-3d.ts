@@ -194,7 +194,8 @@ export class CurveEditor3D {
 
   loadPreset(id: CurvePresetId): void {
     const p = CURVE_PRESETS[id];
-    this.propose(p.points.map((q) => [...q]), p.closed);
+    // A new curve: the opening camera (if the user has not moved it) frames it (View.frameFigure).
+    if (this.propose(p.points.map((q) => [...q]), p.closed)) this.view.refitFigure();
   }
 
   /** The preset the state is exactly, if any. */

@@ -14,6 +14,9 @@ const PHONE = { width: 390, height: 844 };
 const LANDSCAPE = { width: 844, height: 390 };
 const SMALL = { width: 320, height: 568 };
 const TABLET = { width: 820, height: 1180 };
+const TABLET_LANDSCAPE = { width: 1024, height: 768 };
+/** The 3D widgets whose opening camera must keep every two shown handles 24 px apart (issue 28, target size). */
+const FRAMED_CURVES = new Set(['frenet', 'parallel-transport', 'ribbon']);
 
 interface Box {
   top: number;
@@ -99,6 +102,34 @@ function expectFigureFirst(l: Layout, size: { width: number; height: number }, w
 
 const mobile = { hasTouch: true, isMobile: true, deviceScaleFactor: 1 };
 
+/**
+ * Every shown handle's centre (CSS px) and whether it lies inside its view: a 3D view's opening camera frames
+ * its whole figure at every size (View.frameFigure), a 2D view's home bounds hold its points.
+ */
+function handleSpots(page: Page): Promise<{ name: string; x: number; y: number; inside: boolean }[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('[data-handle]')]
+      .filter((h) => !h.hidden && h.offsetParent !== null)
+      .map((h) => {
+        const r = h.getBoundingClientRect();
+        const x = r.left + r.width / 2;
+        const y = r.top + r.height / 2;
+        const v = (h.closest('.ib-view-host, svg') ?? h.parentElement!).getBoundingClientRect();
+        return { name: h.dataset.handle!, x, y, inside: x >= v.left && x <= v.right && y >= v.top && y <= v.bottom };
+      }),
+  );
+}
+
+/** The framing rules of `id`'s handles in the window `what`: all inside their views; 24 px apart in the framed curves. */
+async function expectHandlesFramed(page: Page, id: string, what: string): Promise<void> {
+  const spots = await handleSpots(page);
+  expect(spots.filter((h) => !h.inside).map((h) => h.name), `${what}: handles outside their view`).toEqual([]);
+  if (!FRAMED_CURVES.has(id)) return;
+  const close: string[] = [];
+  spots.forEach((a, i) => spots.slice(i + 1).forEach((b) => Math.max(Math.abs(a.x - b.x), Math.abs(a.y - b.y)) < 24 && close.push(`${a.name}–${b.name}`)));
+  expect(close, `${what}: handles within 24 px of each other`).toEqual([]);
+}
+
 /** The mean colour of the 4 × 4 CSS px of the page at the centre of a handle's proxy (what is drawn under it). */
 async function colourUnder(page: Page, name: string): Promise<number[]> {
   const b = (await page.locator(`[data-handle="${name}"]`).boundingBox())!;
@@ -117,6 +148,7 @@ test.describe('on a phone (390 × 844, touch), then turned to landscape (844 × 
       const frame = await openWidget(page, id);
       const portrait = await measure(page, PHONE.width);
       expectFigureFirst(portrait, PHONE, 'portrait');
+      await expectHandlesFramed(page, id, 'portrait');
       // The controls follow the figure, in the same column.
       expect(portrait.controls!.top).toBeGreaterThanOrEqual(portrait.main!.top + portrait.main!.height - 1);
       await expect(page).toHaveScreenshot(`${id}-phone.png`);
@@ -139,11 +171,13 @@ test.describe('on a phone (390 × 844, touch), then turned to landscape (844 × 
       await settle(page);
       const landscape = await measure(page, LANDSCAPE.width);
       expectFigureFirst(landscape, LANDSCAPE, 'landscape');
+      await expectHandlesFramed(page, id, 'landscape');
       expect(landscape.controls!.left).toBeGreaterThanOrEqual(landscape.main!.left + landscape.main!.width - 1);
 
       await page.setViewportSize(SMALL);
       await settle(page);
       expectFigureFirst(await measure(page, SMALL.width), SMALL, '320 px');
+      await expectHandlesFramed(page, id, '320 px');
       expect(problems).toEqual([]);
     });
   }
@@ -219,12 +253,13 @@ test.describe('on a phone (390 × 844, touch), then turned to landscape (844 × 
   });
 });
 
-test.describe('on a tablet (820 × 1180, touch)', () => {
+test.describe('on a tablet (820 × 1180, touch), then turned to landscape (1024 × 768)', () => {
   test.use({ viewport: TABLET, ...mobile });
   for (const { id } of WIDGETS) {
-    test(`${id}: the figure first, nothing cut off or wider than the screen, every handle reachable`, async ({ page }) => {
+    test(`${id}: the figure first, nothing cut off or wider than the screen, every handle reachable and framed`, async ({ page }) => {
       const frame = await openWidget(page, id);
       expectFigureFirst(await measure(page, TABLET.width), TABLET, 'tablet');
+      await expectHandlesFramed(page, id, 'tablet');
       // Every visible handle is grabbed by a finger pressed at its own centre: nothing lies over its view there
       // (a panel), and the view's nearest-target picking gives the press to it (src/ui/handles.ts, ViewTargets).
       const covered = await frame.evaluate(async (f) => {
@@ -249,6 +284,12 @@ test.describe('on a tablet (820 × 1180, touch)', () => {
         return out;
       });
       expect(covered).toEqual([]);
+
+      // Turned to landscape: the two-column layout, its figure's row still at least 40 % of the width high.
+      await page.setViewportSize(TABLET_LANDSCAPE);
+      await settle(page);
+      expectFigureFirst(await measure(page, TABLET_LANDSCAPE.width), TABLET_LANDSCAPE, 'tablet, landscape');
+      await expectHandlesFramed(page, id, 'tablet, landscape');
     });
   }
 

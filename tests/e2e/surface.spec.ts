@@ -59,7 +59,9 @@ test.describe('surface widget (embed mode)', () => {
     const s1 = await state(page);
     const moved = s1.net[6].map((x, c) => x - s0.net[6][c]);
     expect(Math.hypot(...moved)).toBeGreaterThan(0.5);
-    const toTarget = [0, 0.8, 0].map((x, c) => x - p0.camera[c]);
+    // The camera looks at the net's bounding sphere (View.frameFigure): its orbit target.
+    const [home] = await page.evaluate(() => (window.__inbetween as unknown as { views(id: string): { target: number[] }[] }).views('surface'));
+    const toTarget = home.target.map((x, c) => x - p0.camera[c]);
     expect(Math.abs(dot(moved, toTarget)) / (Math.hypot(...moved) * Math.hypot(...toTarget))).toBeLessThan(0.05);
     s1.net.forEach((p, k) => k !== 6 && expect(p).toEqual(s0.net[k]));
     const p1 = await probe(page);

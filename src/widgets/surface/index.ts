@@ -66,7 +66,7 @@ export default defineWidget({
     const view = new View(scope, ctx.stage, viewHost(areas.main, s.viewTitle), {
       kind: '3d',
       label: s.viewLabel,
-      position: store.state.second ? [FRAME_SHIFT + 6.5 * FRAME_ZOOM, 0.8 + 6.7 * FRAME_ZOOM, 9.5 * FRAME_ZOOM] : [6.5, 7.5, 9.5],
+      position: store.state.second ? [FRAME_SHIFT + 4.9 * FRAME_ZOOM, 0.8 + 11.3 * FRAME_ZOOM, 5 * FRAME_ZOOM] : [4.9, 12.1, 5],
       target: [FRAME_SHIFT * Number(store.state.second), 0.8, 0],
       wheelZoom: ctx.embed,
       background: theme.background,

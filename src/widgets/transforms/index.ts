@@ -133,8 +133,9 @@ export default defineWidget({
     const buttons = scope.element(areas.controls, 'div', 'ib-tf-buttons');
     for (const k of KINDS) button(scope, buttons, fill(s.add, { kind: kindName(k) }), () => addObject(k), fill(s.addLabel, { kind: kindName(k) }));
     button(scope, buttons, s.remove, () => removeSelected(), s.removeLabel);
-    button(scope, buttons, s.presetHammer, () => store.set({ ...robotHammerObjects(), sel: 0 }), s.presetHammerLabel);
-    button(scope, buttons, s.presetStart, () => store.set({ ...START, kinds: START.kinds.slice(), sel: 0 }), s.presetStartLabel);
+    // A preset is a new figure: the opening camera (if the user has not moved it) frames it (View.frameFigure).
+    button(scope, buttons, s.presetHammer, () => (store.set({ ...robotHammerObjects(), sel: 0 }), view.refitFigure()), s.presetHammerLabel);
+    button(scope, buttons, s.presetStart, () => (store.set({ ...START, kinds: START.kinds.slice(), sel: 0 }), view.refitFigure()), s.presetStartLabel);
 
     function addObject(k: Kind): void {
       const st = store.state;
