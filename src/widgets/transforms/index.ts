@@ -13,6 +13,7 @@ import {
   translationInto,
   type TransformOrder,
 } from '../../core';
+import { shownSphereInto } from '../../render/figure-bounds';
 import { PartMeshes } from '../../render/parts';
 import type { Scope } from '../../render/scope';
 import { boundChoice } from '../../ui/bound-controls';
@@ -78,6 +79,7 @@ export default defineWidget({
     const colors = Object.fromEntries(Array.from({ length: MAX_OBJECTS }, (_, i) => KINDS.map((k) => [slotName(i, k), colorOf(i)])).flat());
     const ghosts = new PartMeshes(view, graph, { colors, ghost: true });
     const solids = new PartMeshes(view, graph, { colors });
+    view.frameFigure((out) => shownSphereInto(out, [solids.root, ghosts.root])); // the opening camera frames the parts
 
     const handles = new HandleLayer(view, theme);
     const centres = Array.from({ length: MAX_OBJECTS }, (_, i) => {
@@ -131,8 +133,9 @@ export default defineWidget({
     const buttons = scope.element(areas.controls, 'div', 'ib-tf-buttons');
     for (const k of KINDS) button(scope, buttons, fill(s.add, { kind: kindName(k) }), () => addObject(k), fill(s.addLabel, { kind: kindName(k) }));
     button(scope, buttons, s.remove, () => removeSelected(), s.removeLabel);
-    button(scope, buttons, s.presetHammer, () => store.set({ ...robotHammerObjects(), sel: 0 }), s.presetHammerLabel);
-    button(scope, buttons, s.presetStart, () => store.set({ ...START, kinds: START.kinds.slice(), sel: 0 }), s.presetStartLabel);
+    // A preset is a new figure: the opening camera (if the user has not moved it) frames it (View.frameFigure).
+    button(scope, buttons, s.presetHammer, () => (store.set({ ...robotHammerObjects(), sel: 0 }), view.refitFigure()), s.presetHammerLabel);
+    button(scope, buttons, s.presetStart, () => (store.set({ ...START, kinds: START.kinds.slice(), sel: 0 }), view.refitFigure()), s.presetStartLabel);
 
     function addObject(k: Kind): void {
       const st = store.state;
