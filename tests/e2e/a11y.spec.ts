@@ -26,10 +26,10 @@ interface Found {
  * axe over the whole document; every violating node as "rule: target — summary".
  *
  * The opening cameras frame every 3D figure so that no two shown handles are within 24 px (the larger of |dx|
- * and |dy|) at 1280 × 720 in the light and dark themes and on phones and tablets (tests/e2e/phone.spec.ts). One
- * exception is left, measured: in the projector theme (larger text, so smaller views) `target-size` on a handle
- * within 24 px of another in the two views that get least height there: ribbon's (707 × 200 px: P0, P4, P5, P8
- * at 21–23 px) and transforms' (748 × 262 px: the box's centre and its scale corner, 16 px). `projector` says so.
+ * and |dy|) at 1280 × 720 in every theme and on phones and tablets (tests/e2e/phone.spec.ts; the projector theme
+ * keeps a main view of at least 360 px in an embed, src/app/style.css). One exception is left, measured: in the
+ * projector theme transforms' box is small on screen, and its centre and its scale corner are 19 px apart (the
+ * corner is the box's own, a unit from its centre). `projector` says so.
  */
 async function axe(page: Page, projector = false): Promise<string[]> {
   if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
@@ -41,7 +41,7 @@ async function axe(page: Page, projector = false): Promise<string[]> {
       return { h, x: r.x + r.width / 2, y: r.y + r.height / 2 };
     });
     const crowded = (selector: string) => {
-      if (!projector || !document.querySelector('.ib-w-ribbon, .ib-w-transforms')) return false;
+      if (!projector || !document.querySelector('.ib-w-transforms')) return false;
       const el = document.querySelector(selector);
       const me = centres.find((c) => c.h === el);
       return !!me && centres.some((c) => c !== me && Math.max(Math.abs(c.x - me.x), Math.abs(c.y - me.y)) < 24);
