@@ -117,6 +117,7 @@ const HANDLE_STRINGS = defineStrings({
     depth: '; Ctrl or ⌘ with ↑ ↓ moves it in depth',
     remove: '; Delete removes it',
     moved: '{name} at ({coords})',
+    selected: '{name} selected: tap where it should go, or Escape to cancel',
   },
   pl: {
     role: 'przeciągany punkt',
@@ -124,6 +125,7 @@ const HANDLE_STRINGS = defineStrings({
     depth: '; Ctrl lub ⌘ ze strzałkami ↑ ↓ przesuwa go w głąb',
     remove: '; Delete go usuwa',
     moved: '{name} w punkcie ({coords})',
+    selected: 'Zaznaczono {name}: stuknij, gdzie ma trafić, albo Escape, by anulować',
   },
 });
 
@@ -452,6 +454,8 @@ export class Handle implements HitTarget {
     this.selected = v;
     this.proxy.setAttribute('aria-pressed', v ? 'true' : 'false');
     this.proxy.classList.toggle('ib-selected', v);
+    // Tap-to-place (WCAG 2.5.7): the selection is said as well as shown; the move at the end says where it went.
+    if (v) announceFrom(this.proxy, fill(HANDLE_STRINGS[this.lang].selected, { name: handleShortName(this.label) }), 'move');
   }
 
   /** A hover from ViewTargets (mouse or pen: the nearest handle in reach). */

@@ -5,8 +5,8 @@ import { openWidget, settle, waitForWidget } from './helpers';
 /**
  * Issue 28: no axe-core violation of the WCAG 2.0/2.1/2.2 A and AA rules on every widget alone, in English
  * and Polish, in the light, projector and dark themes; on the lecture page, in present mode and in the
- * print handout. Two page loads per widget: the themes are switched in the page (H toggles the
- * projector theme, the header's Dark button the scheme; both remount the widget as a visitor's click does).
+ * print handout. Two page loads per widget: the projector theme is switched in the page (H remounts the
+ * widget as a visitor's key press does).
  * A failure names the rule and the elements (axe's CSS selectors) with axe's summary.
  *
  * (The @axe-core/playwright builder opens its own pages, which the suite's reuseContext does not allow:
@@ -58,30 +58,19 @@ async function axe(page: Page, projector = false): Promise<string[]> {
   return found.map((f) => `${f.rule}: ${f.target} — ${f.summary}`);
 }
 
-/** The three themes, one after another in the page: light (as loaded), projector (H), dark (the Dark button). */
-async function eachTheme(page: Page, id: string, check: (theme: string) => Promise<void>): Promise<void> {
-  await check('light');
-  await page.keyboard.press('h');
-  await expect(page.locator('html')).toHaveAttribute('data-theme', 'projector');
-  await waitForWidget(page, id);
-  await check('projector');
-  await page.keyboard.press('h');
-  await page.evaluate(() => document.getElementById('scheme-button')!.click());
-  await expect(page.locator('html')).toHaveAttribute('data-scheme', 'dark');
-  await waitForWidget(page, id);
-  await check('dark');
-}
-
-// English in the three themes (colours are the same in either language), Polish in the dark scheme (names and
-// descriptions are the same in every theme): each language and each theme checked, in four mounts, not six.
+// Each theme once and each language once, in three mounts: English in light and then projector (H, in the page),
+// Polish in the dark scheme. Colours do not depend on the language, nor names and descriptions on the theme.
 for (const id of WIDGETS) {
-  test(`axe: ${id} alone, English in light, projector and dark, Polish in dark: no violation`, async ({ page }) => {
+  test(`axe: ${id} alone, English in light and projector, Polish in dark: no violation`, async ({ page }) => {
     const failures: string[] = [];
     await openWidget(page, id, { lang: 'en', scheme: 'light' });
-    await eachTheme(page, id, async (theme) => {
-      failures.push(...(await axe(page, theme === 'projector')).map((f) => `en/${theme} ${f}`));
-    });
+    failures.push(...(await axe(page)).map((f) => `en/light ${f}`));
+    await page.keyboard.press('h');
+    await expect(page.locator('html')).toHaveAttribute('data-theme', 'projector');
+    await waitForWidget(page, id);
+    failures.push(...(await axe(page, true)).map((f) => `en/projector ${f}`));
     await openWidget(page, id, { lang: 'pl', scheme: 'dark' });
+    await expect(page.locator('html')).toHaveAttribute('data-scheme', 'dark');
     failures.push(...(await axe(page)).map((f) => `pl/dark ${f}`));
     expect(failures, failures.join('\n')).toEqual([]);
   });

@@ -1,4 +1,4 @@
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Locator, type Page } from '@playwright/test';
 import { WIDGETS } from '../../src/widgets/registry';
 import { PNG } from 'pngjs';
 import { openWidget, settle, waitForWidget, watchConsole, widgetState } from './helpers';
@@ -130,6 +130,36 @@ async function expectHandlesFramed(page: Page, id: string, what: string): Promis
   expect(close, `${what}: handles within 24 px of each other`).toEqual([]);
 }
 
+/**
+ * Every shown handle is grabbed by a finger pressed at its own centre, in the window as it is now: nothing lies
+ * over its view there (a panel), and the view's nearest-target picking gives the press to it (src/ui/handles.ts,
+ * ViewTargets).
+ */
+async function expectHandlesReachable(frame: Locator): Promise<void> {
+  const covered = await frame.evaluate(async (f) => {
+    const hook = window.__inbetween as unknown as { handleAt(x: number, y: number, t: string): Promise<string | null | undefined> };
+    const out: string[] = [];
+    for (const h of f.querySelectorAll<HTMLElement>('[data-handle]')) {
+      if (h.hidden || h.offsetParent === null) continue;
+      const r = h.getBoundingClientRect();
+      const x = r.left + r.width / 2;
+      const y = r.top + r.height / 2;
+      const view = (h.closest('.ib-view-host, svg') ?? h.parentElement!).getBoundingClientRect();
+      // Off its view (not shown) or below the first screen: not asked here.
+      if (x < view.left || x > view.right || y < view.top || y > view.bottom || y < 0 || y > innerHeight) continue;
+      const at = document.elementFromPoint(x, y);
+      const own = h.closest('.ib-view');
+      const grabbed = own ? (at?.closest('.ib-view') === own ? await hook.handleAt(x, y, 'touch') : undefined) : at === h || (at !== null && h.contains(at)) ? h.dataset.handle : undefined;
+      // Two handles on one spot (continuity's joint P3 = P4) share it: the press goes to one of them.
+      const other = grabbed ? f.querySelector<HTMLElement>(`[data-handle="${grabbed}"]`)?.getBoundingClientRect() : undefined;
+      const sameSpot = other !== undefined && Math.hypot(other.left + other.width / 2 - x, other.top + other.height / 2 - y) < 1;
+      if (grabbed !== h.dataset.handle && !sameSpot) out.push(`${h.dataset.handle} (${grabbed === undefined ? 'covered' : `gives ${grabbed}`})`);
+    }
+    return out;
+  });
+  expect(covered).toEqual([]);
+}
+
 /** The mean colour of the 4 × 4 CSS px of the page at the centre of a handle's proxy (what is drawn under it). */
 async function colourUnder(page: Page, name: string): Promise<number[]> {
   const b = (await page.locator(`[data-handle="${name}"]`).boundingBox())!;
@@ -139,10 +169,10 @@ async function colourUnder(page: Page, name: string): Promise<number[]> {
   return sum.map((v) => v / (png.data.length / 4));
 }
 
-test.describe('on a phone (390 × 844, touch), then turned to landscape (844 × 390) and at 320 px', () => {
+test.describe('on a phone (390 × 844, touch), then turned to landscape (844 × 390), at 320 px and on a tablet (820 × 1180, 1024 × 768)', () => {
   test.use({ viewport: PHONE, ...mobile });
   for (const { id } of WIDGETS) {
-    test(`${id}: the figure first, nothing cut off or wider than the screen; its screenshot; the controls' toggle`, async ({ page }) => {
+    test(`${id}: the figure first, nothing cut off or wider than the screen; its screenshot; the controls' toggle; every handle reachable on a tablet`, async ({ page }) => {
       test.setTimeout(60_000);
       const problems = watchConsole(page);
       const frame = await openWidget(page, id);
@@ -178,6 +208,19 @@ test.describe('on a phone (390 × 844, touch), then turned to landscape (844 × 
       await settle(page);
       expectFigureFirst(await measure(page, SMALL.width), SMALL, '320 px');
       await expectHandlesFramed(page, id, '320 px');
+
+      // The same page on a tablet (820 × 1180, touch) and turned to landscape (1024 × 768): a window that changes
+      // size re-lays out as a page opened at that size does (one load per widget for all five sizes).
+      await page.setViewportSize(TABLET);
+      await settle(page);
+      expectFigureFirst(await measure(page, TABLET.width), TABLET, 'tablet');
+      await expectHandlesFramed(page, id, 'tablet');
+      await expectHandlesReachable(frame);
+      // Turned to landscape: the two-column layout, its figure's row still at least 40 % of the width high.
+      await page.setViewportSize(TABLET_LANDSCAPE);
+      await settle(page);
+      expectFigureFirst(await measure(page, TABLET_LANDSCAPE.width), TABLET_LANDSCAPE, 'tablet, landscape');
+      await expectHandlesFramed(page, id, 'tablet, landscape');
       expect(problems).toEqual([]);
     });
   }
@@ -255,44 +298,6 @@ test.describe('on a phone (390 × 844, touch), then turned to landscape (844 × 
 
 test.describe('on a tablet (820 × 1180, touch), then turned to landscape (1024 × 768)', () => {
   test.use({ viewport: TABLET, ...mobile });
-  for (const { id } of WIDGETS) {
-    test(`${id}: the figure first, nothing cut off or wider than the screen, every handle reachable and framed`, async ({ page }) => {
-      const frame = await openWidget(page, id);
-      expectFigureFirst(await measure(page, TABLET.width), TABLET, 'tablet');
-      await expectHandlesFramed(page, id, 'tablet');
-      // Every visible handle is grabbed by a finger pressed at its own centre: nothing lies over its view there
-      // (a panel), and the view's nearest-target picking gives the press to it (src/ui/handles.ts, ViewTargets).
-      const covered = await frame.evaluate(async (f) => {
-        const hook = window.__inbetween as unknown as { handleAt(x: number, y: number, t: string): Promise<string | null | undefined> };
-        const out: string[] = [];
-        for (const h of f.querySelectorAll<HTMLElement>('[data-handle]')) {
-          if (h.hidden || h.offsetParent === null) continue;
-          const r = h.getBoundingClientRect();
-          const x = r.left + r.width / 2;
-          const y = r.top + r.height / 2;
-          const view = (h.closest('.ib-view-host, svg') ?? h.parentElement!).getBoundingClientRect();
-          // Off its view (not shown) or below the first screen: not asked here.
-          if (x < view.left || x > view.right || y < view.top || y > view.bottom || y < 0 || y > innerHeight) continue;
-          const at = document.elementFromPoint(x, y);
-          const own = h.closest('.ib-view');
-          const grabbed = own ? (at?.closest('.ib-view') === own ? await hook.handleAt(x, y, 'touch') : undefined) : at === h || (at !== null && h.contains(at)) ? h.dataset.handle : undefined;
-          // Two handles on one spot (continuity's joint P3 = P4) share it: the press goes to one of them.
-          const other = grabbed ? f.querySelector<HTMLElement>(`[data-handle="${grabbed}"]`)?.getBoundingClientRect() : undefined;
-          const sameSpot = other !== undefined && Math.hypot(other.left + other.width / 2 - x, other.top + other.height / 2 - y) < 1;
-          if (grabbed !== h.dataset.handle && !sameSpot) out.push(`${h.dataset.handle} (${grabbed === undefined ? 'covered' : `gives ${grabbed}`})`);
-        }
-        return out;
-      });
-      expect(covered).toEqual([]);
-
-      // Turned to landscape: the two-column layout, its figure's row still at least 40 % of the width high.
-      await page.setViewportSize(TABLET_LANDSCAPE);
-      await settle(page);
-      expectFigureFirst(await measure(page, TABLET_LANDSCAPE.width), TABLET_LANDSCAPE, 'tablet, landscape');
-      await expectHandlesFramed(page, id, 'tablet, landscape');
-    });
-  }
-
   test('present mode on a tablet and on a phone in landscape: the widget fills the screen below the bar, the buttons step through', async ({ page }) => {
     const problems = watchConsole(page);
     await page.goto('./?present=hermite&test=1');

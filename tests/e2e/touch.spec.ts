@@ -223,6 +223,8 @@ test('2D (bezier): a pinch zooms about the fingers, two fingers pan, a double ta
   await tap(cdp, c2.x + 4, c2.y - 3); // within the tap slop: a tap, not a drag
   await expect(p2).toHaveAttribute('aria-pressed', 'true');
   expect(await selectedHandle(page)).toBe('P2');
+  // Said as well as shown (WCAG 2.5.7's single-pointer alternative), then where the point went.
+  await expect(page.locator('.ib-live')).toHaveText('P2 selected: tap where it should go, or Escape to cancel');
   const depth1 = (await undoDepth(page, 'bezier'))!;
   const sBefore = await widgetState<{ points: number[][] }>(page, 'bezier');
   expect(sBefore.points).toEqual(s0.points); // the tap moved nothing
@@ -233,6 +235,7 @@ test('2D (bezier): a pinch zooms about the fingers, two fingers pan, a double ta
   expect(Math.hypot(placed.x - dest.x, placed.y - dest.y)).toBeLessThan(1.5);
   await expect(p2).toHaveAttribute('aria-pressed', 'false');
   expect(await selectedHandle(page)).toBeNull();
+  await expect(page.locator('.ib-live')).toHaveText(/^P2 at \(/);
   const sPlaced = await widgetState<{ points: number[][] }>(page, 'bezier');
   const world = worldUnder((await views(page, 'bezier'))[0], box, dest.x, dest.y);
   expect(sPlaced.points[2][0]).toBeCloseTo(world[0], 1);
