@@ -609,13 +609,24 @@ export function spaceHandles(handles: readonly Handle[]): void {
   }
 }
 
+/**
+ * Hit areas are spaced while no handle of the view is dragged: during a drag the pointer has its handle (capture)
+ * and a press goes by nearness (ViewTargets), so re-spacing every frame would only restyle proxies per move
+ * (measured: hermite's drag went from 2.00× to 1.54× of the reference page without it). The first frame after
+ * the drag spaces them again.
+ */
+function spaceWhenStill(handles: readonly Handle[]): void {
+  for (let i = 0; i < handles.length; i++) if (handles[i].dragging) return;
+  spaceHandles(handles);
+}
+
 const SPACED = new WeakMap<View, { readonly handles: Handle[]; readonly off: () => void }>();
 
 function joinSpacing(view: View, handle: Handle): void {
   let group = SPACED.get(view);
   if (!group) {
     const handles: Handle[] = [];
-    group = { handles, off: view.onLateBeforeRender(() => spaceHandles(handles)) };
+    group = { handles, off: view.onLateBeforeRender(() => spaceWhenStill(handles)) };
     SPACED.set(view, group);
   }
   group.handles.push(handle);
