@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { dragHandle, openWidget, watchConsole, widgetState } from './helpers';
+import { dragHandle, openWidget, pressHeld, recordLive, said, watchConsole, widgetState } from './helpers';
 
 /**
  * The figure speaks for itself (issue 28): the widget's one polite live region says where a handle is after a
@@ -13,30 +13,6 @@ function f(x: number, digits = 2): string {
   return (x < 0 && Number(s) !== 0 ? '\u2212' : '') + s;
 }
 const pt = (p: readonly number[]) => `(${p.map((x) => f(x)).join(', ')})`;
-
-/** Record every text the live region is given (a MutationObserver): what a screen reader would be told. */
-async function recordLive(page: Page): Promise<void> {
-  await page.evaluate(() => {
-    const live = document.querySelector('.ib-live')!;
-    const said: string[] = [];
-    (window as unknown as { __said: string[] }).__said = said;
-    new MutationObserver(() => {
-      if (live.textContent) said.push(live.textContent);
-    }).observe(live, { childList: true, characterData: true, subtree: true });
-  });
-}
-const said = (page: Page) => page.evaluate(() => [...(window as unknown as { __said: string[] }).__said]);
-
-/** Key presses on the focused element, all within one task (a held key's repeats, faster than any debounce). */
-async function pressHeld(page: Page, key: string, times: number): Promise<void> {
-  await page.evaluate(
-    ([k, n]) => {
-      const el = document.activeElement!;
-      for (let i = 0; i < n; i++) el.dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true, cancelable: true, repeat: i > 0 }));
-    },
-    [key, times] as const,
-  );
-}
 
 /** The text of the main view's accessible description. */
 const figureDescription = (page: Page) =>

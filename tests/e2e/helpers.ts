@@ -133,3 +133,27 @@ export function darkPixels(png: Buffer, threshold = 90): number {
   }
   return n;
 }
+
+/** Record every text the live region is given (a MutationObserver): what a screen reader would be told. */
+export async function recordLive(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const live = document.querySelector('.ib-live')!;
+    const said: string[] = [];
+    (window as unknown as { __said: string[] }).__said = said;
+    new MutationObserver(() => {
+      if (live.textContent) said.push(live.textContent);
+    }).observe(live, { childList: true, characterData: true, subtree: true });
+  });
+}
+export const said = (page: Page) => page.evaluate(() => [...(window as unknown as { __said: string[] }).__said]);
+
+/** Key presses on the focused element, all within one task (a held key's repeats, faster than any debounce). */
+export async function pressHeld(page: Page, key: string, times: number): Promise<void> {
+  await page.evaluate(
+    ([k, n]) => {
+      const el = document.activeElement!;
+      for (let i = 0; i < n; i++) el.dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true, cancelable: true, repeat: i > 0 }));
+    },
+    [key, times] as const,
+  );
+}

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { dragHandle, openWidget, settle, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
+import { dragHandle, openWidget, pressHeld, recordLive, said, settle, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
 
 interface Key {
   frame: number;
@@ -47,29 +47,6 @@ const state = (page: Page) => widgetState<KeyframesState>(page, 'keyframes');
 const probe = (page: Page) => widgetProbe<KeyframesProbe>(page, 'keyframes');
 const goto = (page: Page, frame: number) => page.evaluate((f) => window.__inbetween.goto('keyframes', f), frame);
 const undoDepth = (page: Page) => page.evaluate(() => window.__inbetween.undoDepth('keyframes'));
-
-/** Record every text the live region is given (a MutationObserver): what a screen reader would be told. */
-async function recordLive(page: Page): Promise<void> {
-  await page.evaluate(() => {
-    const live = document.querySelector('.ib-live')!;
-    const said: string[] = [];
-    (window as unknown as { __said: string[] }).__said = said;
-    new MutationObserver(() => {
-      if (live.textContent) said.push(live.textContent);
-    }).observe(live, { childList: true, characterData: true, subtree: true });
-  });
-}
-const said = (page: Page) => page.evaluate(() => [...(window as unknown as { __said: string[] }).__said]);
-/** Key presses on the focused element, all within one task (a held key's repeats, faster than any debounce). */
-async function pressHeld(page: Page, key: string, times: number): Promise<void> {
-  await page.evaluate(
-    ([k, n]) => {
-      const el = document.activeElement!;
-      for (let i = 0; i < n; i++) el.dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true, cancelable: true, repeat: i > 0 }));
-    },
-    [key, times] as const,
-  );
-}
 
 test.describe('keyframes widget (embed mode)', () => {
   // Generous: 1800 dots and four graph lanes on a software GL renderer, on a shared machine.
