@@ -21,7 +21,8 @@ const regions = new WeakMap<Element, LiveRegion>();
 
 export class LiveRegion {
   readonly element: HTMLElement;
-  private readonly pending = new Map<string, string>();
+  /** Per channel, the text to say, or a reader of it called when the burst is over (a readout read once, not per change). */
+  private readonly pending = new Map<string, string | (() => string)>();
   private timer = 0;
   private lastCall = 0;
 
@@ -43,7 +44,7 @@ export class LiveRegion {
    * Say `text` once the burst it belongs to is over: the last text of each channel wins ('move' for handles,
    * 'step' for StepPlayers, 'status' for what a widget says itself). Empty text: nothing.
    */
-  announce(text: string, channel = 'status'): void {
+  announce(text: string | (() => string), channel = 'status'): void {
     if (!text) return;
     this.pending.set(channel, text);
     this.lastCall = performance.now();
@@ -64,9 +65,14 @@ export class LiveRegion {
     if (this.pending.size === 0) return;
     // What was done (a move, a step) before what it did (a verdict the widget reports).
     let text = '';
-    for (const first of FIRST) if (this.pending.has(first)) text += (text ? ' ' : '') + this.pending.get(first);
-    for (const [channel, said] of this.pending) if (!FIRST.includes(channel)) text += (text ? ' ' : '') + said;
+    const add = (said: string | (() => string)) => {
+      const t = typeof said === 'function' ? said() : said;
+      if (t) text += (text ? ' ' : '') + t;
+    };
+    for (const first of FIRST) if (this.pending.has(first)) add(this.pending.get(first)!);
+    for (const [channel, said] of this.pending) if (!FIRST.includes(channel)) add(said);
     this.pending.clear();
+    if (!text) return; // readouts that emptied: nothing to say
     const el = this.element;
     if (el.textContent === text) el.textContent = '';
     // A new text node (not the same node's data changed): every screen reader notices it.
@@ -114,9 +120,10 @@ export function spokenTextOf(el: Element): string {
 export function sayChanges(el: HTMLElement, channel: string): () => void {
   if (typeof MutationObserver === 'undefined') return () => {};
   let opened = false;
+  // Read once the burst of changes is over (the region's debounce), not at every change of a drag.
+  const read = () => (el.isConnected ? spokenTextOf(el) : '');
   const observer = new MutationObserver(() => {
-    if (!opened || !el.isConnected) return;
-    announceFrom(el, spokenTextOf(el), channel);
+    if (opened && el.isConnected) announceFrom(el, read, channel);
   });
   observer.observe(el, { childList: true, characterData: true, subtree: true });
   // The first text is written while the widget mounts (its first drawing); changes after that are news.
@@ -125,7 +132,7 @@ export function sayChanges(el: HTMLElement, channel: string): () => void {
 }
 
 /** Announce `text` in the live region of the widget `node` belongs to (nothing outside a widget). */
-export function announceFrom(node: Element, text: string, channel?: string): void {
+export function announceFrom(node: Element, text: string | (() => string), channel?: string): void {
   regionOf(node)?.announce(text, channel);
 }
 
