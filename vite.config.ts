@@ -2,6 +2,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
+import { typesetAtBuild } from './build/typeset.ts';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 
 /**
@@ -92,7 +93,7 @@ export default defineConfig(({ mode, command }) => {
       : {}),
     // Relative asset paths: the built app works from any folder (a slide deck's subfolder, a USB stick).
     base: './',
-    plugins: single ? [threeShaderDiet(), katexWoff2Only(), inlineFavicon(), viteSingleFile({ removeViteModuleLoader: true, outputFileName: 'inbetween.html' })] : [threeShaderDiet()],
+    plugins: single ? [typesetAtBuild(), threeShaderDiet(), katexWoff2Only(), inlineFavicon(), viteSingleFile({ removeViteModuleLoader: true, outputFileName: 'inbetween.html' })] : [typesetAtBuild(), threeShaderDiet()],
     publicDir: single ? false : 'public',
     build: {
       target: 'es2022',

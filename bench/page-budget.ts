@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 export const KB = 1024;
-/** JavaScript for one embed (the app's entry, its static imports, the widget's chunk and its imports). */
+/** JavaScript for one embed (the app's entry, its static imports, the widget's chunk and its imports, its typeset formulas). */
 export const EMBED_JS_BUDGET = 300 * KB;
 /** The lecture page before any widget loads: the HTML, the entry's JavaScript (static imports) and the CSS. */
 export const PAGE_BUDGET = 350 * KB;
@@ -71,6 +71,9 @@ export function measureSizes(dist: string, ids: readonly string[]): SizeReport {
   const embedJs: Record<string, number> = {};
   for (const id of ids) {
     const keys = closure(manifest, `src/widgets/${id}/index.ts`, new Set(entry));
+    // Its formulas as the build typeset them load with it (src/widgets/registry.ts).
+    const typeset = `virtual:typeset/${id}`;
+    if (manifest[typeset]) closure(manifest, typeset, keys);
     embedJs[id] = js(keys);
   }
   const css = [...entry].flatMap((k) => manifest[k].css ?? []).reduce((sum, f) => sum + gzipSize(dist, f), 0);

@@ -7,7 +7,10 @@ import { darkTheme } from '../render/theme-dark';
 import { appendRichText } from '../ui/controls';
 import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
+import { auditTypeset, typesetReport } from '../ui/tex';
+import { expectTypeset } from '../ui/typeset-table';
 import { titleOf, widgetById, widgets } from '../widgets/registry';
+import { loadTypeset } from '../widgets/typeset';
 import { connectDeck } from './deck-bridge';
 import { attributeInputErrors } from './error-boundary';
 import { installPrint } from './print-hooks';
@@ -197,6 +200,8 @@ function start(): void {
   // An embed's widget code is fetched and compiled while the WebGL context is created (a few hundred ms
   // under SwiftShader); the host's own load() later gets the same module from the browser's module map.
   if (embedId !== null) void widgetById(embedId, testMode)?.load().catch(() => undefined);
+  // The page's own formulas (header, chapters, intros, task sheet) as the build typeset them.
+  else void expectTypeset(loadTypeset('page'));
   const stage = sharedStage();
   const help = createHelpOverlay(document, lang);
   localizeHeader();
@@ -276,6 +281,10 @@ function start(): void {
       /** Any registered widget's state schema, its code loaded without mounting it (on any page of the app). */
       loadSchema: async (id: string) => (await widgetById(id, testMode)?.load())?.schema ?? null,
       widgetIds: () => widgets(false).map((w) => w.id),
+      /** The formula shapes typeset so far and the TeX that needed KaTeX (src/ui/tex.ts). */
+      typeset: () => typesetReport(),
+      /** The formulas copied from the build whose DOM differs from KaTeX's own typesetting (loads KaTeX). */
+      typesetAudit: () => auditTypeset(),
       /** The window sync's counts for a widget (null without `?sync=`). */
       syncStats: (id: string) => {
         const host = hostById(id);

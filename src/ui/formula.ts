@@ -1,6 +1,6 @@
 import { formatNumber } from '../core/format';
 import type { Scope } from '../render/scope';
-import { renderTex } from './tex';
+import { renderTex, whenTypeset } from './tex';
 
 /** Every live formula's placement, run together (see placeAll). */
 interface Placeable {
@@ -97,6 +97,7 @@ export class Formula<Cell extends string = string> {
   private readonly cells = new Map<string, HTMLElement>();
   private readonly last = new Map<string, string>();
   private readonly widest: string | null;
+  private readonly declared: readonly string[];
 
   constructor(
     scope: Scope,
@@ -111,9 +112,18 @@ export class Formula<Cell extends string = string> {
       this.element.setAttribute('aria-label', options.label);
     }
     renderTex(this.element, tex, options.display ?? true);
+    host.appendChild(this.element);
+    this.declared = cells;
+    this.widest = options.widest ?? null;
+    // A formula the build did not typeset is bound once KaTeX has typeset it (its numbers wait meanwhile).
+    whenTypeset(this.element, () => this.bind(scope));
+  }
+
+  /** Find the typeset cells, check them against the declared ones, and lay the numbers over them. */
+  private bind(scope: Scope): void {
     for (const el of this.element.querySelectorAll<HTMLElement>('[data-cell]')) this.slots.set(el.dataset.cell ?? '', el);
-    const declared = new Set<string>(cells);
-    const missing = cells.filter((c) => !this.slots.has(c));
+    const declared = new Set<string>(this.declared);
+    const missing = this.declared.filter((c) => !this.slots.has(c));
     const extra = [...this.slots.keys()].filter((c) => !declared.has(c));
     if (missing.length || extra.length) {
       throw new RangeError(`Formula cells do not match the TeX: ${missing.length ? `declared but not typeset: ${missing.join(', ')}` : ''}${missing.length && extra.length ? '; ' : ''}${extra.length ? `typeset but not declared: ${extra.join(', ')}` : ''}`);
@@ -121,12 +131,14 @@ export class Formula<Cell extends string = string> {
     const layer = document.createElement('div');
     layer.className = 'ib-formula-cells';
     layer.setAttribute('aria-hidden', 'true');
-    host.appendChild(this.element);
     for (const [name, slot] of this.slots) {
       slot.classList.add('ib-cell-slot');
       const cell = document.createElement('span');
       cell.className = 'ib-cell';
       cell.dataset.cell = name;
+      // A number set before the formula was typeset (only when KaTeX had to be loaded for it) shows at once.
+      const early = this.last.get(name);
+      if (early !== undefined) slot.textContent = early;
       cell.textContent = slot.textContent;
       cell.hidden = true; // until placed; the slot shows the first number meanwhile
       delete slot.dataset.cell;
@@ -134,14 +146,13 @@ export class Formula<Cell extends string = string> {
       layer.appendChild(cell);
     }
     this.element.appendChild(layer);
-    this.widest = options.widest ?? null;
     // Place the numbers once laid out, again when web fonts change the glyphs and when the formula resizes.
     scope.onDispose(track(this));
   }
 
   /** Names of the live cells found in the typeset formula. */
   get cellNames(): string[] {
-    return [...this.cells.keys()];
+    return this.cells.size ? [...this.cells.keys()] : [...this.declared];
   }
 
   /**
@@ -229,9 +240,10 @@ export class Formula<Cell extends string = string> {
   /** A cell that shows text rather than a number (e.g. "undefined"). */
   setText(name: Cell, text: string): void {
     const el = this.cells.get(name);
-    if (!el) throw new RangeError(`Formula has no cell named "${name}"`);
+    if (!el && (this.cells.size || !this.declared.includes(name))) throw new RangeError(`Formula has no cell named "${name}"`);
     if (this.last.get(name) === text) return;
     this.last.set(name, text);
+    if (!el) return; // not typeset yet: bind shows it
     el.textContent = text;
     // Before the first placement the slot itself shows the number.
     const slot = this.slots.get(name)!;
@@ -240,7 +252,7 @@ export class Formula<Cell extends string = string> {
 
   /** The text a cell shows now. */
   get(name: Cell): string {
-    return this.cells.get(name)?.textContent ?? '';
+    return this.cells.get(name)?.textContent ?? this.last.get(name) ?? '';
   }
 }
 

@@ -1,8 +1,10 @@
 import type { Lang, StringTable } from '../ui/i18n';
+import { expectTypeset } from '../ui/typeset-table';
 import type { ChapterId } from './chapters';
 import { ENTRY_STRINGS } from './entry-strings';
 import type { Schema } from './schema';
 import type { TaskModule } from './tasks';
+import { loadTypeset } from './typeset';
 import type { EntryKey, WidgetModule } from './types';
 
 export type { EntryKey } from './types';
@@ -41,9 +43,17 @@ export function lazy<S extends Schema>(load: () => Promise<{ default: WidgetModu
 /** The widget's practice tasks, from src/widgets/task-loaders.ts (a chunk of its own: the loaders are not in every embed). */
 const tasksLoader = (id: WidgetId) => (): Promise<TaskModule> => import('./task-loaders').then((m) => m.loadTasks(id));
 
+/**
+ * A widget's module with its formulas as the build typeset them (src/widgets/typeset.ts, from
+ * src/widgets/typeset-keys.json), loaded side by side: the widget then shows its first state without KaTeX.
+ */
+function withTypeset(id: WidgetId, load: () => Promise<WidgetModule>): () => Promise<WidgetModule> {
+  return () => Promise.all([load(), expectTypeset(loadTypeset(id))]).then(([m]) => m);
+}
+
 /** A registry entry: its strings are the id's (a typo in the id does not compile). */
 function entry<S extends Schema>(id: WidgetId, chapter: ChapterId, load: () => Promise<{ default: WidgetModule<S> }>, testOnly?: true): WidgetEntry {
-  const base = { id, chapter, strings: ENTRY_STRINGS[id], load: lazy(load) };
+  const base = { id, chapter, strings: ENTRY_STRINGS[id], load: withTypeset(id, lazy(load)) };
   return testOnly ? { ...base, testOnly } : { ...base, tasks: tasksLoader(id) };
 }
 

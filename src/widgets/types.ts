@@ -7,16 +7,15 @@ import type { Store } from '../ui/store';
 import type { Schema, StateOf } from './schema';
 
 /**
- * The strings every widget's table has (src/widgets/<id>/strings.ts), loaded with the registry (small) so
- * the page can name a widget before its code arrives. Every table also has an `intro` (a few sentences for
+ * The strings of every widget's table (src/widgets/<id>/strings.ts) loaded with the registry (small) so
+ * the page can name a widget before its code arrives. Every table also has a `summary`, one line for the
+ * README gallery, which no page shows (so it is not loaded with the registry). Every table also has an `intro` (a few sentences for
  * the lecture page, in the lecture's words and notation, `$…$` is TeX), which the lecture page loads on its
  * own (src/widgets/intro-strings.ts): no embed needs it.
  */
 export type EntryKey =
   /** The section heading and the widget's accessible name. */
   | 'title'
-  /** One line for the embed picker and the README gallery. */
-  | 'summary'
   /** What the picture shows, in words: the accessible description and the printed picture's alt text. */
   | 'description';
 

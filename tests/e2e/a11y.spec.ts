@@ -58,6 +58,20 @@ async function axe(page: Page, projector = false): Promise<string[]> {
   return found.map((f) => `${f.rule}: ${f.target} — ${f.summary}`);
 }
 
+/**
+ * The build typeset every formula the page shows now (src/widgets/typeset-keys.json, none typeset by KaTeX in the
+ * page), and each copy is what KaTeX itself makes of its TeX (the test hook loads KaTeX for that, so it comes last).
+ */
+async function typesetFailures(page: Page, where: string): Promise<string[]> {
+  type Hooks = { __inbetween: { typeset(): { byKatex: string[] }; typesetAudit(): Promise<string[]> } };
+  const { byKatex } = await page.evaluate(() => (window as unknown as Hooks).__inbetween.typeset());
+  const differ = await page.evaluate(() => (window as unknown as Hooks).__inbetween.typesetAudit());
+  return [
+    ...byKatex.map((k) => `${where} typeset in the page, not by the build (run npm run gen:typeset): ${k}`),
+    ...differ.map((d) => `${where} the build's copy differs from KaTeX: ${d}`),
+  ];
+}
+
 // Each theme once and each language once, in three mounts: English in light and then projector (H, in the page),
 // Polish in the dark scheme. Colours do not depend on the language, nor names and descriptions on the theme.
 for (const id of WIDGETS) {
@@ -69,9 +83,11 @@ for (const id of WIDGETS) {
     await expect(page.locator('html')).toHaveAttribute('data-theme', 'projector');
     await waitForWidget(page, id);
     failures.push(...(await axe(page, true)).map((f) => `en/projector ${f}`));
+    failures.push(...(await typesetFailures(page, 'en')));
     await openWidget(page, id, { lang: 'pl', scheme: 'dark' });
     await expect(page.locator('html')).toHaveAttribute('data-scheme', 'dark');
     failures.push(...(await axe(page)).map((f) => `pl/dark ${f}`));
+    failures.push(...(await typesetFailures(page, 'pl')));
     expect(failures, failures.join('\n')).toEqual([]);
   });
 }
@@ -89,9 +105,11 @@ test('axe: the lecture page (top and end), present mode and the print handout: n
   await page.evaluate(() => (window.location.hash = 'ribbon'));
   await waitForWidget(page, 'ribbon');
   await check('lecture/end');
+  failures.push(...(await typesetFailures(page, 'lecture')));
   await page.goto('./?test=1&present&lang=pl&scheme=dark');
   await waitForWidget(page, 'transforms');
   await check('present/pl/dark');
+  failures.push(...(await typesetFailures(page, 'present/pl')));
   await page.goto('./?test=1&print&lang=en');
   await waitForWidget(page, 'transforms');
   await settle(page);

@@ -4,8 +4,10 @@ import { describe, expect, it } from 'vitest';
 
 // Text from a URL, a deck's message or a text field must never become HTML or code. This test reads every
 // source file (comments stripped) and refuses the APIs that turn a string into markup or script; the
-// only HTML the app makes from strings is KaTeX's, and KaTeX builds DOM nodes itself (src/ui/tex.ts
-// trusts only \htmlData, for the live number cells).
+// only HTML the app makes from strings is KaTeX's: built by KaTeX in the page (src/ui/tex.ts trusts only
+// \htmlData, for the live number cells), or at build time (build/typeset.ts) from the recorded formulas of
+// src/widgets/typeset-keys.json, a constant of the bundle that src/ui/tex.ts parses: the one line allowed below.
+const ALLOWED: ReadonlyArray<[file: string, line: string]> = [['ui/tex.ts', "holder.innerHTML = typeof entry === 'string' ? entry : entry[0];"]];
 const src = resolve(__dirname, '../../src');
 
 function sources(dir: string): string[] {
@@ -34,7 +36,12 @@ describe('no string becomes HTML or script', () => {
     expect(files.length).toBeGreaterThan(50);
   });
   it.each(files.map((f) => [relative(src, f), f]))('%s uses no HTML-from-string or eval API', (_, file) => {
-    const code = readFileSync(file, 'utf8').replace(/\/\*[\s\S]*?\*\//g, '').replace(/(^|[^:'"`])\/\/.*$/gm, '$1');
+    let code = readFileSync(file, 'utf8').replace(/\/\*[\s\S]*?\*\//g, '').replace(/(^|[^:'"`])\/\/.*$/gm, '$1');
+    for (const [where, line] of ALLOWED) {
+      if (relative(src, file).replace(/\\/g, '/') !== where) continue;
+      expect(code, `${where} no longer has its allowed line: update ALLOWED`).toContain(line);
+      code = code.replace(line, '');
+    }
     const hits = FORBIDDEN.filter(([, re]) => re.test(code)).map(([name]) => name);
     expect(hits).toEqual([]);
   });
