@@ -67,6 +67,71 @@ function threeShaderDiet(): Plugin {
   };
 }
 
+/**
+ * Parts of three's renderer the app never uses, which the renderer builds or reaches whatever the page does,
+ * about 6 KB of every embed's gzip: the WebXRManager (VR and AR sessions, controllers, depth sensing), the
+ * shadow map renderer (no light of the app casts shadows) and the PMREM generator (environment maps; no
+ * material has one). The build replaces each with a stand-in that does what the renderer asks of it when the
+ * feature is off (never enabled, never presenting, nothing to render) and throws, naming this plugin, when
+ * it is asked for the feature itself. Each is found by its declaration's first line and its braces; a
+ * three.js without one fails the build (tests/unit/three-stand-ins.test.ts checks them against three).
+ */
+export const THREE_STAND_INS: ReadonlyArray<readonly [declaration: string, standIn: string]> = [
+  [
+    'class WebXRManager extends EventDispatcher {',
+    `class WebXRManager extends EventDispatcher {
+\tconstructor() { super(); this.enabled = false; this.isPresenting = false; this.cameraAutoUpdate = true; }
+\tsetAnimationLoop() {}
+\tupdateCamera() {}
+\tgetCamera() { throw new Error('WebXR was left out of the build (vite.config.ts, threeStandIns)'); }
+\tgetEnvironmentBlendMode() { return undefined; }
+\thasDepthSensing() { return false; }
+\tgetDepthSensingMesh() { return null; }
+\tdispose() {}
+}`,
+  ],
+  [
+    'function WebGLShadowMap( renderer, objects, capabilities ) {',
+    `function WebGLShadowMap() {
+\tthis.enabled = false; this.autoUpdate = true; this.needsUpdate = false; this.type = PCFShadowMap;
+\tthis.render = function () { if ( this.enabled ) throw new Error('shadow maps were left out of the build (vite.config.ts, threeStandIns)'); };
+}`,
+  ],
+  [
+    'class PMREMGenerator {',
+    `class PMREMGenerator {
+\tconstructor() { throw new Error('environment maps (PMREMGenerator) were left out of the build (vite.config.ts, threeStandIns)'); }
+}`,
+  ],
+];
+
+/** `code` with each declaration of THREE_STAND_INS replaced by its stand-in. */
+export function withThreeStandIns(code: string): string {
+  let out = code;
+  for (const [declaration, standIn] of THREE_STAND_INS) {
+    const at = out.indexOf(declaration);
+    if (at < 0) throw new Error(`threeStandIns: no "${declaration}" in three.module.js (three changed: update vite.config.ts)`);
+    let depth = 0;
+    let end = -1;
+    for (let i = at + declaration.length - 1; i < out.length && end < 0; i++) {
+      if (out[i] === '{') depth++;
+      else if (out[i] === '}' && --depth === 0) end = i + 1;
+    }
+    if (end < 0) throw new Error(`threeStandIns: unbalanced braces after "${declaration}"`);
+    out = out.slice(0, at) + standIn + out.slice(end);
+  }
+  return out;
+}
+function threeStandIns(): Plugin {
+  return {
+    name: 'inbetween:three-stand-ins',
+    apply: 'build',
+    transform(code, id) {
+      return /three\/build\/three\.module\.js$/.test(id) ? { code: withThreeStandIns(code), map: null } : null;
+    },
+  };
+}
+
 /** The favicon as a data URL: a file opened from file:// has no public/ folder beside it. */
 function inlineFavicon(): Plugin {
   return {
@@ -93,7 +158,7 @@ export default defineConfig(({ mode, command }) => {
       : {}),
     // Relative asset paths: the built app works from any folder (a slide deck's subfolder, a USB stick).
     base: './',
-    plugins: single ? [typesetAtBuild(), threeShaderDiet(), katexWoff2Only(), inlineFavicon(), viteSingleFile({ removeViteModuleLoader: true, outputFileName: 'inbetween.html' })] : [typesetAtBuild(), threeShaderDiet()],
+    plugins: single ? [typesetAtBuild(), threeShaderDiet(), threeStandIns(), katexWoff2Only(), inlineFavicon(), viteSingleFile({ removeViteModuleLoader: true, outputFileName: 'inbetween.html' })] : [typesetAtBuild(), threeShaderDiet(), threeStandIns()],
     publicDir: single ? false : 'public',
     build: {
       target: 'es2022',
