@@ -9,12 +9,15 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 export const KB = 1024;
-/** JavaScript for one embed (the app's entry, its static imports, the widget's chunk and its imports, its typeset formulas). */
-export const EMBED_JS_BUDGET = 300 * KB;
+/**
+ * JavaScript for one embed (the app's entry, its static imports, the widget's chunk and its imports, its
+ * typeset formulas; issue 32: 300 → 220 KB once formulas were typeset at build time and KaTeX left the embed).
+ */
+export const EMBED_JS_BUDGET = 220 * KB;
 /** The lecture page before any widget loads: the HTML, the entry's JavaScript (static imports) and the CSS. */
-export const PAGE_BUDGET = 350 * KB;
-/** First drawn frame of an embed, ms after navigation start. */
-export const EMBED_FRAME_BUDGET_MS = 1500;
+export const PAGE_BUDGET = 200 * KB;
+/** First drawn frame of an embed, ms after navigation start (issue 32: 1.5 → 1.0 s). */
+export const EMBED_FRAME_BUDGET_MS = 1000;
 /** First drawn frame of the lecture page's first widget, ms after navigation start. */
 export const PAGE_FRAME_BUDGET_MS = 2000;
 /** The longest main-thread task while the lecture page is scrolled through (RAIL's response budget). */
@@ -25,6 +28,7 @@ interface ManifestChunk {
   readonly src?: string;
   readonly isEntry?: boolean;
   readonly imports?: readonly string[];
+  readonly dynamicImports?: readonly string[];
   readonly css?: readonly string[];
 }
 type Manifest = Record<string, ManifestChunk>;

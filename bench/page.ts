@@ -1,9 +1,9 @@
 /**
  * `npm run bench:page`: the page budgets of issue 13 from headless Chromium on localhost (the e2e tests'
  * browser and flags, playwright.config.ts), against the production build (rebuilt when stale):
- *   - JavaScript for one embed ≤ 300 KB gzip (every registered widget; sizes from bench/page-budget.ts)
- *   - the lecture page before any widget loads ≤ 350 KB gzip
- *   - first drawn frame of an embed ≤ 1.5 s (every widget, median of ROUNDS fresh loads)
+ *   - JavaScript for one embed ≤ 220 KB gzip (every registered widget; sizes from bench/page-budget.ts)
+ *   - the lecture page before any widget loads ≤ 200 KB gzip
+ *   - first drawn frame of an embed ≤ 1.0 s (every widget, median of ROUNDS fresh loads)
  *   - the lecture page's first widget drawn ≤ 2 s (median of ROUNDS fresh loads)
  *   - scrolling the whole lecture page (1280 × 800, the wheel 200 px every 50 ms, from the first widget drawn
  *     to the bottom) blocks the main thread ≤ 100 ms at once: the longest of the long tasks a
