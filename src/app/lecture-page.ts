@@ -2,6 +2,7 @@ import type { Stage } from '../render/stage';
 import { appendRichText } from '../ui/controls';
 import { pick, type Lang } from '../ui/i18n';
 import { CHAPTERS, chapterText } from '../widgets/chapters';
+import type { INTRO_STRINGS } from '../widgets/intro-strings';
 import { titleOf, widgets, type WidgetEntry } from '../widgets/registry';
 import { practiseBlock } from './practise';
 import { saidOnce } from './said-once';
@@ -24,6 +25,12 @@ export function startLecturePage(
   lang: Lang,
   /** Test mode only: fixtures placed first in their chapters (`?inject=<id>,…`), e.g. a widget that fails. */
   extra: readonly WidgetEntry[] = [],
+  /**
+   * Every widget's intro (src/widgets/intro-strings.ts), when the caller has loaded it beside this chunk:
+   * the intros are then in the page's first layout. Filled in later, they were one layout of all their text
+   * and formulas (135 ms of one task under SwiftShader) just as the page began to be scrolled.
+   */
+  introTable?: typeof INTRO_STRINGS,
 ): WidgetHost[] {
   const s = pick(lang, APP_STRINGS);
   const hosts: WidgetHost[] = [];
@@ -42,7 +49,7 @@ export function startLecturePage(
   );
   const tocLinks = new Map<Element, HTMLAnchorElement>();
   const all = [...extra, ...widgets(false)];
-  const intros = import('../widgets/intro-strings').then((m) => m.INTRO_STRINGS);
+  const intros = introTable ? Promise.resolve(introTable) : import('../widgets/intro-strings').then((m) => m.INTRO_STRINGS);
   for (const chapter of CHAPTERS) {
     const inChapter = all.filter((w) => w.chapter === chapter.id);
     if (inChapter.length === 0 && chapter.id !== 'summary') continue;

@@ -122,11 +122,11 @@ function startEmbed(stage: Stage, id: string): void {
 
 // The lecture page and present mode are loaded only where they are shown: an embed (a slide) never runs them.
 async function startLecture(stage: Stage): Promise<void> {
-  const { startLecturePage } = await import('./lecture-page');
+  const [{ startLecturePage }, { INTRO_STRINGS }] = await Promise.all([import('./lecture-page'), import('../widgets/intro-strings')]);
   const root = document.getElementById('app')!;
   const injected = testMode ? (readParam('inject') ?? '').split(',').flatMap((id) => widgetById(id, true) ?? []) : [];
   installPrint({ stage, hosts: () => hosts, lang, theme: () => theme, lightTheme: () => themeByName(theme.name) }, handout);
-  hosts.push(...startLecturePage(root, document.getElementById('toc'), stage, (st) => hostOptions(st, false), lang, injected));
+  hosts.push(...startLecturePage(root, document.getElementById('toc'), stage, (st) => hostOptions(st, false), lang, injected, INTRO_STRINGS));
   // Each widget of the page syncs once it has loaded (its first mount says hello to the peers).
   for (const host of hosts) syncHost(host);
   activeHost = hosts[0] ?? null;
