@@ -2,12 +2,13 @@
  * Writes src/widgets/typeset-keys.json: every formula each widget typesets in its first state, by shape
  * (src/ui/tex-cells.ts), so that the build typesets them (build/typeset.ts) and an embed draws without loading
  * KaTeX; and, as `page`, the formulas of the page's own text (header, chapters, intros, the task sheet). It opens
- * each widget's embed in English and Polish, on a desktop and a phone, and its screen in present mode; then the
- * lecture page (scrolled through) and the task sheet in both languages; in headless Chromium against the dev
- * server, and reads the shapes each page typeset (the test hook `typeset()`). Run `npm run gen:typeset` after
- * changing a formula's TeX: tests/e2e/a11y.spec.ts fails while a widget's first state needs KaTeX.
+ * each widget's embed in English and Polish, on a desktop in each theme and scheme and on a phone, and its screen
+ * in present mode; then the lecture page (scrolled through) and the task sheet in both languages; in headless
+ * Chromium against the dev server, and reads the shapes each page typeset (the test hook `typeset()`) once it
+ * has typeset nothing new for a second. Run `npm run gen:typeset` after changing a formula's TeX:
+ * tests/e2e/a11y.spec.ts fails while a widget's first state needs KaTeX.
  */
-import { chromium } from '@playwright/test';
+import { chromium, type Page } from '@playwright/test';
 import { writeFileSync } from 'node:fs';
 import type { AddressInfo } from 'node:net';
 import { createServer } from 'vite';
@@ -15,6 +16,20 @@ import e2e from '../playwright.config';
 import { WIDGETS } from '../src/widgets/registry';
 
 const OUT = 'src/widgets/typeset-keys.json';
+type Hooks = { __inbetween?: { frames(): number; state(id: string): unknown; typeset(): { shapes: string[]; pageShapes: string[] } } };
+
+/** The page's typesetting once its fonts are in and it has typeset nothing new for a second (parts load late). */
+async function settled(page: Page): Promise<{ shapes: string[]; pageShapes: string[] }> {
+  await page.evaluate(() => document.fonts.ready.then(() => undefined));
+  let last = -1;
+  for (let still = 0; still < 4; ) {
+    await page.waitForTimeout(250);
+    const n = await page.evaluate(() => (window as unknown as Hooks).__inbetween!.typeset().shapes.length);
+    still = n === last ? still + 1 : 0;
+    last = n;
+  }
+  return page.evaluate(() => (window as unknown as Hooks).__inbetween!.typeset());
+}
 const SIZES = [
   { width: 1280, height: 720 },
   { width: 390, height: 844 },
@@ -30,13 +45,18 @@ try {
   for (const w of WIDGETS) {
     const shapes = new Set<string>();
     for (const lang of ['en', 'pl']) {
-      // The embed on a desktop and a phone, and the widget's screen in present mode (its caption there differs).
-      for (const [viewport, mode] of [...SIZES.map((s) => [s, 'embed'] as const), [SIZES[0], 'present'] as const]) {
+      // The embed on a desktop in each theme and scheme (a formula may name a theme colour), on a phone, and
+      // the widget's screen in present mode (its caption there differs).
+      const visits: Array<[{ width: number; height: number }, string]> = [
+        ...['', '&theme=projector'].flatMap((theme) => ['light', 'dark'].map((scheme) => [SIZES[0], `embed=${w.id}${theme}&scheme=${scheme}`] as [typeof SIZES[0], string])),
+        [SIZES[1], `embed=${w.id}&scheme=light`],
+        [SIZES[0], `present=${w.id}&scheme=light`],
+      ];
+      for (const [viewport, query] of visits) {
         const page = await browser.newPage({ viewport });
-        await page.goto(`http://127.0.0.1:${port}/?${mode}=${w.id}&lang=${lang}&test=1`);
-        await page.waitForFunction(() => (window as unknown as { __inbetween?: { frames(): number } }).__inbetween?.frames() ?? 0 > 0, null, { timeout: 60_000 });
-        await page.waitForTimeout(300);
-        const report = await page.evaluate(() => (window as unknown as { __inbetween: { typeset(): { shapes: string[] } } }).__inbetween.typeset());
+        await page.goto(`http://127.0.0.1:${port}/?${query}&lang=${lang}&test=1`);
+        await page.waitForFunction((id) => { const h = (window as unknown as Hooks).__inbetween; return !!h && h.frames() > 0 && h.state(id) !== null; }, w.id, { timeout: 60_000 });
+        const report = await settled(page);
         for (const s of report.shapes) shapes.add(s);
         await page.close();
       }
@@ -57,7 +77,7 @@ try {
         await p.waitForTimeout(150);
         y = await p.evaluate(() => window.scrollY);
       }
-      const report = await p.evaluate(() => (window as unknown as { __inbetween: { typeset(): { pageShapes: string[] } } }).__inbetween.typeset());
+      const report = await settled(p);
       for (const s of report.pageShapes) page.add(s);
       await p.close();
     }

@@ -11,7 +11,9 @@ test.describe('lecture page', () => {
     test.setTimeout(240_000);
     const problems = watchConsole(page);
     await page.goto('./?test=1');
-    // Every registered widget, in its chapter under the entry's title, the chapters in the lecture's order.
+    // Every registered widget, in its chapter under the entry's title, the chapters in the lecture's order
+    // (the page is built once its chunk and the intros' have loaded).
+    await expect(page.locator('section.ib-widget-section')).toHaveCount(WIDGETS.length);
     const placed = await page.locator('section.ib-widget-section').evaluateAll((els) =>
       els.map((e) => {
         const chapter = e.closest('section.ib-chapter');
