@@ -217,6 +217,8 @@ export class Stage {
     this.frameRequested = true;
     requestAnimationFrame(() => {
       this.frameRequested = false;
+      // Paused since it was asked for (a slide hidden meanwhile): drawn on resume, which asks for a frame.
+      if (this.paused) return;
       this.draw();
     });
   }
