@@ -157,8 +157,10 @@ test(`soak: ${SOAK} seeded random interactions across the lecture page (seed ${S
       },
       { wid: id, sel: selector, anywhere },
     );
-  // Picks that find nothing to do (no handle on screen, a hidden control) do not count.
-  for (let i = 0; done < SOAK && i < SOAK * 4; i++) {
+  // Picks that find nothing to do (no handle on screen, a hidden control) do not count. About three in four
+  // find nothing (a random widget of twenty is mostly off screen), so the cap on picks is far above SOAK:
+  // with 4 × SOAK, a run once ended at 98 of 100.
+  for (let i = 0; done < SOAK && i < SOAK * 10; i++) {
     const id = pick(ids);
     const kind = random();
     if (i % 25 === 0) {
