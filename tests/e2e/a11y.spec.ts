@@ -100,6 +100,9 @@ test('axe: the lecture page (top and end), present mode and the print handout: n
   };
   await page.goto('./?test=1&lang=en&scheme=light');
   await waitForWidget(page, 'transforms');
+  // The widget below it is mounted ahead in paced pieces; read the page once that is done too (between two
+  // pieces robot-hammer's matrix boxes exist before their scrolling is made keyboard-reachable).
+  await waitForWidget(page, 'robot-hammer');
   await check('lecture/top');
   // The end of the page: a deep link mounts that widget and scrolls there (the ones near it mount as well).
   await page.evaluate(() => (window.location.hash = 'ribbon'));
