@@ -81,7 +81,7 @@ async function firstFrame(browser: Browser, url: string): Promise<number> {
   }
 }
 
-type ScrollWindow = { __scroll?: { tasks: Array<{ start: number; duration: number }>; late: Set<string> } };
+type ScrollWindow = { __scroll?: { tasks: Array<{ start: number; duration: number }>; late: Set<string>; watch?: () => void } };
 
 export interface ScrollRun {
   /** Long tasks during the scroll: count, the longest, total blocked time (ms over 50 per task). */
@@ -104,17 +104,26 @@ async function scrollPage(browser: Browser, url: string): Promise<ScrollRun> {
     const page = await context.newPage();
     await page.addInitScript(() => {
       const w = window as unknown as ScrollWindow;
-      const record = { tasks: [] as Array<{ start: number; duration: number }>, late: new Set<string>() };
+      const record: NonNullable<ScrollWindow['__scroll']> = { tasks: [], late: new Set<string>() };
       w.__scroll = record;
       new PerformanceObserver((list) => {
         for (const e of list.getEntries()) record.tasks.push({ start: e.startTime, duration: e.duration });
       }).observe({ type: 'longtask', buffered: true });
-      // Every frame: a widget frame on screen that has not mounted yet is late.
-      const check = () => {
-        for (const el of document.querySelectorAll<HTMLElement>('.ib-widget.ib-widget-pending')) {
-          const r = el.getBoundingClientRect();
-          if (r.bottom > 0 && r.top < window.innerHeight && r.height > 0) record.late.add(el.dataset.widget ?? '?');
+      // A widget frame on screen (intersecting the window) that has not mounted yet is late. Which frames are
+      // on screen comes from an IntersectionObserver, computed in the frame's own layout: a box read every
+      // frame here would force a layout of its own into each frame of the page measured.
+      const onScreen = new Set<HTMLElement>();
+      const seen = new IntersectionObserver((entries) => {
+        for (const e of entries) {
+          const el = e.target as HTMLElement;
+          if (e.isIntersecting) onScreen.add(el);
+          else onScreen.delete(el);
         }
+      });
+      // Every widget frame is on the page from its start (src/app/lecture-page.ts); watched from the first frame.
+      record.watch = () => document.querySelectorAll('.ib-widget').forEach((el) => seen.observe(el));
+      const check = () => {
+        for (const el of onScreen) if (el.classList.contains('ib-widget-pending')) record.late.add(el.dataset.widget ?? '?');
         requestAnimationFrame(check);
       };
       requestAnimationFrame(check);
@@ -125,7 +134,9 @@ async function scrollPage(browser: Browser, url: string): Promise<ScrollRun> {
       return !!hook && hook.frames() > 0;
     }, undefined, { polling: 'raf', timeout: 60_000 });
     const t0 = await page.evaluate(() => {
-      (window as unknown as ScrollWindow).__scroll!.late.clear();
+      const rec = (window as unknown as ScrollWindow).__scroll!;
+      rec.late.clear();
+      rec.watch?.();
       return performance.now();
     });
     await page.mouse.move(640, 400);

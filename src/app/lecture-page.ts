@@ -124,6 +124,10 @@ export function startLecturePage(
 
 /** The next turn of the event loop (a task of its own; frames and input may run before it). */
 const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
+/** A task `ms` from now. */
+const delay = (ms: number): Promise<void> => new Promise((resolve) => setTimeout(resolve, ms));
+/** How long the GPU process is given to link a widget's programs before they are first asked about. */
+const LINK_WAIT_MS = 250;
 /** The browser's next idle period (at the latest after `timeout` ms), or the next task where there are none. */
 const idle = (timeout = 300): Promise<void> =>
   'requestIdleCallback' in window ? new Promise((resolve) => window.requestIdleCallback(() => resolve(), { timeout })) : nextTask();
@@ -165,8 +169,17 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
     const wait = pace(host);
     await host.load(wait);
     const views = stage.viewsWithin(host.body);
-    for (const v of views) {
-      for (const step of stage.warmSteps(v)) {
+    const warm = views.map((v) => stage.warmSteps(v));
+    for (const { compile } of warm) {
+      for (const step of compile) {
+        await wait();
+        step();
+      }
+    }
+    // The links run in the GPU process meanwhile; read before they are done, each would wait for its own.
+    if (warm.some((w) => w.link.length > 0)) await delay(LINK_WAIT_MS);
+    for (const { link } of warm) {
+      for (const step of link) {
         await wait();
         step();
       }
@@ -194,7 +207,8 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
     soon(host) {
       if (done.has(host)) return;
       urgent.add(host);
-      void run();
+      // In a task of its own: called from an observer's callback, the first piece would lengthen that task.
+      if (!running) void nextTask().then(run);
     },
   };
 }
@@ -231,31 +245,30 @@ function chapterMenu(list: HTMLElement, label: string): void {
   nav.prepend(button);
 }
 
-/** The chapter nearest the top of the window is marked current in the table of contents. */
+/**
+ * The chapter at the top of the window is marked current in the table of contents: the first, in page order,
+ * of those in the window's upper part. Nothing is read from the page here: reading the chapters' boxes
+ * forced a layout of the whole page into the callback, up to a hundred milliseconds while widgets mount.
+ */
 function followScroll(links: Map<Element, HTMLAnchorElement>): void {
   const visible = new Set<Element>();
-  const mark = () => {
-    let best: Element | null = null;
-    let bestTop = Infinity;
-    for (const el of visible) {
-      const top = Math.abs(el.getBoundingClientRect().top);
-      if (top < bestTop) {
-        bestTop = top;
-        best = el;
-      }
-    }
-    for (const [el, a] of links) {
-      if (el === best) a.setAttribute('aria-current', 'true');
-      else a.removeAttribute('aria-current');
-    }
-  };
   const spy = new IntersectionObserver(
     (entries) => {
       for (const e of entries) {
         if (e.isIntersecting) visible.add(e.target);
         else visible.delete(e.target);
       }
-      mark();
+      let current: Element | null = null;
+      for (const el of links.keys()) {
+        if (visible.has(el)) {
+          current = el;
+          break;
+        }
+      }
+      for (const [el, a] of links) {
+        if (el === current) a.setAttribute('aria-current', 'true');
+        else a.removeAttribute('aria-current');
+      }
     },
     { rootMargin: '0px 0px -55% 0px' },
   );

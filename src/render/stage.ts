@@ -292,36 +292,47 @@ export class Stage {
   }
 
   /**
-   * The shader programs `view` needs, as one step per material not compiled yet, to be run in tasks of
-   * their own before the view is first on screen: each compiles one material's program (with the view's
-   * lights) and waits for its link. Under SwiftShader a program takes tens of milliseconds to link and
-   * a query about it waits for that (there is no KHR_parallel_shader_compile to ask without waiting), so a
-   * widget's first draw with all its programs at once was a task of several hundred.
+   * The shader programs `view` needs, as steps to be run in tasks of their own before the view is first on
+   * screen: per material not compiled yet, one step that compiles its program (with the view's lights) and,
+   * to be run a while later, one that reads its link. Under SwiftShader a program takes up to a hundred
+   * milliseconds or more to link, in the GPU process; a query about it waits for that (there is no
+   * KHR_parallel_shader_compile to ask without waiting), so a query made at once held the main thread
+   * for the whole link, and a widget's first draw with all its programs at once was a task of several
+   * hundred. Asked once the link is done, the query is immediate.
    */
-  warmSteps(view: View): Array<() => void> {
+  warmSteps(view: View): { compile: Array<() => void>; link: Array<() => void> } {
     const renderer = this.renderer;
-    if (!renderer) return [];
-    const steps: Array<() => void> = [];
+    const compile: Array<() => void> = [];
+    const link: Array<() => void> = [];
+    if (!renderer) return { compile, link };
     const seen = new Set<Material>();
     const program = (m: Material) => (renderer.properties.get(m) as { currentProgram?: { getUniforms(): unknown } }).currentProgram;
+    const usable = () => !this.contextLost && this.views.has(view);
     view.scene.traverse((object) => {
       const o = object as Object3D & { isMesh?: boolean; isLine?: boolean; isPoints?: boolean; isSprite?: boolean; material?: Material | Material[] };
       if (!o.material || !(o.isMesh || o.isLine || o.isPoints || o.isSprite)) return;
       for (const m of Array.isArray(o.material) ? o.material : [o.material]) {
         if (seen.has(m) || program(m)) continue;
         seen.add(m);
-        steps.push(() => {
-          if (this.contextLost || !this.views.has(view) || program(m)) return;
+        compile.push(() => {
+          if (!usable() || program(m)) return;
           try {
             renderer.compile(o, view.camera, view.scene);
-            program(m)?.getUniforms();
           } catch {
             // The view's first draw meets the same problem and reports it to its widget.
           }
         });
+        link.push(() => {
+          if (!usable()) return;
+          try {
+            program(m)?.getUniforms();
+          } catch {
+            // As above: the first draw reports it.
+          }
+        });
       }
     });
-    return steps;
+    return { compile, link };
   }
 
   /**
