@@ -45,7 +45,7 @@ export function startLecturePage(
         if (host) ahead.soon(host);
       }
     },
-    { rootMargin: '600px 0px' },
+    { rootMargin: '1600px 0px' },
   );
   const tocLinks = new Map<Element, HTMLAnchorElement>();
   const all = [...extra, ...widgets(false)];
@@ -124,10 +124,6 @@ export function startLecturePage(
 
 /** The next turn of the event loop (a task of its own; frames and input may run before it). */
 const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
-/** A task `ms` from now. */
-const delay = (ms: number): Promise<void> => new Promise((resolve) => setTimeout(resolve, ms));
-/** How long the GPU process is given to link a widget's programs before they are first asked about. */
-const LINK_WAIT_MS = 250;
 /** The browser's next idle period (at the latest after `timeout` ms), or the next task where there are none. */
 const idle = (timeout = 300): Promise<void> =>
   'requestIdleCallback' in window ? new Promise((resolve) => window.requestIdleCallback(() => resolve(), { timeout })) : nextTask();
@@ -137,8 +133,9 @@ const idle = (timeout = 300): Promise<void> =>
  * task over 100 ms while the page is scrolled): one at a time, the nearest to the window first, in idle time
  * from the moment the first widget near the window has drawn; each mount is split into the widget's mount,
  * its parts' first drawing, each shader program it needs and one hidden draw per view (buffers uploaded),
- * each a task of its own. A widget coming near the window (`soon`) is taken next and
- * paced by tasks rather than idle periods. Off-screen views are not drawn (the stage draws what is on screen).
+ * each a task of its own; a widget's links are read a while after its programs were compiled, while the
+ * next widget mounts. A widget coming near the window (`soon`, two screens ahead) is taken next, and while
+ * one is, pieces are paced by tasks rather than idle periods. Off-screen views are not drawn (the stage draws what is on screen).
  */
 function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: WidgetHost): void } {
   const urgent = new Set<WidgetHost>();
@@ -146,9 +143,10 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
   let running = false;
   // Each piece ends with the page laid out (a box read), so that its style and layout are its own task's
   // work, not that of the next frame the scroll draws.
+  // While any widget is near the window, every piece is paced by tasks (the one under way is finished first).
   const pace = (host: WidgetHost) => () => {
     host.frame.getBoundingClientRect();
-    return urgent.has(host) ? nextTask() : idle();
+    return urgent.size > 0 ? nextTask() : idle();
   };
   /** The first widget not yet mounted below the window's top, else the nearest above it. */
   const next = (): WidgetHost | null => {
@@ -177,17 +175,20 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
       }
     }
     // The links run in the GPU process meanwhile; read before they are done, each would wait for its own.
-    if (warm.some((w) => w.link.length > 0)) await delay(LINK_WAIT_MS);
-    for (const { link } of warm) {
-      for (const step of link) {
-        await wait();
-        step();
+    // The next widget's mount goes on in the meantime.
+    void (async () => {
+      if (warm.some((w) => w.link.length > 0)) await stage.gpuCaughtUp();
+      for (const { link } of warm) {
+        for (const step of link) {
+          await wait();
+          step();
+        }
       }
-    }
-    for (const v of views) {
-      await wait();
-      stage.prerender(v);
-    }
+      for (const v of views) {
+        await wait();
+        stage.prerender(v);
+      }
+    })();
   };
   const run = async () => {
     if (running) return;

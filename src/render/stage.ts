@@ -30,6 +30,9 @@ export const NO_WEBGL2 = {
     'Przyciski i wzory nadal działają; spróbuj aktualnej wersji Chrome, Firefoksa, Edge lub Safari z włączonym przyspieszaniem sprzętowym.',
 } as const;
 
+/** How often `gpuCaughtUp` looks at its fence. */
+const GPU_POLL_MS = 30;
+
 export class Stage {
   readonly canvas: HTMLCanvasElement | null;
   readonly renderer: WebGLRenderer | null;
@@ -333,6 +336,31 @@ export class Stage {
       }
     });
     return { compile, link };
+  }
+
+  /**
+   * Resolves once the GPU process has carried out every command sent so far (compiles and links included),
+   * found without waiting: a fence is polled between tasks (WebGL updates a fence's status only between
+   * tasks, and asking does not block), at most `limitMs` long. A query about a program linked before then
+   * is answered at once; asked while its link runs, it waits for the link (under SwiftShader, at a loaded
+   * GPU process, up to a hundred milliseconds and more).
+   */
+  gpuCaughtUp(limitMs = 2000): Promise<void> {
+    const gl = this.renderer?.getContext() as WebGL2RenderingContext | undefined;
+    if (!gl || this.contextLost) return Promise.resolve();
+    const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    if (!sync) return Promise.resolve();
+    gl.flush();
+    const start = performance.now();
+    return new Promise((resolve) => {
+      const poll = () => {
+        if (this.contextLost || gl.getSyncParameter(sync, gl.SYNC_STATUS) === gl.SIGNALED || performance.now() - start > limitMs) {
+          gl.deleteSync(sync);
+          resolve();
+        } else setTimeout(poll, GPU_POLL_MS);
+      };
+      setTimeout(poll, GPU_POLL_MS);
+    });
   }
 
   /**

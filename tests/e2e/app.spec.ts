@@ -44,6 +44,9 @@ test.describe('lecture page', () => {
     // The table of contents marks the chapter at the top of the window.
     await page.locator('#ch-hermite').evaluate((el) => el.scrollIntoView({ block: 'start' }));
     await expect(page.locator('#toc a[href="#ch-hermite"]')).toHaveAttribute('aria-current', 'true');
+    await expect(page.locator('#toc a[aria-current]')).toHaveCount(1);
+    // The stage's fence (the lecture page reads a widget's links once the GPU process has caught up) resolves.
+    expect(await page.evaluate(() => (window as unknown as { __inbetween: { stage: { gpuCaughtUp(): Promise<void> } } }).__inbetween.stage.gpuCaughtUp().then(() => 'caught up'))).toBe('caught up');
     expect(problems).toEqual([]);
 
     // A deep link opens at its widget, mounted.
