@@ -7,7 +7,7 @@ import { darkTheme } from '../render/theme-dark';
 import { appendRichText } from '../ui/controls';
 import { fill, isLang, pick, type Lang } from '../ui/i18n';
 import { actionForKey, createHelpOverlay, type ActionName } from '../ui/shortcuts';
-import { auditTypeset, typesetReport } from '../ui/tex';
+import { auditTypeset, loadFormulaFaces, typesetReport } from '../ui/tex';
 import { expectTypeset } from '../ui/typeset-table';
 import { titleOf, widgetById, widgets } from '../widgets/registry';
 import { loadTypeset } from '../widgets/typeset';
@@ -121,8 +121,17 @@ function startEmbed(stage: Stage, id: string): void {
 }
 
 // The lecture page and present mode are loaded only where they are shown: an embed (a slide) never runs them.
+/** The page's typeset formulas and their faces on their way (off an embed). */
+let pageTypeset: Promise<void> | null = null;
+let pageFaces: Promise<void> | null = null;
+/** How long the lecture page waits for its faces before it is built without them (a slow network). */
+const FACES_WAIT_MS = 1500;
+
 async function startLecture(stage: Stage): Promise<void> {
-  const [{ startLecturePage }, { INTRO_STRINGS }] = await Promise.all([import('./lecture-page'), import('../widgets/intro-strings')]);
+  // The page is built once its formulas and their faces are here too: arriving later, each was one layout
+  // of the whole page (5,000 boxes, 100-200 ms under SwiftShader) just after its first widget drew.
+  const faces = pageFaces && Promise.race([pageFaces, new Promise<void>((resolve) => setTimeout(resolve, FACES_WAIT_MS))]);
+  const [{ startLecturePage }, { INTRO_STRINGS }] = await Promise.all([import('./lecture-page'), import('../widgets/intro-strings'), pageTypeset, faces]);
   const root = document.getElementById('app')!;
   const injected = testMode ? (readParam('inject') ?? '').split(',').flatMap((id) => widgetById(id, true) ?? []) : [];
   installPrint({ stage, hosts: () => hosts, lang, theme: () => theme, lightTheme: () => themeByName(theme.name) }, handout);
@@ -201,7 +210,10 @@ function start(): void {
   // under SwiftShader); the host's own load() later gets the same module from the browser's module map.
   if (embedId !== null) void widgetById(embedId, testMode)?.load().catch(() => undefined);
   // The page's own formulas (header, chapters, intros, task sheet) as the build typeset them.
-  else void expectTypeset(loadTypeset('page'));
+  else {
+    pageTypeset = expectTypeset(loadTypeset('page'));
+    pageFaces = loadFormulaFaces();
+  }
   const stage = sharedStage();
   const help = createHelpOverlay(document, lang);
   localizeHeader();

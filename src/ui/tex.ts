@@ -32,6 +32,20 @@ const shapesSeen = new Map<string, WeakRef<HTMLElement>[]>();
 const typesetByKatex: string[] = [];
 
 /**
+ * The KaTeX faces the lecture page's text sets (its intros, chapters and widget captions), as CSS font
+ * shorthands. A face is otherwise fetched only once a layout has met text in it, and its arrival lays out
+ * again all the text set in its family: on the lecture page, one layout of the whole page (~100-200 ms
+ * under SwiftShader) just as it began to be scrolled.
+ */
+const PAGE_FACES = ['1em KaTeX_Main', 'bold 1em KaTeX_Main', 'italic 1em KaTeX_Math', '1em KaTeX_Size1', '1em KaTeX_Typewriter'];
+
+/** Fetch the faces the page's formulas use now, before its first layout; resolves when they are in (or failed). */
+export function loadFormulaFaces(doc: Document = document): Promise<void> {
+  if (!doc.fonts?.load) return Promise.resolve();
+  return Promise.all(PAGE_FACES.map((face) => doc.fonts.load(face).catch(() => []))).then(() => undefined);
+}
+
+/**
  * Typeset TeX into an element. A formula the build typeset (every formula a widget shows in its first
  * state, src/widgets/typeset-keys.json) is copied from the build's HTML with its cells' digits written in;
  * any other TeX is typeset by KaTeX, loaded on first need (the element stays empty until it is in, and
