@@ -124,6 +124,10 @@ export function startLecturePage(
 
 /** The next turn of the event loop (a task of its own; frames and input may run before it). */
 const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
+/** A task `ms` from now. */
+const delay = (ms: number): Promise<void> => new Promise((resolve) => setTimeout(resolve, ms));
+/** How long after the GPU process has taken a widget's compiles its links are first asked about. */
+const LINK_WAIT_MS = 400;
 /** The browser's next idle period (at the latest after `timeout` ms), or the next task where there are none. */
 const idle = (timeout = 300): Promise<void> =>
   'requestIdleCallback' in window ? new Promise((resolve) => window.requestIdleCallback(() => resolve(), { timeout })) : nextTask();
@@ -177,7 +181,12 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
     // The links run in the GPU process meanwhile; read before they are done, each would wait for its own.
     // The next widget's mount goes on in the meantime.
     void (async () => {
-      if (warm.some((w) => w.link.length > 0)) await stage.gpuCaughtUp();
+      if (warm.some((w) => w.link.length > 0)) {
+        // The fence tells when the GPU process has taken the compiles in; ANGLE compiles and links on
+        // threads of its own after that (measured: a query right at the fence still waited up to 200 ms).
+        await stage.gpuCaughtUp();
+        await delay(LINK_WAIT_MS);
+      }
       for (const { link } of warm) {
         for (const step of link) {
           await wait();
