@@ -45,7 +45,7 @@ export function startLecturePage(
         if (host) ahead.soon(host);
       }
     },
-    { rootMargin: '1600px 0px' },
+    { rootMargin: '3200px 0px' },
   );
   const tocLinks = new Map<Element, HTMLAnchorElement>();
   const all = [...extra, ...widgets(false)];
@@ -138,7 +138,7 @@ const idle = (timeout = 300): Promise<void> =>
  * from the moment the first widget near the window has drawn; each mount is split into the widget's mount,
  * its parts' first drawing, each shader program it needs and one hidden draw per view (buffers uploaded),
  * each a task of its own; a widget's links are read a while after its programs were compiled, while the
- * next widget mounts. A widget coming near the window (`soon`, two screens ahead) is taken next, and while
+ * next widget mounts. A widget coming near the window (`soon`, four screens ahead) is taken next, and while
  * one is, pieces are paced by tasks rather than idle periods. Off-screen views are not drawn (the stage draws what is on screen).
  */
 function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: WidgetHost): void } {

@@ -59,6 +59,8 @@ export class Stage {
   private paused = false;
   /** Views to redraw in the next frame; everything when `fullFrame` (layout, size or the view set changed). */
   private readonly dirty = new Set<View>();
+  /** Views drawn at least once (their whole scene compiled at the first draw). */
+  private readonly drawnOnce = new WeakSet<View>();
   private fullFrame = true;
 
   constructor(doc: Document = document) {
@@ -278,6 +280,13 @@ export class Stage {
         renderer.setScissor(x, y, rect.width, rect.height);
         renderer.setClearColor(view.background, view.backgroundAlpha);
         renderer.clear(true, true, false);
+        if (!this.drawnOnce.has(view)) {
+          // The programs of parts hidden now (a handle's hover ring, a step's later pieces) are compiled
+          // with the rest: their links then run while the view is on screen, not in the frame that first
+          // shows them, which would wait for them.
+          this.drawnOnce.add(view);
+          renderer.compile(view.scene, view.camera);
+        }
         renderer.render(view.scene, view.camera);
       } catch (err) {
         this.preparing = null;
