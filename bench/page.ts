@@ -9,7 +9,7 @@
  *     to the bottom) blocks the main thread ≤ 100 ms at once: the longest of the long tasks a
  *     PerformanceObserver ('longtask', tasks over 50 ms) reports, the median of ROUNDS fresh loads; printed
  *     with their count and the total blocked time (the sum of each task's time over 50 ms), and the
- *     widgets seen on screen before they had mounted (must be none)
+ *     widgets seen on screen before they had mounted (must be none); each scroll in a browser of its own
  * Times are from navigation start to the first frame the shared stage drew (the test hook's frame count,
  * polled every animation frame in the page). Prints a pass/fail line per budget and one JSON line. A
  * measurement, not a test: exits 0 when over budget, non-zero only when the bench itself failed. The size
@@ -191,7 +191,14 @@ async function main(): Promise<void> {
     for (let round = 0; round < ROUNDS; round++) {
       for (const id of ids) embedMs[id].push(await firstFrame(browser, `${server.origin}/?embed=${id}&test=1`));
       if (!onlyScroll) pageMs.push(await firstFrame(browser, `${server.origin}/?test=1`));
-      scrolls.push(await scrollPage(browser, `${server.origin}/?test=1`));
+      // In a browser of its own, as a student opening the page: in the one that has just drawn every embed,
+      // the GPU process is still tearing down their contexts while the page scrolls.
+      const fresh = await chromium.launch(e2e.use?.launchOptions);
+      try {
+        scrolls.push(await scrollPage(fresh, `${server.origin}/?test=1`));
+      } finally {
+        await fresh.close();
+      }
       console.log(`scroll ${round + 1}: ${showScroll(scrolls[round])}`);
     }
   } finally {
