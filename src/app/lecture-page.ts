@@ -145,12 +145,13 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
   const urgent = new Set<WidgetHost>();
   const done = new Set<WidgetHost>();
   let running = false;
-  // Each piece ends with the page laid out (a box read), so that its style and layout are its own task's
-  // work, not that of the next frame the scroll draws.
-  // While any widget is near the window, every piece is paced by tasks (the one under way is finished first).
-  const pace = (host: WidgetHost) => () => {
+  // After each piece the page is laid out (a box read) in a task of its own, so that its style and layout
+  // are neither added to the piece's script nor to the next frame the scroll draws. While any widget is near
+  // the window, every piece is paced by tasks (the one under way is finished first).
+  const pace = (host: WidgetHost) => async () => {
+    await nextTask();
     host.frame.getBoundingClientRect();
-    return urgent.size > 0 ? nextTask() : idle();
+    await (urgent.size > 0 ? nextTask() : idle());
   };
   /** The first widget not yet mounted below the window's top, else the nearest above it. */
   const next = (): WidgetHost | null => {
