@@ -34,6 +34,16 @@ function placeAll(formulas: Iterable<Placeable>): void {
   for (const s of steps) s.write3();
 }
 
+let placeFrame = 0;
+/** Place `f` again at the next frame (with any others due then). */
+function placeSoon(f: Placeable): void {
+  pending.add(f);
+  placeFrame ||= requestAnimationFrame(() => {
+    placeFrame = 0;
+    flush();
+  });
+}
+
 function flush(): void {
   const list = [...pending];
   pending.clear();
@@ -96,6 +106,8 @@ export class Formula<Cell extends string = string> {
   /** The visible numbers, by cell name (absolutely positioned over their slots). */
   private readonly cells = new Map<string, HTMLElement>();
   private readonly last = new Map<string, string>();
+  /** The text each slot was last sized for (its widest expected number). */
+  private readonly sizedFor = new Map<string, string>();
   private readonly widest: string | null;
   private readonly declared: readonly string[];
 
@@ -175,7 +187,9 @@ export class Formula<Cell extends string = string> {
     };
     // 1. Write: the slots' widest text (it changes the formula's layout), a baseline probe in each.
     for (const [name, slot] of this.slots) {
-      slot.textContent = this.widest ?? widestLike(this.cells.get(name)!.textContent ?? '');
+      const widest = this.widest ?? widestLike(this.cells.get(name)!.textContent ?? '');
+      slot.textContent = widest;
+      this.sizedFor.set(name, widest);
       slot.classList.add('ib-cell-slot-placed');
       probeIn(name, slot);
     }
@@ -248,6 +262,9 @@ export class Formula<Cell extends string = string> {
     // Before the first placement the slot itself shows the number.
     const slot = this.slots.get(name)!;
     if (!slot.classList.contains('ib-cell-slot-placed')) slot.textContent = text;
+    // Placed before its first number (a paced mount lets a frame in between), a slot was sized for the
+    // typeset placeholder: one with more digits than it is placed again, once (not on every drag).
+    else if (this.widest === null && widestLike(text).length > (this.sizedFor.get(name)?.length ?? 0)) placeSoon(this);
   }
 
   /** The text a cell shows now. */
