@@ -1,5 +1,6 @@
 import { formatNumber } from '../core/format';
 import type { Scope } from '../render/scope';
+import { CONTENT_GREW } from './scroll-focus';
 import { renderTex, whenTypeset } from './tex';
 
 /** Every live formula's placement, run together (see placeAll). */
@@ -44,10 +45,15 @@ function placeSoon(f: Placeable): void {
   });
 }
 
+/**
+ * Place the formulas due. Their slots may have widened without any box around them changing size, so each
+ * says so to the scrollers around it (src/ui/scroll-focus.ts), which look again whether they scroll.
+ */
 function flush(): void {
   const list = [...pending];
   pending.clear();
   placeAll(list);
+  for (const f of list) f.element.dispatchEvent(new Event(CONTENT_GREW, { bubbles: true }));
 }
 
 /**

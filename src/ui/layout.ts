@@ -1,7 +1,7 @@
 import type { Scope } from '../render/scope';
 import { sayChanges } from './announce';
 import { appendRichText } from './controls';
-import { keyboardScroll } from './scroll-focus';
+import { CONTENT_GREW, keyboardScroll } from './scroll-focus';
 import { defineStrings, langOf, pick, type Lang, type StringTable } from './i18n';
 
 const LAYOUT_STRINGS = defineStrings({
@@ -124,7 +124,7 @@ export const FORMULA_MIN_SCALE = 0.72;
  * to at least FORMULA_MIN_SCALE (`--ib-fit`), and what is still too wide scrolls sideways inside its own box
  * (`ib-scrolls`: a shadow at the edge that hides more; keyboard-reachable and named by src/ui/scroll-focus.ts); so does an
  * area (or an area's child) that scrolls sideways, a wide table on a phone in landscape. Checked
- * when the layout's size changes (a rotation), when fonts arrive and when a formula is typeset again; never
+ * when the layout's size changes (a rotation), when fonts arrive, when a formula is typeset or placed again; never
  * on a drag (a number written into a cell adds no typeset element).
  */
 function fitFormulas(scope: Scope, root: HTMLElement): void {
@@ -177,7 +177,10 @@ function fitFormulas(scope: Scope, root: HTMLElement): void {
   });
   typeset.observe(root, { childList: true, subtree: true });
   void document.fonts?.ready.then(schedule);
+  // A formula placed (its slots sized for its numbers) may have grown inside a box of unchanged size.
+  root.addEventListener(CONTENT_GREW, schedule);
   scope.onDispose(() => {
+    root.removeEventListener(CONTENT_GREW, schedule);
     resize.disconnect();
     typeset.disconnect();
     if (pending) cancelAnimationFrame(pending);

@@ -60,6 +60,12 @@ function scrollsNow(el: HTMLElement): boolean {
 }
 
 /** The scrolling parts of a widget outside what its layout fits: watched, and keyboard-reachable while they scroll. */
+/**
+ * Dispatched (bubbling) by a part whose content grew without any box around it changing size (a formula
+ * whose slots were widened): the scrollers around it look again whether they scroll now.
+ */
+export const CONTENT_GREW = 'ib-content-grew';
+
 export function keyboardScrollers(root: HTMLElement): () => void {
   if (typeof ResizeObserver === 'undefined') return () => {};
   const scrollers: HTMLElement[] = [];
@@ -78,5 +84,17 @@ export function keyboardScrollers(root: HTMLElement): () => void {
     observer.observe(el);
     for (const child of el.children) observer.observe(child);
   }
-  return () => observer.disconnect();
+  let frame = 0;
+  const grew = () => {
+    frame ||= requestAnimationFrame(() => {
+      frame = 0;
+      decide();
+    });
+  };
+  root.addEventListener(CONTENT_GREW, grew);
+  return () => {
+    observer.disconnect();
+    root.removeEventListener(CONTENT_GREW, grew);
+    if (frame) cancelAnimationFrame(frame);
+  };
 }

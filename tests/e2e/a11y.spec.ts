@@ -107,6 +107,8 @@ test('axe: the lecture page (top and end), present mode and the print handout: n
   // The end of the page: a deep link mounts that widget and scrolls there (the ones near it mount as well).
   await page.evaluate(() => (window.location.hash = 'ribbon'));
   await waitForWidget(page, 'ribbon');
+  // Read once every widget has mounted (the page mounts them all ahead, four screens around the window first).
+  await expect(page.locator('.ib-widget-pending')).toHaveCount(0, { timeout: 60_000 });
   await check('lecture/end');
   failures.push(...(await typesetFailures(page, 'lecture')));
   await page.goto('./?test=1&present&lang=pl&scheme=dark');
