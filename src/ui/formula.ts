@@ -8,6 +8,8 @@ interface Placeable {
   readonly element: HTMLElement;
   /** Write the slots' widest text; then read; write; read; write (each phase over every formula at once). */
   placeSteps(): PlaceSteps | null;
+  /** Whether its last placement widened it (then read and cleared). */
+  takeGrew(): boolean;
 }
 type PlaceSteps = { read1(): void; write2(): void; read2(): void; write3(): void };
 
@@ -46,14 +48,16 @@ function placeSoon(f: Placeable): void {
 }
 
 /**
- * Place the formulas due. Their slots may have widened without any box around them changing size, so each
- * says so to the scrollers around it (src/ui/scroll-focus.ts), which look again whether they scroll.
+ * Place the formulas due. A formula whose slots widened it (its first placement, a number with more digits)
+ * may have grown inside a box of unchanged size, so it says so to the scrollers around it
+ * (src/ui/scroll-focus.ts), which look again whether they scroll; one re-placed as it was (a font
+ * arriving, a resize) says nothing (every formula of the lecture page is placed again when a font arrives).
  */
 function flush(): void {
   const list = [...pending];
   pending.clear();
   placeAll(list);
-  for (const f of list) f.element.dispatchEvent(new Event(CONTENT_GREW, { bubbles: true }));
+  for (const f of list) if (f.takeGrew()) f.element.dispatchEvent(new Event(CONTENT_GREW, { bubbles: true }));
 }
 
 /**
@@ -114,6 +118,9 @@ export class Formula<Cell extends string = string> {
   private readonly last = new Map<string, string>();
   /** The text each slot was last sized for (its widest expected number). */
   private readonly sizedFor = new Map<string, string>();
+  /** Its content's width at the last placement, and whether that placement widened it. */
+  private placedWidth = 0;
+  private grew = false;
   private readonly widest: string | null;
   private readonly declared: readonly string[];
 
@@ -233,6 +240,9 @@ export class Formula<Cell extends string = string> {
       // 4. Read: each number's baseline.
       read2: () => {
         for (const [name, cell] of this.cells) if (!cell.hidden) offsets.set(name, boxes.get(name)!.baseline - (probes.get(name)!.getBoundingClientRect().top - origin.top));
+        const width = this.element.scrollWidth;
+        if (width > this.placedWidth) this.grew = true;
+        this.placedWidth = width;
       },
       // 5. Write: move it onto its slot's (fonts differ in ascent and descent).
       write3: () => {
@@ -243,6 +253,12 @@ export class Formula<Cell extends string = string> {
         }
       },
     };
+  }
+
+  takeGrew(): boolean {
+    const grew = this.grew;
+    this.grew = false;
+    return grew;
   }
 
   set(name: Cell, value: number, digits = 2): void {
