@@ -286,7 +286,11 @@ export class Formula<Cell extends string = string> {
     if (!slot.classList.contains('ib-cell-slot-placed')) slot.textContent = text;
     // Placed before its first number (a paced mount lets a frame in between), a slot was sized for the
     // typeset placeholder: one with more digits than it is placed again, once (not on every drag).
-    else if (this.widest === null && widestLike(text).length > (this.sizedFor.get(name)?.length ?? 0)) placeSoon(this);
+    // (widestLike adds at most two characters: most texts are ruled out by their length, without a string.)
+    else if (this.widest === null) {
+      const sized = this.sizedFor.get(name)?.length ?? 0;
+      if (text.length + 2 > sized && widestLike(text).length > sized) placeSoon(this);
+    }
   }
 
   /** The text a cell shows now. */
