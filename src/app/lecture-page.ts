@@ -122,10 +122,10 @@ export function startLecturePage(
   return hosts;
 }
 
-/** The next turn of the event loop (a task of its own; frames and input may run before it). */
-const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
 /** A task `ms` from now. */
 const delay = (ms: number): Promise<void> => new Promise((resolve) => setTimeout(resolve, ms));
+/** The next turn of the event loop (a task of its own; frames and input may run before it). */
+const nextTask = (): Promise<void> => delay(0);
 /** How long after the GPU process has taken a widget's compiles its links are first asked about. */
 const LINK_WAIT_MS = 400;
 /** The browser's next idle period (at the latest after `timeout` ms), or the next task where there are none. */

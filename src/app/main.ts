@@ -121,17 +121,22 @@ function startEmbed(stage: Stage, id: string): void {
 }
 
 // The lecture page and present mode are loaded only where they are shown: an embed (a slide) never runs them.
-/** The page's typeset formulas and their faces on their way (off an embed). */
-let pageTypeset: Promise<void> | null = null;
-let pageFaces: Promise<void> | null = null;
-/** How long the lecture page waits for its faces before it is built without them (a slow network). */
+/** How long the lecture page waits for its formulas' faces before it is built without them (a slow network). */
 const FACES_WAIT_MS = 1500;
 
-async function startLecture(stage: Stage): Promise<void> {
+/**
+ * The page's own formulas (header, chapters, intros, task sheet) as the build typeset them, and the KaTeX
+ * faces they use: fetched at start, off an embed; resolves when both are in (the faces: at most FACES_WAIT_MS).
+ */
+function pageFormulas(): Promise<unknown> {
+  const faces = Promise.race([loadFormulaFaces(), new Promise<void>((resolve) => setTimeout(resolve, FACES_WAIT_MS))]);
+  return Promise.all([expectTypeset(loadTypeset('page')), faces]);
+}
+
+async function startLecture(stage: Stage, formulas: Promise<unknown>): Promise<void> {
   // The page is built once its formulas and their faces are here too: arriving later, each was one layout
   // of the whole page (5,000 boxes, 100-200 ms under SwiftShader) just after its first widget drew.
-  const faces = pageFaces && Promise.race([pageFaces, new Promise<void>((resolve) => setTimeout(resolve, FACES_WAIT_MS))]);
-  const [{ startLecturePage }, { INTRO_STRINGS }] = await Promise.all([import('./lecture-page'), import('../widgets/intro-strings'), pageTypeset, faces]);
+  const [{ startLecturePage }, { INTRO_STRINGS }] = await Promise.all([import('./lecture-page'), import('../widgets/intro-strings'), formulas]);
   const root = document.getElementById('app')!;
   const injected = testMode ? (readParam('inject') ?? '').split(',').flatMap((id) => widgetById(id, true) ?? []) : [];
   installPrint({ stage, hosts: () => hosts, lang, theme: () => theme, lightTheme: () => themeByName(theme.name) }, handout);
@@ -209,11 +214,8 @@ function start(): void {
   // An embed's widget code is fetched and compiled while the WebGL context is created (a few hundred ms
   // under SwiftShader); the host's own load() later gets the same module from the browser's module map.
   if (embedId !== null) void widgetById(embedId, testMode)?.load().catch(() => undefined);
-  // The page's own formulas (header, chapters, intros, task sheet) as the build typeset them.
-  else {
-    pageTypeset = expectTypeset(loadTypeset('page'));
-    pageFaces = loadFormulaFaces();
-  }
+  // Off an embed the page's formulas and their faces are fetched at once (the lecture page is built once in).
+  const formulas = embedId === null ? pageFormulas() : null;
   const stage = sharedStage();
   const help = createHelpOverlay(document, lang);
   localizeHeader();
@@ -247,7 +249,7 @@ function start(): void {
   } else if (readParam('tasks') !== null) {
     // The task sheet: every task by chapter with the best scores kept in this browser (its own chunk).
     void import('./task-sheet').then(({ startTaskSheet }) => startTaskSheet(document.getElementById('app')!, document.getElementById('toc'), lang));
-  } else void startLecture(stage);
+  } else void startLecture(stage, formulas ?? Promise.resolve());
 
   if (testMode) {
     // A small handle for the end-to-end tests; only in test mode.

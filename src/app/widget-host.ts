@@ -319,15 +319,17 @@ export class WidgetHost implements SyncTarget {
     }
     // Parts that scroll already take the focus now: on the lecture page the rest comes a few tasks later
     // (a paced mount), and a box that scrolls must never be out of the keyboard's reach meanwhile.
-    scope.onDispose(keyboardScrollers(this.body));
+    const scrollersAtMount = keyboardScrollers(this.body);
+    scope.onDispose(scrollersAtMount);
     return () => {
       // Unmounted or failed meanwhile (a paced first mount).
       if (this.scope !== scope) return;
       try {
         // Every part's first drawing, now that all of them exist; settings it corrects are not undo steps.
         unrecorded(() => store.start());
-        // Parts that scroll (a wide formula, a code listing) take the focus while their content overflows
-        // (looked for again: the first drawing may add some).
+        // Parts that scroll (a wide formula, a code listing) take the focus while their content overflows:
+        // looked for again (the first drawing may add some), in place of those found at the mount.
+        scrollersAtMount();
         scope.onDispose(keyboardScrollers(this.body));
         // Views follow the theme's background (the dark scheme), also where a widget left the default white.
         // … and a 3D view that framed its figure at a layout before the watchers placed its parts (a paced mount) frames it again.

@@ -59,8 +59,8 @@ export class Stage {
   private paused = false;
   /** Views to redraw in the next frame; everything when `fullFrame` (layout, size or the view set changed). */
   private readonly dirty = new Set<View>();
-  /** Views drawn at least once (their whole scene compiled at the first draw). */
-  private readonly drawnOnce = new WeakSet<View>();
+  /** Views whose whole scene has been compiled (at their first draw or hidden draw, `compileScene`). */
+  private readonly sceneCompiled = new WeakSet<View>();
   private fullFrame = true;
 
   constructor(doc: Document = document) {
@@ -280,13 +280,7 @@ export class Stage {
         renderer.setScissor(x, y, rect.width, rect.height);
         renderer.setClearColor(view.background, view.backgroundAlpha);
         renderer.clear(true, true, false);
-        if (!this.drawnOnce.has(view)) {
-          // The programs of parts hidden now (a handle's hover ring, a step's later pieces) are compiled
-          // with the rest: their links then run while the view is on screen, not in the frame that first
-          // shows them, which would wait for them.
-          this.drawnOnce.add(view);
-          renderer.compile(view.scene, view.camera);
-        }
+        this.compileScene(renderer, view);
         renderer.render(view.scene, view.camera);
       } catch (err) {
         this.preparing = null;
@@ -392,6 +386,7 @@ export class Stage {
       renderer.setScissorTest(true);
       renderer.setViewport(0, 0, rect.width, rect.height);
       renderer.setScissor(0, 0, 0, 0);
+      this.compileScene(renderer, view);
       renderer.render(view.scene, view.camera);
       renderer.setScissorTest(false);
       this.keepPrograms(renderer);
@@ -400,6 +395,17 @@ export class Stage {
       renderer.setScissorTest(false);
       // Its real first draw meets the same problem and reports it to its widget.
     }
+  }
+
+  /**
+   * Compile the programs of `view`'s whole scene, once, before its first draw (on screen or hidden): parts
+   * hidden then (a handle's hover ring, a step's later pieces) link while the view is shown, not in the
+   * frame that first shows them, which would wait for them.
+   */
+  private compileScene(renderer: WebGLRenderer, view: View): void {
+    if (this.sceneCompiled.has(view)) return;
+    this.sceneCompiled.add(view);
+    renderer.compile(view.scene, view.camera);
   }
 
   /**

@@ -116,8 +116,8 @@ export class Formula<Cell extends string = string> {
   /** The visible numbers, by cell name (absolutely positioned over their slots). */
   private readonly cells = new Map<string, HTMLElement>();
   private readonly last = new Map<string, string>();
-  /** The text each slot was last sized for (its widest expected number). */
-  private readonly sizedFor = new Map<string, string>();
+  /** How many characters each slot was last sized for (its widest expected number). */
+  private readonly sizedFor = new Map<string, number>();
   /** Its content's width at the last placement, and whether that placement widened it. */
   private placedWidth = 0;
   private grew = false;
@@ -202,7 +202,7 @@ export class Formula<Cell extends string = string> {
     for (const [name, slot] of this.slots) {
       const widest = this.widest ?? widestLike(this.cells.get(name)!.textContent ?? '');
       slot.textContent = widest;
-      this.sizedFor.set(name, widest);
+      this.sizedFor.set(name, widest.length);
       slot.classList.add('ib-cell-slot-placed');
       probeIn(name, slot);
     }
@@ -288,7 +288,7 @@ export class Formula<Cell extends string = string> {
     // typeset placeholder: one with more digits than it is placed again, once (not on every drag).
     // (widestLike adds at most two characters: most texts are ruled out by their length, without a string.)
     else if (this.widest === null) {
-      const sized = this.sizedFor.get(name)?.length ?? 0;
+      const sized = this.sizedFor.get(name) ?? 0;
       if (text.length + 2 > sized && widestLike(text).length > sized) placeSoon(this);
     }
   }

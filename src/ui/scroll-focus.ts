@@ -59,13 +59,13 @@ function scrollsNow(el: HTMLElement): boolean {
   return x || y;
 }
 
-/** The scrolling parts of a widget outside what its layout fits: watched, and keyboard-reachable while they scroll. */
 /**
  * Dispatched (bubbling) by a part whose content grew without any box around it changing size (a formula
  * whose slots were widened): the scrollers around it look again whether they scroll now.
  */
 export const CONTENT_GREW = 'ib-content-grew';
 
+/** The scrolling parts of a widget outside what its layout fits: watched, and keyboard-reachable while they scroll. */
 export function keyboardScrollers(root: HTMLElement): () => void {
   if (typeof ResizeObserver === 'undefined') return () => {};
   const scrollers: HTMLElement[] = [];
