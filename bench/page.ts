@@ -10,8 +10,9 @@
  *     PerformanceObserver ('longtask', tasks over 50 ms) reports, the median of ROUNDS fresh loads; printed
  *     with their count and the total blocked time (the sum of each task's time over 50 ms), and the
  *     widgets seen on screen before they had mounted (must be none); each scroll in a browser of its own
- * Times are from navigation start to the first frame the shared stage drew (the test hook's frame count,
- * polled every animation frame in the page). Prints a pass/fail line per budget and one JSON line. A
+ * Times are from navigation start to the first frame in which the shared stage drew a widget's view (the
+ * test hook's `viewsDrawn`, polled every animation frame in the page; the stage's very first frame, cleared
+ * before any widget has mounted, does not count). Prints a pass/fail line per budget and one JSON line. A
  * measurement, not a test: exits 0 when over budget, non-zero only when the bench itself failed. The size
  * budgets are also checked by the e2e suite (tests/e2e/budgets.spec.ts); times are not (never assert time).
  */
@@ -59,9 +60,9 @@ async function serve(): Promise<{ origin: string; close: () => void }> {
   return { origin: `http://127.0.0.1:${port}`, close: () => server.close() };
 }
 
-type HookWindow = { __inbetween?: { frames(): number } };
+type HookWindow = { __inbetween?: { viewsDrawn(): number } };
 
-/** ms from navigation start to the stage's first drawn frame, in a fresh context (cold cache). */
+/** ms from navigation start to the first frame that drew a widget's view, in a fresh context (cold cache). */
 async function firstFrame(browser: Browser, url: string): Promise<number> {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
   try {
@@ -70,7 +71,7 @@ async function firstFrame(browser: Browser, url: string): Promise<number> {
     const handle = await page.waitForFunction(
       () => {
         const hook = (window as unknown as HookWindow).__inbetween;
-        return hook && hook.frames() > 0 ? performance.now() : false;
+        return hook && hook.viewsDrawn() > 0 ? performance.now() : false;
       },
       undefined,
       { polling: 'raf', timeout: 60_000 },
@@ -131,7 +132,7 @@ async function scrollPage(browser: Browser, url: string): Promise<ScrollRun> {
     await page.goto(url, { waitUntil: 'commit' });
     await page.waitForFunction(() => {
       const hook = (window as unknown as HookWindow).__inbetween;
-      return !!hook && hook.frames() > 0;
+      return !!hook && hook.viewsDrawn() > 0;
     }, undefined, { polling: 'raf', timeout: 60_000 });
     const t0 = await page.evaluate(() => {
       const rec = (window as unknown as ScrollWindow).__scroll!;

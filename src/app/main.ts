@@ -276,6 +276,8 @@ function start(): void {
         return fresh;
       },
       frames: () => stage.frames,
+      /** Views drawn so far (a frame may draw none: the first, before any widget has mounted). */
+      viewsDrawn: () => stage.viewsDrawn,
       /** Pan and zoom of the widget's views, in document order (View.viewState). */
       views: (id: string) => {
         const host = hostById(id);

@@ -44,6 +44,7 @@ export class Stage {
   private preparing: View | null = null;
   private contextLost = false;
   private frameCount = 0;
+  private viewDrawCount = 0;
   /** Shader programs held for the page's lifetime (see keepPrograms). */
   private readonly keptPrograms = new WeakSet<object>();
   private keptProgramCount = 0;
@@ -86,6 +87,11 @@ export class Stage {
     this.unavailableReason = null;
     this.renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
     this.renderer.autoClear = false;
+    // three asks for the program's and both shaders' info logs and the link status at a program's first use:
+    // four more round trips to the GPU process per program, each waiting behind whatever it is doing (under
+    // SwiftShader, reading back the page's frames: 30-50 ms each while the lecture page scrolls). They only
+    // report errors, so they run in development (`npm run dev`), as three's docs advise, not in the build.
+    this.renderer.debug.checkShaderErrors = import.meta.env.DEV;
     doc.body.appendChild(canvas);
 
     const win = doc.defaultView ?? window;
@@ -135,6 +141,14 @@ export class Stage {
   /** Number of frames drawn so far (tests use it to check on-demand rendering). */
   get frames(): number {
     return this.frameCount;
+  }
+
+  /**
+   * Number of views drawn so far, over every frame: a frame may draw none (the stage's first, cleared
+   * before any widget has mounted), so "the first widget drawn" is this turning non-zero (bench:page).
+   */
+  get viewsDrawn(): number {
+    return this.viewDrawCount;
   }
 
   /** Every view on the page (tests read their scenes' buffers). */
@@ -282,6 +296,7 @@ export class Stage {
         renderer.clear(true, true, false);
         this.compileScene(renderer, view);
         renderer.render(view.scene, view.camera);
+        this.viewDrawCount++;
       } catch (err) {
         this.preparing = null;
         // One widget's failure must not stop the others: this view is no longer drawn, and its widget's

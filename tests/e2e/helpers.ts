@@ -15,6 +15,7 @@ interface InbetweenHook {
   memory(): { geometries: number; textures: number };
   newPrograms(): number;
   frames(): number;
+  viewsDrawn(): number;
   renderNow(): void;
   /** Vertex buffers holding NaN or Infinity in any view ("object.attribute[index]"). */
   nonFinite(): string[];
@@ -69,7 +70,7 @@ export async function waitForWidget(page: Page, id: string): Promise<Locator> {
   await expect(frame.locator('.ib-view-host').first()).toBeVisible({ timeout: 30_000 });
   await page.waitForFunction((wid) => window.__inbetween?.state(wid) != null, id);
   await page.evaluate(() => document.fonts.ready.then(() => undefined));
-  await page.waitForFunction(() => window.__inbetween.frames() > 0);
+  await page.waitForFunction(() => window.__inbetween.viewsDrawn() > 0);
   await settle(page);
   return frame;
 }
