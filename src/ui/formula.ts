@@ -10,6 +10,8 @@ interface Placeable {
   placeSteps(): PlaceSteps | null;
   /** Whether its last placement widened it (then read and cleared). */
   takeGrew(): boolean;
+  /** Whether its element's border box (CSS px) is, within a pixel, the size its last placement left it. */
+  placedAt(width: number, height: number): boolean;
 }
 type PlaceSteps = { read1(): void; write2(): void; read2(): void; write3(): void };
 
@@ -37,12 +39,18 @@ function placeAll(formulas: Iterable<Placeable>): void {
   for (const s of steps) s.write3();
 }
 
-let placeFrame = 0;
-/** Place `f` again at the next frame (with any others due then). */
+let placeTask: ReturnType<typeof setTimeout> | 0 = 0;
+/**
+ * Place `f` in a task of its own (with any others due then). Not in the frame that found it due (a
+ * ResizeObserver's first report, a font arriving, a number with more digits): placing is two forced layouts
+ * of the formulas and hundreds of style writes, and added to a frame of the lecture page's scroll, which
+ * already lays out, pre-paints and paints a widget just mounted, it made that frame the longest task. Until
+ * then a formula never placed shows its numbers in its slots; one placed before keeps its last places.
+ */
 function placeSoon(f: Placeable): void {
   pending.add(f);
-  placeFrame ||= requestAnimationFrame(() => {
-    placeFrame = 0;
+  placeTask ||= setTimeout(() => {
+    placeTask = 0;
     flush();
   });
 }
@@ -71,21 +79,21 @@ function track(f: Placeable): () => void {
   if (!listeningForFonts && typeof document.fonts?.addEventListener === 'function') {
     listeningForFonts = true;
     document.fonts.addEventListener('loadingdone', () => {
-      for (const x of live) pending.add(x);
-      flush();
+      for (const x of live) placeSoon(x);
     });
   }
   resizes ??= new ResizeObserver((entries) => {
     for (const e of entries) {
       const x = byElement.get(e.target);
-      if (x && live.has(x)) pending.add(x);
+      const box = e.borderBoxSize?.[0];
+      // Its own placement resizes it (each slot as wide as its widest number): not a reason to place it again.
+      if (x && live.has(x) && !(box && x.placedAt(box.inlineSize, box.blockSize))) placeSoon(x);
     }
-    flush();
   });
   live.add(f);
   byElement.set(f.element, f);
-  // Its first size (reported once it is laid out, after the frame's layout: the first reads cost nothing)
-  // places it; a formula not shown yet (size 0) is placed when it appears.
+  // Its first size (reported once it is laid out) places it, in a task after that frame (placeSoon); a
+  // formula not shown yet (size 0) is placed when it appears.
   resizes.observe(f.element);
   return () => {
     live.delete(f);
@@ -121,6 +129,8 @@ export class Formula<Cell extends string = string> {
   /** Its content's width at the last placement, and whether that placement widened it. */
   private placedWidth = 0;
   private grew = false;
+  /** Its border box (offsetWidth × offsetHeight) when last placed; -1 before the first placement. */
+  private placedBox = { width: -1, height: -1 };
   private readonly widest: string | null;
   private readonly declared: readonly string[];
 
@@ -243,6 +253,8 @@ export class Formula<Cell extends string = string> {
         const width = this.element.scrollWidth;
         if (width > this.placedWidth) this.grew = true;
         this.placedWidth = width;
+        this.placedBox.width = this.element.offsetWidth;
+        this.placedBox.height = this.element.offsetHeight;
       },
       // 5. Write: move it onto its slot's (fonts differ in ascent and descent).
       write3: () => {
@@ -253,6 +265,10 @@ export class Formula<Cell extends string = string> {
         }
       },
     };
+  }
+
+  placedAt(width: number, height: number): boolean {
+    return Math.abs(width - this.placedBox.width) < 1 && Math.abs(height - this.placedBox.height) < 1;
   }
 
   takeGrew(): boolean {
