@@ -145,6 +145,26 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
   const urgent = new Set<WidgetHost>();
   const done = new Set<WidgetHost>();
   let running = false;
+  // A widget's links are read once the GPU process has long taken its compiles, or at once when it comes
+  // within a screen of the window: drawn with links not read yet, its first frame on screen would wait for
+  // them all (measured: 140 ms in one frame, arm's lines, when the scroll reached it first).
+  const closeBy = new Map<Element, () => void>();
+  const close = new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) {
+        if (!e.isIntersecting) continue;
+        close.unobserve(e.target);
+        closeBy.get(e.target)?.();
+        closeBy.delete(e.target);
+      }
+    },
+    { rootMargin: '100% 0px' },
+  );
+  const comesClose = (host: WidgetHost): Promise<void> =>
+    new Promise((resolve) => {
+      closeBy.set(host.frame, resolve);
+      close.observe(host.frame);
+    });
   // After each piece the page is laid out (a box read) in a task of its own, so that its style and layout
   // are neither added to the piece's script nor to the next frame the scroll draws. While any widget is near
   // the window, every piece is paced by tasks (the one under way is finished first).
@@ -185,8 +205,10 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
       if (warm.some((w) => w.link.length > 0)) {
         // The fence tells when the GPU process has taken the compiles in; ANGLE compiles and links on
         // threads of its own after that (measured: a query right at the fence still waited up to 200 ms).
-        await stage.gpuCaughtUp();
-        await delay(LINK_WAIT_MS);
+        const near = comesClose(host);
+        await Promise.race([stage.gpuCaughtUp().then(() => delay(LINK_WAIT_MS)), near]);
+        close.unobserve(host.frame);
+        closeBy.delete(host.frame);
       }
       for (const { link } of warm) {
         for (const step of link) {
