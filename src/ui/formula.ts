@@ -10,6 +10,8 @@ interface Placeable {
   placeSteps(): PlaceSteps | null;
   /** Whether its last placement widened it (then read and cleared). */
   takeGrew(): boolean;
+  /** How many numbers it places (a measure of what placing it costs). */
+  readonly cellCount: number;
   /** Whether its element's border box (CSS px) is, within a pixel, the size its last placement left it. */
   placedAt(width: number, height: number): boolean;
 }
@@ -49,6 +51,10 @@ let placeTask: ReturnType<typeof setTimeout> | 0 = 0;
  */
 function placeSoon(f: Placeable): void {
   pending.add(f);
+  schedulePlacing();
+}
+
+function schedulePlacing(): void {
   placeTask ||= setTimeout(() => {
     placeTask = 0;
     flush();
@@ -56,14 +62,27 @@ function placeSoon(f: Placeable): void {
 }
 
 /**
- * Place the formulas due. A formula whose slots widened it (its first placement, a number with more digits)
- * may have grown inside a box of unchanged size, so it says so to the scrollers around it
- * (src/ui/scroll-focus.ts), which look again whether they scroll; one re-placed as it was (a font
- * arriving, a resize) says nothing (every formula of the lecture page is placed again when a font arrives).
+ * How many numbers one task places at most (at least one formula): a font arriving makes every formula of
+ * the lecture page due (500 numbers), and placed at once they were one task of several hundred ms.
+ */
+const CELLS_PER_TASK = 48;
+
+/**
+ * Place the formulas due, the first CELLS_PER_TASK numbers' worth now and the rest in tasks after. A formula
+ * whose slots widened it (its first placement, a number with more digits) may have grown inside a box of
+ * unchanged size, so it says so to the scrollers around it (src/ui/scroll-focus.ts), which look again
+ * whether they scroll; one re-placed as it was (a font arriving, a resize) says nothing.
  */
 function flush(): void {
-  const list = [...pending];
-  pending.clear();
+  const list: Placeable[] = [];
+  let cells = 0;
+  for (const f of pending) {
+    if (list.length > 0 && cells + f.cellCount > CELLS_PER_TASK) break;
+    list.push(f);
+    cells += f.cellCount;
+  }
+  for (const f of list) pending.delete(f);
+  if (pending.size > 0) schedulePlacing();
   placeAll(list);
   for (const f of list) if (f.takeGrew()) f.element.dispatchEvent(new Event(CONTENT_GREW, { bubbles: true }));
 }
@@ -265,6 +284,10 @@ export class Formula<Cell extends string = string> {
         }
       },
     };
+  }
+
+  get cellCount(): number {
+    return this.cells.size;
   }
 
   placedAt(width: number, height: number): boolean {
