@@ -1,6 +1,6 @@
 import { formatNumber } from '../core/format';
 import type { Scope } from '../render/scope';
-import { CONTENT_GREW } from './scroll-focus';
+import { CONTENT_WIDTH_CHANGED } from './scroll-focus';
 import { renderTex, whenTypeset } from './tex';
 
 /** Every live formula's placement, run together (see placeAll). */
@@ -8,8 +8,8 @@ interface Placeable {
   readonly element: HTMLElement;
   /** Write the slots' widest text; then read; write; read; write (each phase over every formula at once). */
   placeSteps(): PlaceSteps | null;
-  /** Whether its last placement widened it (then read and cleared). */
-  takeGrew(): boolean;
+  /** Whether its last placement changed its content's width (then read and cleared). */
+  takeWidthChanged(): boolean;
   /** How many numbers it places (a measure of what placing it costs). */
   readonly cellCount: number;
   /** Whether its element's border box (CSS px) is, within a pixel, the size its last placement left it. */
@@ -69,9 +69,10 @@ const CELLS_PER_TASK = 48;
 
 /**
  * Place the formulas due, the first CELLS_PER_TASK numbers' worth now and the rest in tasks after. A formula
- * whose slots widened it (its first placement, a number with more digits) may have grown inside a box of
- * unchanged size, so it says so to the scrollers around it (src/ui/scroll-focus.ts), which look again
- * whether they scroll; one re-placed as it was (a font arriving, a resize) says nothing.
+ * whose placement changed its width (its first, a number with more digits, numbers placed again after it
+ * was scaled to fit) may have grown or shrunk inside a box of unchanged size, so it says so to the scrollers
+ * around it (src/ui/scroll-focus.ts), which look again whether they scroll; one re-placed as it was (a font
+ * arriving, a resize) says nothing.
  */
 function flush(): void {
   const list: Placeable[] = [];
@@ -84,7 +85,7 @@ function flush(): void {
   for (const f of list) pending.delete(f);
   if (pending.size > 0) schedulePlacing();
   placeAll(list);
-  for (const f of list) if (f.takeGrew()) f.element.dispatchEvent(new Event(CONTENT_GREW, { bubbles: true }));
+  for (const f of list) if (f.takeWidthChanged()) f.element.dispatchEvent(new Event(CONTENT_WIDTH_CHANGED, { bubbles: true }));
 }
 
 /**
@@ -145,9 +146,9 @@ export class Formula<Cell extends string = string> {
   private readonly last = new Map<string, string>();
   /** How many characters each slot was last sized for (its widest expected number). */
   private readonly sizedFor = new Map<string, number>();
-  /** Its content's width at the last placement, and whether that placement widened it. */
+  /** Its content's width at the last placement, and whether that placement changed it. */
   private placedWidth = 0;
-  private grew = false;
+  private widthChanged = false;
   /** Its border box (offsetWidth × offsetHeight) when last placed; -1 before the first placement. */
   private placedBox = { width: -1, height: -1 };
   private readonly widest: string | null;
@@ -270,7 +271,7 @@ export class Formula<Cell extends string = string> {
       read2: () => {
         for (const [name, cell] of this.cells) if (!cell.hidden) offsets.set(name, boxes.get(name)!.baseline - (probes.get(name)!.getBoundingClientRect().top - origin.top));
         const width = this.element.scrollWidth;
-        if (width > this.placedWidth) this.grew = true;
+        if (width !== this.placedWidth) this.widthChanged = true;
         this.placedWidth = width;
         this.placedBox.width = this.element.offsetWidth;
         this.placedBox.height = this.element.offsetHeight;
@@ -294,10 +295,10 @@ export class Formula<Cell extends string = string> {
     return Math.abs(width - this.placedBox.width) < 1 && Math.abs(height - this.placedBox.height) < 1;
   }
 
-  takeGrew(): boolean {
-    const grew = this.grew;
-    this.grew = false;
-    return grew;
+  takeWidthChanged(): boolean {
+    const changed = this.widthChanged;
+    this.widthChanged = false;
+    return changed;
   }
 
   set(name: Cell, value: number, digits = 2): void {

@@ -1,7 +1,7 @@
 import type { Scope } from '../render/scope';
 import { sayChanges } from './announce';
 import { appendRichText } from './controls';
-import { CONTENT_GREW, keyboardScroll } from './scroll-focus';
+import { CONTENT_WIDTH_CHANGED, keyboardScroll } from './scroll-focus';
 import { defineStrings, langOf, pick, type Lang, type StringTable } from './i18n';
 
 const LAYOUT_STRINGS = defineStrings({
@@ -178,9 +178,9 @@ function fitFormulas(scope: Scope, root: HTMLElement): void {
   typeset.observe(root, { childList: true, subtree: true });
   void document.fonts?.ready.then(schedule);
   // A formula placed (its slots sized for its numbers) may have grown inside a box of unchanged size.
-  root.addEventListener(CONTENT_GREW, schedule);
+  root.addEventListener(CONTENT_WIDTH_CHANGED, schedule);
   scope.onDispose(() => {
-    root.removeEventListener(CONTENT_GREW, schedule);
+    root.removeEventListener(CONTENT_WIDTH_CHANGED, schedule);
     resize.disconnect();
     typeset.disconnect();
     if (pending) cancelAnimationFrame(pending);

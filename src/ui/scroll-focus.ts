@@ -60,10 +60,11 @@ function scrollsNow(el: HTMLElement): boolean {
 }
 
 /**
- * Dispatched (bubbling) by a part whose content grew without any box around it changing size (a formula
- * whose slots were widened): the scrollers around it look again whether they scroll now.
+ * Dispatched (bubbling) by a part whose content changed width without any box around it changing size (a
+ * formula whose slots were widened, or narrowed again once it was scaled to fit): the scrollers around it look
+ * again whether they scroll now.
  */
-export const CONTENT_GREW = 'ib-content-grew';
+export const CONTENT_WIDTH_CHANGED = 'ib-content-width-changed';
 
 /** The scrolling parts of a widget outside what its layout fits: watched, and keyboard-reachable while they scroll. */
 export function keyboardScrollers(root: HTMLElement): () => void {
@@ -85,16 +86,16 @@ export function keyboardScrollers(root: HTMLElement): () => void {
     for (const child of el.children) observer.observe(child);
   }
   let frame = 0;
-  const grew = () => {
+  const changed = () => {
     frame ||= requestAnimationFrame(() => {
       frame = 0;
       decide();
     });
   };
-  root.addEventListener(CONTENT_GREW, grew);
+  root.addEventListener(CONTENT_WIDTH_CHANGED, changed);
   return () => {
     observer.disconnect();
-    root.removeEventListener(CONTENT_GREW, grew);
+    root.removeEventListener(CONTENT_WIDTH_CHANGED, changed);
     if (frame) cancelAnimationFrame(frame);
   };
 }
