@@ -120,6 +120,17 @@ function controlsToggle(root: HTMLElement, controls: HTMLElement): HTMLButtonEle
 export const FORMULA_MIN_SCALE = 0.72;
 
 /**
+ * The width of a formula's typeset part, without its live numbers: those are placed over their slots in px
+ * (src/ui/formula.ts), so until they are placed again after a new scale they still stand where the old one
+ * put them, and measured with them the scale depended on which came first.
+ */
+function typesetWidth(formula: HTMLElement): number {
+  let width = 0;
+  for (const child of formula.children) if (!child.classList.contains('ib-formula-cells')) width = Math.max(width, child.scrollWidth);
+  return width;
+}
+
+/**
  * No formula is cut off: a typeset formula (`.ib-formula`) wider than its box on a small screen is scaled down
  * to at least FORMULA_MIN_SCALE (`--ib-fit`), and what is still too wide scrolls sideways inside its own box
  * (`ib-scrolls`: a shadow at the edge that hides more; keyboard-reachable and named by src/ui/scroll-focus.ts); so does an
@@ -145,7 +156,7 @@ function fitFormulas(scope: Scope, root: HTMLElement): void {
         fits.push({ el, clips, clipsY, scale: 1 });
         continue;
       }
-      const natural = el.scrollWidth / Number(el.dataset.fit ?? 1);
+      const natural = typesetWidth(el) / Number(el.dataset.fit ?? 1);
       const room = el.clientWidth;
       fits.push({ el, clips, clipsY, scale: room > 0 && natural > room + 1 ? Math.max(FORMULA_MIN_SCALE, Math.floor((room / natural) * 50) / 50) : 1 });
     }

@@ -37,7 +37,9 @@ test('the dark scheme: a toggle on the lecture page, in the URL, remembered, for
   await expect(page.locator('#scheme-button')).toHaveAttribute('aria-pressed', 'true');
   expect(new URL(page.url()).searchParams.get('scheme')).toBe('dark');
   await waitForWidget(page, 'hermite');
-  expect(await viewBackground(page, 'hermite')).toBeLessThan(40);
+  // The widgets of the lecture page are mounted again in the new scheme while others above still mount and
+  // move the page (once, under load, the first look caught the view between two of its frames).
+  await expect.poll(() => viewBackground(page, 'hermite'), { timeout: 10_000 }).toBeLessThan(40);
   // The page around it is dark as well.
   const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
   expect(bg).toBe('rgb(11, 13, 18)');
