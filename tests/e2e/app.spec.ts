@@ -38,6 +38,11 @@ test.describe('lecture page', () => {
       const state = JSON.parse(JSON.stringify(await widgetState(page, id)));
       expect(state, `${id} opens in its default state`).toEqual(defaults);
     }
+    // No formula beside a figure is cut off at 1280 px: each fits its column, scaled where it must be
+    // (src/ui/layout.ts's fitFormulas; surface's stack overflowed its column by 25 px, its last rows cut).
+    await expect
+      .poll(() => page.locator('.ib-area-side .ib-formula').evaluateAll((els) => els.filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.closest('[data-widget]')?.getAttribute('data-widget'))))
+      .toEqual([]);
     expect(await page.locator('canvas').count()).toBe(1);
     const contexts = await page.evaluate(() => [...document.querySelectorAll('canvas')].filter((c) => c.getContext('webgl2') !== null).length);
     expect(contexts).toBe(1);
