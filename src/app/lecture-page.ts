@@ -151,15 +151,14 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
   const closeBy = new Map<Element, () => void>();
   const close = new IntersectionObserver(
     (entries) => {
-      for (const e of entries) {
-        if (!e.isIntersecting) continue;
-        close.unobserve(e.target);
-        closeBy.get(e.target)?.();
-        closeBy.delete(e.target);
-      }
+      for (const e of entries) if (e.isIntersecting) closeBy.get(e.target)?.();
     },
     { rootMargin: '100% 0px' },
   );
+  const unwatch = (frame: Element) => {
+    close.unobserve(frame);
+    closeBy.delete(frame);
+  };
   const comesClose = (host: WidgetHost): Promise<void> =>
     new Promise((resolve) => {
       closeBy.set(host.frame, resolve);
@@ -207,8 +206,7 @@ function mountAhead(stage: Stage, hosts: readonly WidgetHost[]): { soon(host: Wi
         // threads of its own after that (measured: a query right at the fence still waited up to 200 ms).
         const near = comesClose(host);
         await Promise.race([stage.gpuCaughtUp().then(() => delay(LINK_WAIT_MS)), near]);
-        close.unobserve(host.frame);
-        closeBy.delete(host.frame);
+        unwatch(host.frame);
       }
       for (const { link } of warm) {
         for (const step of link) {

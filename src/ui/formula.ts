@@ -80,9 +80,9 @@ function flush(): void {
   for (const f of pending) {
     if (list.length > 0 && cells + f.cellCount > CELLS_PER_TASK) break;
     list.push(f);
+    pending.delete(f);
     cells += f.cellCount;
   }
-  for (const f of list) pending.delete(f);
   if (pending.size > 0) schedulePlacing();
   placeAll(list);
   for (const f of list) if (f.takeWidthChanged()) f.element.dispatchEvent(new Event(CONTENT_WIDTH_CHANGED, { bubbles: true }));

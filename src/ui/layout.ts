@@ -188,7 +188,8 @@ function fitFormulas(scope: Scope, root: HTMLElement): void {
   });
   typeset.observe(root, { childList: true, subtree: true });
   void document.fonts?.ready.then(schedule);
-  // A formula placed (its slots sized for its numbers) may have grown inside a box of unchanged size.
+  // A formula placed again (its slots sized for its numbers, or for a new scale) may have grown or shrunk
+  // inside a box of unchanged size.
   root.addEventListener(CONTENT_WIDTH_CHANGED, schedule);
   scope.onDispose(() => {
     root.removeEventListener(CONTENT_WIDTH_CHANGED, schedule);
