@@ -78,6 +78,10 @@ export class Dots extends Part {
     ring.instanceMatrix = fill.instanceMatrix;
     const target = hollow ? ring : fill;
     for (let i = 0; i < room; i++) target.setColorAt(i, this.baseColor);
+    // The other mesh gets instance colours too, all white (its material's colour is white): with both the
+    // same kind of mesh, the pair is one shader program, not two. A program is linked at the first draw that
+    // uses it, 20-50 ms under SwiftShader, and every widget draws Dots.
+    (hollow ? fill : ring).setColorAt(0, WHITE);
     fill.renderOrder = order;
     ring.renderOrder = order + 1;
     for (const m of [fill, ring]) {
@@ -217,6 +221,7 @@ export class Dots extends Part {
 }
 
 const TMP_COLOR = new Color();
+const WHITE = new Color(1, 1, 1);
 const TMP_POS = new Vector3();
 const TMP_SCALE = new Vector3();
 const TMP_MATRIX = new Matrix4();
