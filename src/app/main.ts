@@ -311,4 +311,10 @@ function start(): void {
   }
 }
 
-start();
+// In a task of its own: the document first finishes loading (DOMContentLoaded and load come at once, and its first
+// paint), then the WebGL context is created (a few hundred ms under SwiftShader). Started inside the module's own
+// evaluation, the page stayed "loading" through all of it: the browser animated its loading indicator the whole
+// time, and in headless Chromium each of those frames is read back through SwiftShader (10-60 ms each in the
+// GPU process, which the context's creation and the first draw wait on). An embed's first frame came 20-300 ms
+// later (median of six loads, each of eight widgets).
+setTimeout(start, 0);

@@ -47,5 +47,7 @@ export function installPrint(ctx: PrintContext, handout: boolean): void {
   // Browsers without the print events still switch the print media query.
   window.matchMedia?.('print').addEventListener?.('change', (e) => (e.matches ? enter() : leave()));
   const idle = (fn: () => void) => ('requestIdleCallback' in window ? window.requestIdleCallback(fn, { timeout: 10_000 }) : setTimeout(fn, 5000));
-  window.addEventListener('load', () => idle(() => void load()), { once: true });
+  // The app starts after the document's load event (src/app/main.ts): the module is fetched in idle time now.
+  if (document.readyState === 'complete') idle(() => void load());
+  else window.addEventListener('load', () => idle(() => void load()), { once: true });
 }

@@ -221,6 +221,18 @@ test('Ctrl+P on the lecture page mounts every widget and draws its stills light 
   await page.goto('./?test=1&scheme=dark');
   await page.waitForFunction(() => window.__inbetween?.state('transforms') != null);
   await expect(page.locator('.ib-widget-pending')).not.toHaveCount(0);
+  // The browser's own Print menu sends only beforeprint: the print code, fetched once the page is idle (after
+  // the load event, which comes before the app starts), draws stills of the widgets mounted by then.
+  await page.waitForFunction(() => performance.getEntriesByType('resource').some((e) => /\/print-[\w-]+\.js$/.test(e.name)), null, { timeout: 30_000 });
+  await expect
+    .poll(async () => {
+      await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+      const stills = await page.locator('img.ib-print-still').count();
+      await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+      return stills;
+    })
+    .toBeGreaterThan(0);
+  await expect(page.locator('.ib-widget-pending')).not.toHaveCount(0);
   await page.keyboard.press('Control+p');
   const printed = await page.waitForFunction(() => (window as unknown as { printedWith?: unknown }).printedWith, null, { timeout: 360_000 });
   expect(await printed.jsonValue()).toEqual({ layout: true, scheme: 'light', stills: WIDGETS.length });
