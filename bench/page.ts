@@ -10,9 +10,13 @@
  *     PerformanceObserver ('longtask', tasks over 50 ms) reports, the median of ROUNDS fresh loads; printed
  *     with their count and the total blocked time (the sum of each task's time over 50 ms), and the
  *     widgets seen on screen before they had mounted (must be none); each scroll in a browser of its own
- * Times are from navigation start to the first frame in which the shared stage drew a widget's view (the
- * test hook's `viewsDrawn`, polled every animation frame in the page; the stage's very first frame, cleared
- * before any widget has mounted, does not count). Prints a pass/fail line per budget and one JSON line. A
+ * Times are from navigation start to the end of the first frame in which the shared stage drew a widget's
+ * view (the test hook's `viewsDrawn`, looked at after each animation callback; the stage's very first frame,
+ * cleared before any widget has mounted, does not count): a user-blocking task posted from that frame runs
+ * once its rendering (layout, paint, commit) is done, and tells the bench on the console. Polling the hook
+ * every frame (Playwright's waitForFunction) found it a frame later, after whatever tasks came between (a
+ * formula's placement), and added Playwright's own script to the page's start: 40-450 ms later here (median
+ * about 80). Prints a pass/fail line per budget and one JSON line. A
  * measurement, not a test: exits 0 when over budget, non-zero only when the bench itself failed. The size
  * budgets are also checked by the e2e suite (tests/e2e/budgets.spec.ts); times are not (never assert time).
  */
@@ -61,22 +65,38 @@ async function serve(): Promise<{ origin: string; close: () => void }> {
 }
 
 type HookWindow = { __inbetween?: { viewsDrawn(): number } };
+type FrameWindow = HookWindow & {
+  /** Set once the first frame that drew a view is over (it says so on the console, FIRST_DRAWN). */
+  __firstDrawn?: boolean;
+  scheduler?: { postTask(task: () => void, options: { priority: string }): unknown };
+};
+/** The console line by which the page tells the bench the time its first frame with a view ended. */
+const FIRST_DRAWN = 'inbetween-bench first drawn at ';
 
-/** ms from navigation start to the first frame that drew a widget's view, in a fresh context (cold cache). */
+/** ms from navigation start to the end of the first frame that drew a widget's view, in a fresh context (cold cache). */
 async function firstFrame(browser: Browser, url: string): Promise<number> {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
   try {
     const page = await context.newPage();
+    // Told on the console, not polled: Playwright's first evaluation in a page injects its own script (a task of
+    // 50-90 ms here), which polling would add to the page's start (10-55 ms later first frames, measured).
+    await page.addInitScript((prefix) => {
+      const w = window as unknown as FrameWindow;
+      const request = window.requestAnimationFrame.bind(window);
+      // Every animation callback (the stage draws in one) is followed by a look at the hook.
+      window.requestAnimationFrame = (callback) =>
+        request((time) => {
+          callback(time);
+          if (w.__firstDrawn || !(w.__inbetween && w.__inbetween.viewsDrawn() > 0)) return;
+          w.__firstDrawn = true;
+          const done = () => console.debug(prefix + performance.now());
+          if (w.scheduler) w.scheduler.postTask(done, { priority: 'user-blocking' });
+          else setTimeout(done, 0);
+        });
+    }, FIRST_DRAWN);
+    const told = page.waitForEvent('console', { predicate: (m) => m.text().startsWith(FIRST_DRAWN), timeout: 60_000 });
     await page.goto(url, { waitUntil: 'commit' });
-    const handle = await page.waitForFunction(
-      () => {
-        const hook = (window as unknown as HookWindow).__inbetween;
-        return hook && hook.viewsDrawn() > 0 ? performance.now() : false;
-      },
-      undefined,
-      { polling: 'raf', timeout: 60_000 },
-    );
-    return (await handle.jsonValue()) as number;
+    return Number((await told).text().slice(FIRST_DRAWN.length));
   } finally {
     await context.close();
   }
