@@ -89,9 +89,9 @@ async function firstFrame(browser: Browser, url: string): Promise<number> {
           callback(time);
           if (w.__firstDrawn || !(w.__inbetween && w.__inbetween.viewsDrawn() > 0)) return;
           w.__firstDrawn = true;
-          const done = () => console.debug(prefix + performance.now());
-          if (w.scheduler) w.scheduler.postTask(done, { priority: 'user-blocking' });
-          else setTimeout(done, 0);
+          // (No named function here: tsx would wrap it in a helper the page does not have.)
+          if (w.scheduler) w.scheduler.postTask(() => console.debug(prefix + performance.now()), { priority: 'user-blocking' });
+          else setTimeout(() => console.debug(prefix + performance.now()), 0);
         });
     }, FIRST_DRAWN);
     const told = page.waitForEvent('console', { predicate: (m) => m.text().startsWith(FIRST_DRAWN), timeout: 60_000 });
