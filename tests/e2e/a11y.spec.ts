@@ -92,32 +92,37 @@ for (const id of WIDGETS) {
   });
 }
 
-test('axe: the lecture page (top and end), present mode and the print handout: no violation', async ({ page }) => {
+// The lecture page in one test, present mode and the handout in another: on two workers side by side (the page
+// alone, mounting all twenty widgets and reading 39,000 elements twice, takes a minute and more here).
+test('axe: the lecture page, at its top and at its end: no violation', async ({ page }) => {
   test.setTimeout(120_000);
   const failures: string[] = [];
-  const check = async (where: string) => {
-    failures.push(...(await axe(page)).map((f) => `${where} ${f}`));
-  };
   await page.goto('./?test=1&lang=en&scheme=light');
   await waitForWidget(page, 'transforms');
   // The widget below it is mounted ahead in paced pieces; read the page once that is done too (between two
   // pieces robot-hammer's matrix boxes exist before their scrolling is made keyboard-reachable).
   await waitForWidget(page, 'robot-hammer');
-  await check('lecture/top');
+  failures.push(...(await axe(page)).map((f) => `lecture/top ${f}`));
   // The end of the page: a deep link mounts that widget and scrolls there (the ones near it mount as well).
   await page.evaluate(() => (window.location.hash = 'ribbon'));
   await waitForWidget(page, 'ribbon');
   // Read once every widget has mounted (the page mounts them all ahead, four screens around the window first).
   await expect(page.locator('.ib-widget-pending')).toHaveCount(0, { timeout: 60_000 });
-  await check('lecture/end');
+  failures.push(...(await axe(page)).map((f) => `lecture/end ${f}`));
   failures.push(...(await typesetFailures(page, 'lecture')));
+  expect(failures, failures.join('\n')).toEqual([]);
+});
+
+test('axe: present mode (Polish, dark) and the print handout: no violation', async ({ page }) => {
+  test.setTimeout(120_000);
+  const failures: string[] = [];
   await page.goto('./?test=1&present&lang=pl&scheme=dark');
   await waitForWidget(page, 'transforms');
-  await check('present/pl/dark');
+  failures.push(...(await axe(page)).map((f) => `present/pl/dark ${f}`));
   failures.push(...(await typesetFailures(page, 'present/pl')));
   await page.goto('./?test=1&print&lang=en');
   await waitForWidget(page, 'transforms');
   await settle(page);
-  await check('print');
+  failures.push(...(await axe(page)).map((f) => `print ${f}`));
   expect(failures, failures.join('\n')).toEqual([]);
 });
