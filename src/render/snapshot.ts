@@ -65,6 +65,7 @@ export function viewToSvg(view: View, extra = ''): string {
   const q = new Vector2();
   const world = new Matrix4();
   const instance = new Matrix4();
+  const tint = new Color();
   const local = (x: number, y: number, z: number, m: Matrix4) => {
     p.set(x, y, z).applyMatrix4(m);
     view.worldToLocal(q, p);
@@ -119,8 +120,25 @@ export function viewToSvg(view: View, extra = ''): string {
       const first = geometry.drawRange.start;
       const last = Math.min(total, first + geometry.drawRange.count);
       const copies = o instanceof InstancedMesh ? o.count : 1;
+      // Instances with colours of their own (Dots, handle discs): the material's colour times the instance's,
+      // one path per run of instances of one colour.
+      const tinted = o instanceof InstancedMesh && o.instanceColor !== null ? o : null;
+      const base = (Array.isArray(o.material) ? o.material[0] : o.material) as Material & { color: Color };
+      let color = style.color;
       let d = '';
+      const fill = () => {
+        // A hairline stroke in the fill's colour closes the seams between triangles.
+        if (d) out.push(`<path d="${d.trim()}" fill="${color}" fill-opacity="${fmt(style.opacity)}" stroke="${color}" stroke-opacity="${fmt(style.opacity)}" stroke-width="0.3"/>`);
+        d = '';
+      };
       for (let k = 0; k < copies; k++) {
+        if (tinted) {
+          const c = `#${tinted.getColorAt(k, tint).multiply(base.color).getHexString()}`;
+          if (c !== color) {
+            fill();
+            color = c;
+          }
+        }
         if (o instanceof InstancedMesh) {
           o.getMatrixAt(k, instance);
           world.multiplyMatrices(o.matrixWorld, instance);
@@ -131,8 +149,7 @@ export function viewToSvg(view: View, extra = ''): string {
           d += ` M${local(pos.getX(a), pos.getY(a), pos.getZ(a), world)} L${local(pos.getX(b), pos.getY(b), pos.getZ(b), world)} L${local(pos.getX(c), pos.getY(c), pos.getZ(c), world)}Z`;
         }
       }
-      // A hairline stroke in the fill's colour closes the seams between triangles.
-      if (d) out.push(`<path d="${d.trim()}" fill="${style.color}" fill-opacity="${fmt(style.opacity)}" stroke="${style.color}" stroke-opacity="${fmt(style.opacity)}" stroke-width="0.3"/>`);
+      fill();
     }
   }
   const bg = `#${view.background.getHexString()}`;

@@ -70,5 +70,30 @@ test('Export PNG is twice the view’s size and shows the figure; Export SVG par
   const last = pts.slice(-2);
   expect(Math.hypot(first[0] - p0[0], first[1] - p0[1])).toBeLessThan(1.5);
   expect(Math.hypot(last[0] - p1[0], last[1] - p1[1])).toBeLessThan(1.5);
+  // The handles' discs keep their colours (each instance's own, over a white material): the small filled shapes
+  // about p0 and p1 are not all white, and they differ from each other.
+  const discFills = await page.evaluate(
+    ({ text, centres }) => {
+      const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+      const shapes = [...doc.querySelectorAll('path')].filter((p) => p.getAttribute('fill') !== 'none');
+      return centres.map(([cx, cy]) =>
+        shapes
+          .filter((p) => {
+            const n = (p.getAttribute('d') ?? '').match(/-?\d+(\.\d+)?/g)!.map(Number);
+            const xs = n.filter((_, i) => i % 2 === 0);
+            const ys = n.filter((_, i) => i % 2 === 1);
+            const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+            // One disc of this path's is about the centre (a path holds a run of discs of one colour).
+            return xs.some((x, i) => Math.hypot(x - cx, ys[i] - cy) < 12) && x0 <= cx + 12 && x1 >= cx - 12 && y0 <= cy + 12 && y1 >= cy - 12;
+          })
+          .map((p) => p.getAttribute('fill')),
+      );
+    },
+    { text: svg, centres: [p0, p1] },
+  );
+  const coloured = discFills.map((fills) => fills.filter((f) => f !== '#ffffff'));
+  expect(coloured[0], `fills about p0: ${discFills[0].join(' ')}`).not.toEqual([]);
+  expect(coloured[1], `fills about p1: ${discFills[1].join(' ')}`).not.toEqual([]);
+  expect(coloured[0]).not.toEqual(coloured[1]);
   expect(problems).toEqual([]);
 });
