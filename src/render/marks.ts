@@ -39,7 +39,7 @@ export class Halo {
     /** The radius of the point it surrounds, in CSS px (the ring is 1.25–1.75 times that). */
     private radiusPx: number,
   ) {
-    this.ring = new Mesh(new RingGeometry(1.25, 1.75, 48), new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.35 }));
+    this.ring = new Mesh(new RingGeometry(1.25, 1.75, 48), new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.35, side: DoubleSide, forceSinglePass: true }));
     this.ring.renderOrder = 19;
     this.group.renderOrder = 20;
     this.group.visible = false;
@@ -110,13 +110,15 @@ export class Disc extends Part {
   ) {
     super(view);
     const hollow = options.hollow ?? false;
+    // Double-sided like the pieces, fills and glyphs of the same views (they face the camera either way): one
+    // shader program for all of them, not one per side (a program costs a link at the first draw that uses it).
     this.fill = new Mesh(
       new CircleGeometry(1, 40),
-      new MeshBasicMaterial({ color: hollow ? '#ffffff' : color, depthTest: false, transparent: true }),
+      new MeshBasicMaterial({ color: hollow ? '#ffffff' : color, depthTest: false, transparent: true, side: DoubleSide, forceSinglePass: true }),
     );
     this.outline = new Mesh(
       new RingGeometry(hollow ? HOLLOW_RING_INNER : RING_INNER, 1, 40),
-      new MeshBasicMaterial({ color: hollow ? color : '#ffffff', depthTest: false, transparent: true }),
+      new MeshBasicMaterial({ color: hollow ? color : '#ffffff', depthTest: false, transparent: true, side: DoubleSide, forceSinglePass: true }),
     );
     this.halo = new Halo(view, options.focusColor ?? color, radiusPx);
     this.fill.renderOrder = 20;
