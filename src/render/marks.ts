@@ -22,6 +22,15 @@ export interface DiscState {
 }
 
 /**
+ * A disc's or halo's material: over the scene (no depth test), see-through, double-sided in one pass like the
+ * pieces, fills and glyphs of the same views (they face the camera either way), so that they all draw with one
+ * shader program (a program costs a link at the first draw that uses it).
+ */
+function flatMarkMaterial(color: string, opacity = 1): MeshBasicMaterial {
+  return new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity, side: DoubleSide, forceSinglePass: true });
+}
+
+/**
  * The ring around a point for hover, focus and drag (more opaque when focused, most when dragged), of
  * constant screen size, facing the camera in 3D. Shown only while one of the three holds.
  */
@@ -39,7 +48,7 @@ export class Halo {
     /** The radius of the point it surrounds, in CSS px (the ring is 1.25–1.75 times that). */
     private radiusPx: number,
   ) {
-    this.ring = new Mesh(new RingGeometry(1.25, 1.75, 48), new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.35, side: DoubleSide, forceSinglePass: true }));
+    this.ring = new Mesh(new RingGeometry(1.25, 1.75, 48), flatMarkMaterial(color, 0.35));
     this.ring.renderOrder = 19;
     this.group.renderOrder = 20;
     this.group.visible = false;
@@ -110,16 +119,8 @@ export class Disc extends Part {
   ) {
     super(view);
     const hollow = options.hollow ?? false;
-    // Double-sided like the pieces, fills and glyphs of the same views (they face the camera either way): one
-    // shader program for all of them, not one per side (a program costs a link at the first draw that uses it).
-    this.fill = new Mesh(
-      new CircleGeometry(1, 40),
-      new MeshBasicMaterial({ color: hollow ? '#ffffff' : color, depthTest: false, transparent: true, side: DoubleSide, forceSinglePass: true }),
-    );
-    this.outline = new Mesh(
-      new RingGeometry(hollow ? HOLLOW_RING_INNER : RING_INNER, 1, 40),
-      new MeshBasicMaterial({ color: hollow ? color : '#ffffff', depthTest: false, transparent: true, side: DoubleSide, forceSinglePass: true }),
-    );
+    this.fill = new Mesh(new CircleGeometry(1, 40), flatMarkMaterial(hollow ? '#ffffff' : color));
+    this.outline = new Mesh(new RingGeometry(hollow ? HOLLOW_RING_INNER : RING_INNER, 1, 40), flatMarkMaterial(hollow ? color : '#ffffff'));
     this.halo = new Halo(view, options.focusColor ?? color, radiusPx);
     this.fill.renderOrder = 20;
     this.outline.renderOrder = 21;

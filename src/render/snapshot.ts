@@ -46,10 +46,10 @@ function visibleInScene(o: Object3D): boolean {
   return true;
 }
 
-function materialColor(material: Material | Material[]): { color: string; opacity: number } | null {
+function materialColor(material: Material | Material[]): { color: string; opacity: number; base: Color } | null {
   const m = (Array.isArray(material) ? material[0] : material) as Material & { color?: Color; opacity: number };
   if (!m || !m.visible || !m.color) return null;
-  return { color: `#${m.color.getHexString()}`, opacity: m.transparent ? m.opacity : 1 };
+  return { color: `#${m.color.getHexString()}`, opacity: m.transparent ? m.opacity : 1, base: m.color };
 }
 
 const fmt = (x: number) => (Math.round(x * 100) / 100).toString();
@@ -123,7 +123,6 @@ export function viewToSvg(view: View, extra = ''): string {
       // Instances with colours of their own (Dots, handle discs): the material's colour times the instance's,
       // one path per run of instances of one colour.
       const tinted = o instanceof InstancedMesh && o.instanceColor !== null ? o : null;
-      const base = (Array.isArray(o.material) ? o.material[0] : o.material) as Material & { color: Color };
       let color = style.color;
       let d = '';
       const fill = () => {
@@ -133,7 +132,7 @@ export function viewToSvg(view: View, extra = ''): string {
       };
       for (let k = 0; k < copies; k++) {
         if (tinted) {
-          const c = `#${tinted.getColorAt(k, tint).multiply(base.color).getHexString()}`;
+          const c = `#${tinted.getColorAt(k, tint).multiply(style.base).getHexString()}`;
           if (c !== color) {
             fill();
             color = c;

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { differingPixels, dragHandle, openWidget, settle, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
+import { differingPixels, dragHandle, markPrograms, openWidget, settle, waitForWidget, watchConsole, widgetProbe, widgetState } from './helpers';
 
 interface ArmState {
   step: number;
@@ -96,23 +96,7 @@ test.describe('arm widget (embed mode)', () => {
     const p0 = await probe(page);
     // The figure's flat see-through marks (the pieces, the points' discs and halos) are drawn double-sided alike:
     // one shader program for all of them, linked once at the first draw.
-    const flat = await page.evaluate(() => {
-      type Drawn = { isMesh?: boolean; isInstancedMesh?: boolean; material: { type: string; transparent: boolean; depthTest: boolean } };
-      const stage = (window.__inbetween as unknown as { stage: { renderer: { properties: { get(m: object): { currentProgram?: object } } }; eachView(f: (v: { scene: { traverse(f: (o: Drawn) => void): void } }) => void): void } }).stage;
-      const programs = new Set<object>();
-      const kinds = new Set<string>();
-      stage.eachView((v) =>
-        v.scene.traverse((o) => {
-          const m = o.material;
-          if (!o.isMesh || o.isInstancedMesh || m.type !== 'MeshBasicMaterial' || !m.transparent || m.depthTest) return;
-          const program = stage.renderer.properties.get(m).currentProgram;
-          if (!program) return;
-          programs.add(program);
-          kinds.add((o as unknown as { geometry: { type: string } }).geometry.type);
-        }),
-      );
-      return { programs: programs.size, kinds: [...kinds].sort() };
-    });
+    const flat = await markPrograms(page, false);
     expect(flat.kinds.length, flat.kinds.join(' ')).toBeGreaterThanOrEqual(2);
     expect(flat.programs, flat.kinds.join(' ')).toBe(1);
 

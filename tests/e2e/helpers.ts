@@ -52,6 +52,33 @@ export async function settle(page: Page): Promise<void> {
   );
 }
 
+/**
+ * The shader programs that the drawn see-through marks of every view (MeshBasicMaterial, transparent, no depth
+ * test) were last drawn with: the instanced ones (Dots, handle discs) or the others (discs, halos, pieces).
+ * With how many meshes and which geometries.
+ */
+export function markPrograms(page: Page, instanced: boolean): Promise<{ programs: number; meshes: number; kinds: string[] }> {
+  return page.evaluate((instanced) => {
+    type Drawn = { isMesh?: boolean; isInstancedMesh?: boolean; geometry: { type: string }; material: { type: string; transparent: boolean; depthTest: boolean } };
+    const stage = (window.__inbetween as unknown as { stage: { renderer: { properties: { get(m: object): { currentProgram?: object } } }; eachView(f: (v: { scene: { traverse(f: (o: Drawn) => void): void } }) => void): void } }).stage;
+    const programs = new Set<object>();
+    const kinds = new Set<string>();
+    let meshes = 0;
+    stage.eachView((v) =>
+      v.scene.traverse((o) => {
+        const m = o.material;
+        if (!o.isMesh || !!o.isInstancedMesh !== instanced || m.type !== 'MeshBasicMaterial' || !m.transparent || m.depthTest) return;
+        const program = stage.renderer.properties.get(m).currentProgram;
+        if (!program) return;
+        programs.add(program);
+        kinds.add(o.geometry.type);
+        meshes++;
+      }),
+    );
+    return { programs: programs.size, meshes, kinds: [...kinds].sort() };
+  }, instanced);
+}
+
 /** URL of a widget alone (embed mode) in test mode, with extra parameters. */
 export function embedUrl(id: string, params: Record<string, string> = {}): string {
   const q = new URLSearchParams({ embed: id, test: '1', ...params });

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { dragHandle, openWidget, settle, watchConsole, widgetProbe, widgetState } from './helpers';
+import { dragHandle, markPrograms, openWidget, settle, watchConsole, widgetProbe, widgetState } from './helpers';
 
 /** The shared parts on their test-only fixtures (src/widgets/fixture-parts, src/widgets/fixture-3d). */
 
@@ -34,23 +34,6 @@ const discs = (page: Page) =>
     );
     return { drawn, calls: stage.renderer.info.render.calls };
   });
-/** The shader programs the instanced dot meshes of every view were last drawn with (Dots, handle discs). */
-const dotPrograms = (page: Page) =>
-  page.evaluate(() => {
-    type Inst = { isInstancedMesh?: boolean; visible: boolean; material: { type: string } };
-    const stage = (window.__inbetween as unknown as { stage: { renderer: { properties: { get(m: object): { currentProgram?: object } } }; eachView(f: (v: { scene: { traverse(f: (o: Inst) => void): void } }) => void): void } }).stage;
-    const programs = new Set<object>();
-    let meshes = 0;
-    stage.eachView((v) =>
-      v.scene.traverse((o) => {
-        if (!o.isInstancedMesh || !o.visible || o.material.type !== 'MeshBasicMaterial') return;
-        meshes++;
-        const program = stage.renderer.properties.get(o.material).currentProgram;
-        if (program) programs.add(program);
-      }),
-    );
-    return { meshes, programs: programs.size };
-  });
 const labels = (page: Page) => page.locator('[data-handle]').evaluateAll((els) => els.map((e) => e.getAttribute('aria-label')));
 
 test.describe('point lists', () => {
@@ -63,7 +46,7 @@ test.describe('point lists', () => {
     expect(three.drawn).toBe(3);
     // A dot's disc and ring are the same kind of mesh (instance colours on both): one shader program for
     // them all, not one for the coloured part and one for the white (a program costs a link at first draw).
-    const dots = await dotPrograms(page);
+    const dots = await markPrograms(page, true);
     expect(dots.meshes).toBeGreaterThanOrEqual(2);
     expect(dots.programs).toBe(1);
 
