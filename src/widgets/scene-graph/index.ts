@@ -80,6 +80,10 @@ export default defineWidget({
     const correct = new Map<string, Matrix>();
     const slideWorlds = new Map<string, Matrix>();
     const translate = [0, 0, 0];
+    // Filled now, then kept by the baseX watcher: a step set between a paced mount and its start makes the step
+    // player draw at the start, before that watcher has run (a soak found it: correct.get() was undefined).
+    worldTransformsInto(correct, root);
+    worldTransformsInto(slideWorlds, root, { order: 'local-parent' });
 
     // ---- 3D view -------------------------------------------------------------------------------
     const view = studioView(ctx, areas.main, s.viewTitle, s.viewLabel, [6.5, 5.2, 8.6], [2, 2.3, 0], 14);
