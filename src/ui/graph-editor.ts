@@ -659,6 +659,7 @@ export class GraphEditor {
     lane.pickX = new Float64Array(n);
     lane.pickY = new Float64Array(n);
     lane.pickKey = new Uint8Array(n).fill(1, 0, lane.points.length);
+    this.labelPoints(lane);
     this.drawSelection();
     if (wasFocused && wasFocused.kind === 'key') {
       // A deleted key hands the focus to its neighbour (the keyboard user keeps their place).
@@ -1168,20 +1169,12 @@ export class GraphEditor {
 
   private drawPoints(lane: Lane): void {
     const s = lane.scale;
-    const ch = lane.channel;
     let h = 0;
     lane.keys.forEach((k, j) => {
       const x0 = s.x(k.frame);
       const y0 = s.y(k.value);
       const p = lane.points[j];
-      if (p) {
-        this.place(p, x0, y0);
-        const described = `${k.frame},${k.value}`;
-        if (p.labelled !== described && (!this.dragging || p.labelled === '')) {
-          p.labelled = described;
-          p.hit.setAttribute('aria-label', this.keyText(ch, k));
-        }
-      }
+      if (p) this.place(p, x0, y0);
       for (const side of ['in', 'out'] as const) {
         const off = side === 'in' ? k.handleIn : k.handleOut;
         if (!off) continue;
@@ -1190,7 +1183,31 @@ export class GraphEditor {
         // Keep the point-key line correct when only the key moved (the handle's own key changes too).
         hp.shown = '';
         this.place(hp, s.x(k.frame + off[0]), s.y(k.value + off[1]), x0, y0);
-        if (!hp.hit.hasAttribute('aria-label')) hp.hit.setAttribute('aria-label', fill(side === 'in' ? this.strings.handleIn : this.strings.handleOut, { channel: ch.label, frame: k.frame }));
+      }
+    });
+    this.labelPoints(lane);
+  }
+
+  /**
+   * Each key's and handle's accessible name. Apart from the drawing: a lane not laid out yet (its chapter off
+   * screen, content-visibility) has no size to draw at, and its points still need their names.
+   */
+  private labelPoints(lane: Lane): void {
+    const ch = lane.channel;
+    let h = 0;
+    lane.keys.forEach((k, j) => {
+      const p = lane.points[j];
+      if (p) {
+        const described = `${k.frame},${k.value}`;
+        if (p.labelled !== described && (!this.dragging || p.labelled === '')) {
+          p.labelled = described;
+          p.hit.setAttribute('aria-label', this.keyText(ch, k));
+        }
+      }
+      for (const side of ['in', 'out'] as const) {
+        if (!(side === 'in' ? k.handleIn : k.handleOut)) continue;
+        const hp = lane.handles[h++];
+        if (hp && !hp.hit.hasAttribute('aria-label')) hp.hit.setAttribute('aria-label', fill(side === 'in' ? this.strings.handleIn : this.strings.handleOut, { channel: ch.label, frame: k.frame }));
       }
     });
   }
