@@ -57,7 +57,6 @@ export function startLecturePage(
     const section = document.createElement('section');
     section.className = 'ib-chapter';
     section.id = `ch-${chapter.id}`;
-    section.style.setProperty('--ib-widgets', String(inChapter.length));
     const h2 = document.createElement('h2');
     appendRichText(h2, text.title);
     section.appendChild(h2);

@@ -1189,8 +1189,8 @@ export class GraphEditor {
   }
 
   /**
-   * Each key's and handle's accessible name. Apart from the drawing: a lane not laid out yet (its chapter off
-   * screen, content-visibility) has no size to draw at, and its points still need their names.
+   * Each key's and handle's accessible name. Apart from the drawing: a lane not laid out yet (hidden, or in a
+   * subtree not rendered) has no size to draw at, and its points still need their names.
    */
   private labelPoints(lane: Lane): void {
     const ch = lane.channel;
