@@ -231,8 +231,10 @@ interface Point {
   readonly line?: SVGLineElement;
   readonly target: Target;
   shown: string;
-  /** What the accessible name describes (rewritten when the key rests, not per drag move). */
-  labelled: string;
+  /** The key's frame and value its accessible name describes (NaN: not named yet; rewritten when the key rests,
+   * not per drag move). Numbers, so that looking costs no string per key and frame. */
+  labelledFrame: number;
+  labelledValue: number;
   /** Where it is drawn (px in the lane), for picking. */
   px: number;
   py: number;
@@ -692,7 +694,7 @@ export class GraphEditor {
       group.classList.remove('ib-graph-focus');
       hit.classList.remove('ib-graph-focus');
     });
-    return { group, dot, hit, line, target, shown: '', labelled: '', px: NaN, py: NaN };
+    return { group, dot, hit, line, target, shown: '', labelledFrame: NaN, labelledValue: NaN, px: NaN, py: NaN };
   }
 
   /** The key or handle nearest to (x, y) in lane i, within reach, or null. */
@@ -1198,9 +1200,10 @@ export class GraphEditor {
     lane.keys.forEach((k, j) => {
       const p = lane.points[j];
       if (p) {
-        const described = `${k.frame},${k.value}`;
-        if (p.labelled !== described && (!this.dragging || p.labelled === '')) {
-          p.labelled = described;
+        const stale = p.labelledFrame !== k.frame || p.labelledValue !== k.value;
+        if (stale && (!this.dragging || Number.isNaN(p.labelledFrame))) {
+          p.labelledFrame = k.frame;
+          p.labelledValue = k.value;
           p.hit.setAttribute('aria-label', this.keyText(ch, k));
         }
       }

@@ -93,13 +93,9 @@ export function keyboardScrollers(root: HTMLElement): () => void {
     });
   };
   root.addEventListener(CONTENT_WIDTH_CHANGED, changed);
-  // A resize observer says nothing about a part that is not rendered (hidden, or in a skipped subtree) until it
-  // is: looked at once anyway, in idle time (its layout then).
-  const look = typeof requestIdleCallback === 'function' ? requestIdleCallback(decide, { timeout: 2000 }) : 0;
   return () => {
     observer.disconnect();
     root.removeEventListener(CONTENT_WIDTH_CHANGED, changed);
     if (frame) cancelAnimationFrame(frame);
-    if (look) cancelIdleCallback(look);
   };
 }

@@ -108,8 +108,6 @@ test('axe: the lecture page, at its top and at its end: no violation', async ({ 
   await waitForWidget(page, 'ribbon');
   // Read once every widget has mounted (the page mounts them all ahead, four screens around the window first).
   await expect(page.locator('.ib-widget-pending')).toHaveCount(0, { timeout: 60_000 });
-  // Parts that scroll are also looked at in idle time (keyboardScrollers): read after one idle callback.
-  await page.evaluate(() => new Promise<void>((resolve) => requestIdleCallback(() => resolve(), { timeout: 10_000 })));
   failures.push(...(await axe(page)).map((f) => `lecture/end ${f}`));
   failures.push(...(await typesetFailures(page, 'lecture')));
   expect(failures, failures.join('\n')).toEqual([]);
